@@ -1,0 +1,45 @@
+//! Spatial momentum, its rate, and the robot's energies.
+
+use crate::data::Data;
+use crate::model::Model;
+use crate::spatial::{Force, Vec3};
+
+/// Total spatial momentum `[angular about the world origin; linear]`, world axes. Needs
+/// [`crate::forward_kinematics_velocity`] first. Use [`Force::moment_about`] for another point.
+pub fn spatial_momentum(model: &Model, data: &Data) -> Force {
+    let mut h = Force::ZERO;
+    for i in 0..model.n_bodies() {
+        h += data.o_m_i[i].act_force(&model.inertia[i].mul_motion(&data.v[i]));
+    }
+    h
+}
+
+/// Rate of the total spatial momentum in the inertial frame, world axes, about the world
+/// origin: the sum of `I a + v x* I v` over bodies. Needs
+/// [`crate::forward_kinematics_acceleration`] first. By Newton-Euler for the whole robot it
+/// equals the external wrench plus gravity (the centroidal model, eqs. 10-11).
+pub fn momentum_rate(model: &Model, data: &Data) -> Force {
+    let mut hdot = Force::ZERO;
+    for i in 0..model.n_bodies() {
+        let (inertia, v) = (&model.inertia[i], &data.v[i]);
+        let fi = inertia.mul_motion(&data.a[i]) + v.cross_force(&inertia.mul_motion(v));
+        hdot += data.o_m_i[i].act_force(&fi);
+    }
+    hdot
+}
+
+/// Kinetic energy. Needs [`crate::forward_kinematics_velocity`] first.
+pub fn kinetic_energy(model: &Model, data: &Data) -> f64 {
+    (0..model.n_bodies()).map(|i| model.inertia[i].kinetic_energy(&data.v[i])).sum()
+}
+
+/// Potential energy `-m g . c` relative to the world origin. Needs
+/// [`crate::forward_kinematics`] first.
+pub fn potential_energy(model: &Model, data: &Data) -> f64 {
+    let mut first_moment = Vec3::ZERO;
+    for i in 0..model.n_bodies() {
+        let inertia = &model.inertia[i];
+        first_moment += data.o_m_i[i].rot * inertia.first_moment + data.o_m_i[i].trans * inertia.mass;
+    }
+    -model.gravity.dot(first_moment)
+}

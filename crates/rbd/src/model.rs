@@ -1,0 +1,258 @@
+//! The immutable robot model: a kinematic tree rooted at a chosen link or frame.
+
+use crate::error::RbdError;
+use crate::joint::{JointKind, JointModel};
+use crate::spatial::{Inertia, Se3, Vec3};
+use crate::tree;
+use crate::urdf::{JointLimits, JointType, ModelWarning, UrdfRobot};
+use std::collections::HashMap;
+
+/// Standard gravity [m/s^2] along -z of the world frame (DESIGN.md).
+pub const STANDARD_GRAVITY: f64 = 9.81;
+
+/// How the root body is attached to the world.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum RootJoint {
+    /// Welded to the world at a fixed pose (the identity: the root frame is the world frame).
+    Fixed {
+        /// Pose of the root frame in the world.
+        placement: Se3,
+    },
+    /// A free-flyer: six more velocity coordinates, the root twist in the root frame
+    /// `[angular; linear]`, placed before the joint rates.
+    FreeFlyer,
+}
+
+/// Where to root the tree and how: e.g. `Rooting::fixed("l_sole")` for a humanoid standing
+/// on its left foot, with the sole frame as the world (Sigma0).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Rooting {
+    /// A URDF link or frame name (fixed child links are frames).
+    pub frame: String,
+    /// Fixed or free-flyer root.
+    pub joint: RootJoint,
+}
+
+impl Rooting {
+    /// Fixed root at `frame`, the root frame being the world frame.
+    pub fn fixed(frame: &str) -> Rooting {
+        Rooting { frame: frame.to_owned(), joint: RootJoint::Fixed { placement: Se3::IDENTITY } }
+    }
+    /// Free-flyer root at `frame`.
+    pub fn free_flyer(frame: &str) -> Rooting {
+        Rooting { frame: frame.to_owned(), joint: RootJoint::FreeFlyer }
+    }
+}
+
+/// A joint of the URDF, by its URDF index (the order of `q`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct JointInfo {
+    /// Joint name.
+    pub name: String,
+    /// Revolute (or continuous) or prismatic.
+    pub kind: JointKind,
+    /// True for continuous joints (no position limits).
+    pub continuous: bool,
+    /// Limits from the URDF (None for continuous joints).
+    pub limits: Option<JointLimits>,
+    /// Axis in the URDF joint frame.
+    pub urdf_axis: Vec3,
+    /// The tree body this joint moves.
+    pub body: usize,
+    /// True when the tree traverses the joint against its URDF parent-to-child direction.
+    pub reversed: bool,
+    /// URDF parent link name.
+    pub parent_link: String,
+    /// URDF child link name.
+    pub child_link: String,
+}
+
+/// A named frame attached to a body (every URDF link, including fixed children such as
+/// soles and sensor frames).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Frame {
+    /// Frame name (the URDF link name).
+    pub name: String,
+    /// Body carrying the frame.
+    pub body: usize,
+    /// Pose of the frame in the body frame.
+    pub placement: Se3,
+}
+
+/// Index of a frame in [`Model::frames`].
+pub type FrameId = usize;
+
+/// The robot model: immutable tree, joint axes, fixed placements and inertias, in
+/// topological (depth-first) order, body 0 being the root body.
+///
+/// Joint vectors `q`, `qd`, `qdd`, `tau` always have one entry per moving URDF joint, in
+/// URDF order, whatever the rooting: one joint vector drives every rooting.
+#[derive(Clone, Debug)]
+pub struct Model {
+    /// Robot name from the URDF.
+    pub name: String,
+    /// Moving joints in URDF order.
+    pub joints: Vec<JointInfo>,
+    /// Parent body of each body (`usize::MAX` for the root).
+    pub parent: Vec<usize>,
+    /// Joint model of each body (meaningless for the root body).
+    pub joint: Vec<JointModel>,
+    /// Pose of each body's joint frame in its parent body (the root's is the identity).
+    pub x_tree: Vec<Se3>,
+    /// Spatial inertia of each body in its frame (merged fixed links included).
+    pub inertia: Vec<Inertia>,
+    /// Index into `q` of the joint moving each body (`usize::MAX` for the root).
+    pub q_index: Vec<usize>,
+    /// End (exclusive) of each body's subtree: bodies `i..subtree_end[i]`.
+    pub subtree_end: Vec<usize>,
+    /// Name of each body (the URDF link it is entered through).
+    pub body_names: Vec<String>,
+    /// Named frames: every URDF link.
+    pub frames: Vec<Frame>,
+    /// How the root is attached.
+    pub root: RootJoint,
+    /// The frame the tree is rooted at.
+    pub root_frame: FrameId,
+    /// Gravity in the world frame [m/s^2].
+    pub gravity: Vec3,
+    /// Physically questionable properties of the URDF (loaded as written).
+    pub warnings: Vec<ModelWarning>,
+    frame_index: HashMap<String, FrameId>,
+}
+
+impl Model {
+    /// Reads a URDF file and roots it.
+    pub fn from_urdf_file(path: impl AsRef<std::path::Path>, rooting: &Rooting) -> Result<Model, RbdError> {
+        Model::new(&UrdfRobot::from_file(path)?, rooting)
+    }
+
+    /// Parses URDF text and roots it.
+    pub fn from_urdf_str(urdf: &str, rooting: &Rooting) -> Result<Model, RbdError> {
+        Model::new(&UrdfRobot::from_str(urdf)?, rooting)
+    }
+
+    /// Roots a parsed URDF at `rooting.frame`.
+    pub fn new(robot: &UrdfRobot, rooting: &Rooting) -> Result<Model, RbdError> {
+        let root_link = robot.link_index(&rooting.frame).ok_or_else(|| RbdError::UnknownFrame {
+            name: rooting.frame.clone(),
+            available: robot.links.iter().map(|l| l.name.clone()).collect(),
+        })?;
+        let t = tree::root_at(robot, root_link);
+        let nb = t.parent.len();
+        let mut q_index = vec![usize::MAX; nb];
+        let mut joints = Vec::new();
+        let mut body_of_urdf_joint = vec![usize::MAX; robot.joints.len()];
+        for (b, &uj) in t.urdf_joint.iter().enumerate().skip(1) {
+            body_of_urdf_joint[uj] = b;
+        }
+        for (uj, j) in robot.joints.iter().enumerate() {
+            if j.kind == JointType::Fixed {
+                continue;
+            }
+            let body = body_of_urdf_joint[uj];
+            q_index[body] = joints.len();
+            joints.push(JointInfo {
+                name: j.name.clone(),
+                kind: t.joint[body].kind,
+                continuous: j.kind == JointType::Continuous,
+                limits: j.limits,
+                urdf_axis: j.axis,
+                body,
+                reversed: t.reversed[body],
+                parent_link: robot.links[j.parent].name.clone(),
+                child_link: robot.links[j.child].name.clone(),
+            });
+        }
+        let mut subtree_end: Vec<usize> = (1..=nb).collect();
+        for i in (1..nb).rev() {
+            let p = t.parent[i];
+            subtree_end[p] = subtree_end[p].max(subtree_end[i]);
+        }
+        let frames: Vec<Frame> = robot
+            .links
+            .iter()
+            .zip(&t.link_frame)
+            .map(|(l, &(body, placement))| Frame { name: l.name.clone(), body, placement })
+            .collect();
+        let frame_index = frames.iter().enumerate().map(|(i, f)| (f.name.clone(), i)).collect();
+        Ok(Model {
+            name: robot.name.clone(),
+            joints,
+            parent: t.parent,
+            joint: t.joint,
+            x_tree: t.x_tree,
+            inertia: t.inertia,
+            q_index,
+            subtree_end,
+            body_names: t.body_name,
+            frames,
+            root: rooting.joint,
+            root_frame: root_link,
+            gravity: Vec3::new(0.0, 0.0, -STANDARD_GRAVITY),
+            warnings: robot.warnings.clone(),
+            frame_index,
+        })
+    }
+
+    /// Number of moving joints (the length of `q`).
+    pub fn nq(&self) -> usize {
+        self.joints.len()
+    }
+    /// Number of velocity coordinates: `nq`, plus 6 for a free-flyer root.
+    pub fn nv(&self) -> usize {
+        self.joints.len() + self.root_dofs()
+    }
+    /// Velocity coordinates of the root: 0 (fixed) or 6 (free-flyer).
+    pub fn root_dofs(&self) -> usize {
+        match self.root {
+            RootJoint::Fixed { .. } => 0,
+            RootJoint::FreeFlyer => 6,
+        }
+    }
+    /// Number of bodies (moving joints + 1).
+    pub fn n_bodies(&self) -> usize {
+        self.parent.len()
+    }
+    /// Total mass [kg].
+    pub fn total_mass(&self) -> f64 {
+        self.inertia.iter().map(|i| i.mass).sum()
+    }
+    /// The frame with this name.
+    pub fn frame_id(&self, name: &str) -> Result<FrameId, RbdError> {
+        self.frame_index.get(name).copied().ok_or_else(|| RbdError::UnknownFrame {
+            name: name.to_owned(),
+            available: self.frames.iter().map(|f| f.name.clone()).collect(),
+        })
+    }
+    /// Index into `q` of the joint with this name.
+    pub fn joint_index(&self, name: &str) -> Result<usize, RbdError> {
+        self.joints.iter().position(|j| j.name == name).ok_or_else(|| RbdError::UnknownJoint {
+            name: name.to_owned(),
+            available: self.joints.iter().map(|j| j.name.clone()).collect(),
+        })
+    }
+    /// Names of the joints in `q` order.
+    pub fn joint_names(&self) -> impl Iterator<Item = &str> {
+        self.joints.iter().map(|j| j.name.as_str())
+    }
+    /// Column of joint `q_index` in velocity-space matrices (Jacobians, mass matrix).
+    #[inline]
+    pub fn v_index(&self, q_index: usize) -> usize {
+        q_index + self.root_dofs()
+    }
+    /// The bodies from the root to `body` (root excluded), each before its children.
+    pub fn support(&self, body: usize) -> impl Iterator<Item = usize> + '_ {
+        let mut chain = Vec::new();
+        let mut b = body;
+        while b != 0 && b != usize::MAX {
+            chain.push(b);
+            b = self.parent[b];
+        }
+        chain.into_iter().rev()
+    }
+    /// True when `body` is `ancestor` or in its subtree.
+    #[inline]
+    pub fn in_subtree(&self, ancestor: usize, body: usize) -> bool {
+        body >= ancestor && body < self.subtree_end[ancestor]
+    }
+}

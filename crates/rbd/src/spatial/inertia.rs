@@ -1,0 +1,130 @@
+//! Rigid-body spatial inertias.
+
+use super::{Force, Mat3, Motion, Se3, Vec3};
+use std::ops::{Add, AddAssign};
+
+/// The spatial inertia of a rigid body (or of a composite of rigid bodies) expressed in a
+/// frame, stored by its ten parameters about that frame's origin: mass `m`, first moment
+/// `h = m c` (c: centre of mass) and rotational inertia `I_o` about the origin.
+///
+/// Stored about the origin (not the CoM) so that composite inertias add linearly.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Inertia {
+    /// Mass [kg].
+    pub mass: f64,
+    /// First moment of mass `m c` [kg m].
+    pub first_moment: Vec3,
+    /// Rotational inertia about the frame origin [kg m^2].
+    pub rot_at_origin: Mat3,
+}
+
+impl Inertia {
+    /// The zero inertia (a massless body).
+    pub const ZERO: Inertia = Inertia { mass: 0.0, first_moment: Vec3::ZERO, rot_at_origin: Mat3::ZERO };
+
+    /// From mass, centre of mass and rotational inertia about the centre of mass (parallel
+    /// axis theorem: `I_o = I_c + m [c]x^T [c]x`).
+    pub fn from_com(mass: f64, com: Vec3, rot_at_com: Mat3) -> Inertia {
+        let parallel = (Mat3::scalar(com.dot(com)) - Mat3::outer(com, com)).scale(mass);
+        Inertia { mass, first_moment: com * mass, rot_at_origin: rot_at_com + parallel }
+    }
+    /// Centre of mass in this frame (the origin for a massless body).
+    pub fn com(&self) -> Vec3 {
+        if self.mass > 0.0 { self.first_moment * (1.0 / self.mass) } else { Vec3::ZERO }
+    }
+    /// Rotational inertia about the centre of mass.
+    pub fn rot_at_com(&self) -> Mat3 {
+        let c = self.com();
+        self.rot_at_origin - (Mat3::scalar(c.dot(c)) - Mat3::outer(c, c)).scale(self.mass)
+    }
+    /// The momentum `I v` of the body moving with twist `v` (same frame).
+    #[inline]
+    pub fn mul_motion(&self, v: &Motion) -> Force {
+        let h = self.first_moment;
+        Force {
+            angular: self.rot_at_origin * v.angular + h.cross(v.linear),
+            linear: v.linear * self.mass - h.cross(v.angular),
+        }
+    }
+    /// This inertia, given in frame B, expressed in frame A where `a_m_b` is B's pose in A.
+    #[inline]
+    pub fn transformed(&self, a_m_b: &Se3) -> Inertia {
+        let (r, t, m) = (&a_m_b.rot, a_m_b.trans, self.mass);
+        let rh = *r * self.first_moment;
+        let rot = Mat3::congruence(r, &self.rot_at_origin);
+        // Sum over mass points of m (|Rp + t|^2 I - (Rp + t)(Rp + t)^T), expanded.
+        let scalar = 2.0 * rh.dot(t) + m * t.dot(t);
+        let cross_terms = Mat3::outer(rh, t) + Mat3::outer(t, rh) + Mat3::outer(t, t).scale(m);
+        Inertia { mass: m, first_moment: rh + t * m, rot_at_origin: rot + Mat3::scalar(scalar) - cross_terms }
+    }
+    /// The 6x6 matrix acting on `[angular; linear]` twists, row-major.
+    pub fn to_matrix(&self) -> [[f64; 6]; 6] {
+        let mut out = [[0.0; 6]; 6];
+        let hx = Mat3::skew(self.first_moment);
+        for i in 0..3 {
+            for j in 0..3 {
+                out[i][j] = self.rot_at_origin.0[i][j];
+                out[i][j + 3] = hx.0[i][j];
+                out[i + 3][j] = -hx.0[i][j];
+            }
+            out[i + 3][i + 3] = self.mass;
+        }
+        out
+    }
+    /// Kinetic energy `v . I v / 2` of the body moving with twist `v`.
+    pub fn kinetic_energy(&self, v: &Motion) -> f64 {
+        0.5 * v.dot(&self.mul_motion(v))
+    }
+}
+
+impl Add for Inertia {
+    type Output = Inertia;
+    #[inline]
+    fn add(self, o: Inertia) -> Inertia {
+        Inertia {
+            mass: self.mass + o.mass,
+            first_moment: self.first_moment + o.first_moment,
+            rot_at_origin: self.rot_at_origin + o.rot_at_origin,
+        }
+    }
+}
+
+impl AddAssign for Inertia {
+    #[inline]
+    fn add_assign(&mut self, o: Inertia) {
+        *self = *self + o;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::spatial::rotation::from_rpy;
+
+    fn sample() -> Inertia {
+        Inertia::from_com(
+            2.5,
+            Vec3::new(0.1, -0.2, 0.05),
+            Mat3::symmetric(0.03, 0.001, -0.002, 0.02, 0.0005, 0.025),
+        )
+    }
+
+    #[test]
+    fn transformed_inertia_gives_the_same_momentum_and_energy() {
+        // Momentum is a force: I_A (X v) must equal X* (I_B v) for any twist v; this checks
+        // the expanded parallel-axis formula against the definition.
+        let ib = sample();
+        let a_m_b = Se3::new(from_rpy(0.3, -0.4, 1.2), Vec3::new(0.5, 0.1, -0.3));
+        let ia = ib.transformed(&a_m_b);
+        let v_b = Motion::new(Vec3::new(0.3, -1.0, 0.7), Vec3::new(0.2, 0.4, -0.6));
+        let v_a = a_m_b.act_motion(&v_b);
+        let lhs = ia.mul_motion(&v_a);
+        let rhs = a_m_b.act_force(&ib.mul_motion(&v_b));
+        assert!((lhs.angular - rhs.angular).max_abs() < 1e-14);
+        assert!((lhs.linear - rhs.linear).max_abs() < 1e-14);
+        assert!((ia.kinetic_energy(&v_a) - ib.kinetic_energy(&v_b)).abs() < 1e-14);
+        assert!((ia.com() - a_m_b.act_point(ib.com())).max_abs() < 1e-15);
+        let rot_com = Mat3::congruence(&a_m_b.rot, &ib.rot_at_com());
+        assert!((ia.rot_at_com() - rot_com).max_abs() < 1e-15);
+    }
+}
