@@ -125,24 +125,33 @@ impl UrdfRobot {
 
 /// Finds joint `type` attributes that urdf-rs would reject or egait does not model, so the
 /// error can name the joint and its line instead of a generic deserialisation failure.
+/// Comments are skipped, and so are `<joint>` tags without a `type` attribute: those are
+/// references to a joint (e.g. inside a ROS `<transmission>`), not joint definitions.
 fn check_joint_types(text: &str) -> Result<(), RbdError> {
     let mut rest = text;
     let mut offset = 0;
     while let Some(pos) = rest.find("<joint") {
         let start = offset + pos;
+        if let Some(c) = rest[..pos].find("<!--") {
+            // A comment opens before this tag: resume after its end.
+            let c = offset + c;
+            offset = text[c..].find("-->").map_or(text.len(), |e| c + e + 3);
+            rest = &text[offset..];
+            continue;
+        }
         let tag_end = text[start..].find('>').map_or(text.len(), |e| start + e);
         let tag = &text[start..tag_end];
         let next = tag.as_bytes().get(6).copied();
-        if matches!(next, Some(b' ' | b'\t' | b'\n' | b'\r')) {
-            let kind = attribute(tag, "type").unwrap_or_default();
-            if !matches!(kind, "revolute" | "continuous" | "prismatic" | "fixed") {
-                let line = text[..start].matches('\n').count() + 1;
-                return Err(RbdError::UnknownJointType {
-                    joint: attribute(tag, "name").unwrap_or("?").to_owned(),
-                    kind: kind.to_owned(),
-                    line,
-                });
-            }
+        if matches!(next, Some(b' ' | b'\t' | b'\n' | b'\r'))
+            && let Some(kind) = attribute(tag, "type")
+            && !matches!(kind, "revolute" | "continuous" | "prismatic" | "fixed")
+        {
+            let line = text[..start].matches('\n').count() + 1;
+            return Err(RbdError::UnknownJointType {
+                joint: attribute(tag, "name").unwrap_or("?").to_owned(),
+                kind: kind.to_owned(),
+                line,
+            });
         }
         offset = tag_end.max(start + 1);
         rest = &text[offset..];

@@ -1,0 +1,104 @@
+//! The ground wrench as an affine function of the state accelerations (eqs. 26-28 and the
+//! appendix): `[F0; M0] = A_theta thetaddot + d_theta`.
+//!
+//! Two independent ways to get it, which a test proves equal:
+//! - [`by_parts_newton_euler`]: the paper's appendix, Newton-Euler called with the
+//!   acceleration "by parts" (eqs. A.1-A.3), skipping the columns whose `phiddot` is zero;
+//! - [`by_parts_momentum`]: only rows 1-6 are needed, and they are the rate of the total
+//!   momentum minus gravity (eqs. 10-11), so the acceleration-linear part of column `i` is
+//!   the momentum of the robot moving with joint velocity `J_theta(:, i)`: two velocity
+//!   passes and one acceleration pass, no backward recursion.
+
+use egait_rbd::{
+    Data, Force, Model, Vec3, forward_kinematics_acceleration, forward_kinematics_velocity, momentum_rate,
+    rnea, spatial_momentum, subtree_moments,
+};
+
+/// Rows 1-6 of eq. (27): the ground wrench on the stance foot, in Sigma0 about its origin,
+/// as `sum_i columns[i] * thetaddot[i] + constant`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AffineWrench {
+    /// `A_theta(1:6, i)` for each component of theta (zero where skipped).
+    pub columns: Vec<Force>,
+    /// `d_theta(1:6)`.
+    pub constant: Force,
+}
+
+impl AffineWrench {
+    /// A zero affine wrench for `n_theta` state components.
+    pub fn new(n_theta: usize) -> AffineWrench {
+        AffineWrench { columns: vec![Force::ZERO; n_theta], constant: Force::ZERO }
+    }
+
+    /// The wrench for the given `thetaddot` (eq. 27).
+    pub fn evaluate(&self, theta_ddot: &[f64]) -> Force {
+        self.columns.iter().zip(theta_ddot).fold(self.constant, |w, (c, &a)| w + *c * a)
+    }
+}
+
+/// Inputs shared by both constructions: the joint motion of eqs. (48)-(51).
+pub struct JointMotion<'a> {
+    /// Joint positions q.
+    pub q: &'a [f64],
+    /// Joint velocities `qd = J_theta thetadot` (eq. 48).
+    pub qd: &'a [f64],
+    /// Columns of `J_theta = J_xi^-1 J_d` (eq. 50), one joint vector per theta component;
+    /// `None` for a column that is not needed (its `thetaddot` is known to be zero).
+    pub j_theta: &'a [Option<&'a [f64]>],
+    /// `Jdot_theta thetadot` (eq. 51).
+    pub j_theta_dot_theta_dot: &'a [f64],
+}
+
+/// The appendix's construction: `NE_i = NE(q, qd, J_theta(:, i) + Jdot_theta thetadot)`
+/// (eq. A.2), `NE_{m+3} = NE(q, qd, Jdot_theta thetadot)` (eq. A.3),
+/// `A_theta(:, i) = NE_i - NE_{m+3}`, `d_theta = NE_{m+3}`. Skipped columns cost nothing.
+/// `scratch` holds one joint vector.
+pub fn by_parts_newton_euler(
+    model: &Model,
+    data: &mut Data,
+    motion: &JointMotion<'_>,
+    scratch: &mut [f64],
+    out: &mut AffineWrench,
+) {
+    rnea(model, data, motion.q, motion.qd, motion.j_theta_dot_theta_dot);
+    let base = data.root_wrench;
+    out.constant = base;
+    for (column, j) in out.columns.iter_mut().zip(motion.j_theta) {
+        *column = match j {
+            Some(j) => {
+                for ((s, a), b) in scratch.iter_mut().zip(*j).zip(motion.j_theta_dot_theta_dot) {
+                    *s = a + b;
+                }
+                rnea(model, data, motion.q, motion.qd, scratch);
+                data.root_wrench - base
+            }
+            None => Force::ZERO,
+        };
+    }
+}
+
+/// The momentum construction: ground wrench = rate of total momentum minus gravity
+/// (eqs. 10-11), about the Sigma0 origin. The model must be rooted (fixed, identity
+/// placement) at the stance sole so that world = Sigma0.
+pub fn by_parts_momentum(model: &Model, data: &mut Data, motion: &JointMotion<'_>, out: &mut AffineWrench) {
+    for (column, j) in out.columns.iter_mut().zip(motion.j_theta) {
+        *column = match j {
+            // The acceleration-linear part of the momentum rate is A_h(q) qdd = h(q, v = qdd).
+            Some(j) => {
+                forward_kinematics_velocity(model, data, motion.q, j);
+                spatial_momentum(model, data)
+            }
+            None => Force::ZERO,
+        };
+    }
+    forward_kinematics_acceleration(model, data, motion.q, motion.qd, motion.j_theta_dot_theta_dot);
+    let hdot = momentum_rate(model, data);
+    let com = subtree_moments(model, data);
+    out.constant = hdot - gravity_wrench(model, com);
+}
+
+/// The wrench of gravity on the whole robot about the world origin: `[c x m g; m g]`.
+pub fn gravity_wrench(model: &Model, com: Vec3) -> Force {
+    let weight = model.gravity * model.total_mass();
+    Force::new(com.cross(weight), weight)
+}

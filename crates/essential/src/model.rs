@@ -1,0 +1,312 @@
+//! The essential model (eqs. 21-36): the CoM horizontal accelerations that put the ZMP of
+//! the complete model exactly at the desired point.
+//!
+//! Pipeline at one state (Fig. 2 of the paper): `xi_d = f_d(theta)` (eq. 39) -> IK
+//! `q = f^-1(xi_d)` (eq. 47) -> `qd = J_theta thetadot` (eq. 48) -> the columns of `J_theta`
+//! (eq. 50) and `Jdot_theta thetadot` (eq. 51) -> the ground wrench affine in thetaddot
+//! (eq. 27) -> the two ZMP conditions (eqs. 30-32) -> `(xddot, yddot)` (eq. 33).
+
+use crate::desired::{DesiredMotion, DesiredSample};
+use crate::error::EssentialError;
+use crate::ground_wrench::{AffineWrench, JointMotion, by_parts_momentum, by_parts_newton_euler};
+use crate::zmp_path::ZmpPath;
+use egait_kinematics::{
+    IkOptions, TaskData, TaskModel, inverse_kinematics, joint_accelerations, joint_velocities,
+};
+use egait_rbd::{Data, Force, Model, RootJoint, Se3};
+
+/// How the ground wrench is assembled (both give the same numbers; a test proves it).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum WrenchMethod {
+    /// Rate of momentum minus gravity: rows 1-6 without a backward pass (the default, faster).
+    #[default]
+    Momentum,
+    /// The appendix's Newton-Euler "by parts" (eqs. A.1-A.3).
+    NewtonEulerByParts,
+}
+
+/// The essential model of one step: a robot rooted at its stance sole, the desired motion of
+/// its controlled variables and the desired ZMP.
+#[derive(Clone, Debug)]
+pub struct EssentialModel {
+    task: TaskModel,
+    /// `q_c^d(theta)` (eq. 39).
+    pub desired: DesiredMotion,
+    /// `(p_x,d, p_y,d)` (eqs. 21-22).
+    pub zmp: ZmpPath,
+    /// How the ground wrench is assembled.
+    pub method: WrenchMethod,
+    /// Options of the IK solve at each evaluation.
+    pub ik: IkOptions,
+}
+
+/// Every buffer an evaluation needs, and its results.
+#[derive(Debug)]
+pub struct EssentialData {
+    /// IK and task-Jacobian workspace.
+    pub task: TaskData,
+    /// Dynamics workspace (ground wrench).
+    pub rbd: Data,
+    /// `xi_d`, `J_d` and their rates at the last state.
+    pub desired: DesiredSample,
+    /// Joint positions at the last state (also the IK warm start).
+    pub q: Vec<f64>,
+    /// Joint velocities (eq. 48).
+    pub qd: Vec<f64>,
+    /// Joint accelerations (eq. 25) for the accelerations returned.
+    pub qdd: Vec<f64>,
+    /// Columns of `J_theta` (eq. 50); only those with a non-zero thetaddot are current.
+    pub j_theta: Vec<Vec<f64>>,
+    /// `Jdot_theta thetadot` (eq. 51).
+    pub j_theta_dot_theta_dot: Vec<f64>,
+    /// The ground wrench, affine in thetaddot (eq. 27).
+    pub wrench: AffineWrench,
+    /// The desired ZMP at the last state.
+    pub zmp_desired: [f64; 2],
+    /// `thetaddot` at the last state: `[xddot, yddot, phiddot..]`.
+    pub theta_ddot: Vec<f64>,
+    /// Newton iterations of the last IK solve.
+    pub ik_iterations: usize,
+    /// Residual `max |xi(q) - xi_d|` of the last IK solve.
+    pub ik_residual: f64,
+    scratch: Vec<f64>,
+    needed: Vec<bool>,
+}
+
+impl EssentialModel {
+    /// The essential model for `task` (rooted at the stance sole: fixed root, identity
+    /// placement, so the world frame is Sigma0), with the desired motion and ZMP.
+    pub fn new(
+        task: TaskModel,
+        desired: DesiredMotion,
+        zmp: ZmpPath,
+    ) -> Result<EssentialModel, EssentialError> {
+        if desired.n_task() != task.n() {
+            return Err(EssentialError::Setup(format!(
+                "the desired motion has {} controlled variables but the task needs {}",
+                desired.variables.len(),
+                task.n() - 2
+            )));
+        }
+        if desired.n_theta() > MAX_THETA {
+            return Err(EssentialError::Setup(format!(
+                "{} external variables; at most {} are supported",
+                desired.n_external,
+                MAX_THETA - 2
+            )));
+        }
+        // The momentum form takes moments about the world origin: it must be Sigma0.
+        let fixed_at_identity =
+            matches!(task.model().root, RootJoint::Fixed { placement } if placement == Se3::IDENTITY);
+        if !fixed_at_identity {
+            return Err(EssentialError::Setup(
+                "the robot must be rooted (fixed, identity placement) at its stance sole".to_owned(),
+            ));
+        }
+        Ok(EssentialModel { task, desired, zmp, method: WrenchMethod::default(), ik: IkOptions::default() })
+    }
+
+    /// The task model (and through it the rooted robot).
+    pub fn task(&self) -> &TaskModel {
+        &self.task
+    }
+
+    /// The robot model rooted at the stance sole.
+    pub fn model(&self) -> &Model {
+        self.task.model()
+    }
+
+    /// Number of theta components, m + 2.
+    pub fn n_theta(&self) -> usize {
+        self.desired.n_theta()
+    }
+
+    /// Buffers for this model, with `q_warm` as the first IK start.
+    pub fn data(&self, q_warm: &[f64]) -> EssentialData {
+        let n = self.task.n();
+        let nt = self.n_theta();
+        EssentialData {
+            task: TaskData::new(&self.task),
+            rbd: Data::new(self.model()),
+            desired: DesiredSample::new(n, nt),
+            q: q_warm.to_vec(),
+            qd: vec![0.0; n],
+            qdd: vec![0.0; n],
+            j_theta: vec![vec![0.0; n]; nt],
+            j_theta_dot_theta_dot: vec![0.0; n],
+            wrench: AffineWrench::new(nt),
+            zmp_desired: [0.0; 2],
+            theta_ddot: vec![0.0; nt],
+            ik_iterations: 0,
+            ik_residual: 0.0,
+            scratch: vec![0.0; n],
+            needed: vec![true; nt],
+        }
+    }
+
+    /// The essential model (eq. 33, with eq. 35 for theta = q_f and eq. 36 for
+    /// theta = (q_f, t)): `qddot_f = -A_f^-1 (A_phi phiddot + d_R)` at state `theta`,
+    /// `theta_dot` and external accelerations `phi_ddot`. Leaves q, qd, qdd and the ground
+    /// wrench of the complete model in `data`.
+    pub fn accelerations(
+        &self,
+        data: &mut EssentialData,
+        theta: &[f64],
+        theta_dot: &[f64],
+        phi_ddot: &[f64],
+    ) -> Result<[f64; 2], EssentialError> {
+        let nt = self.n_theta();
+        assert!(
+            theta.len() == nt && theta_dot.len() == nt && phi_ddot.len() == nt - 2,
+            "theta has {nt} components"
+        );
+        self.joint_motion(data, theta, theta_dot, phi_ddot)?;
+        let motion = JointMotion {
+            q: &data.q,
+            qd: &data.qd,
+            j_theta: &[],
+            j_theta_dot_theta_dot: &data.j_theta_dot_theta_dot,
+        };
+        // Borrow the needed columns without allocating: at most a handful of theta components.
+        let mut columns: [Option<&[f64]>; MAX_THETA] = [None; MAX_THETA];
+        for (c, slot) in columns.iter_mut().enumerate().take(nt) {
+            if data.needed[c] {
+                *slot = Some(&data.j_theta[c]);
+            }
+        }
+        let motion = JointMotion { j_theta: &columns[..nt], ..motion };
+        match self.method {
+            WrenchMethod::Momentum => {
+                by_parts_momentum(self.model(), &mut data.rbd, &motion, &mut data.wrench)
+            }
+            WrenchMethod::NewtonEulerByParts => by_parts_newton_euler(
+                self.model(),
+                &mut data.rbd,
+                &motion,
+                &mut data.scratch,
+                &mut data.wrench,
+            ),
+        }
+        let p = self.zmp.at(theta);
+        data.zmp_desired = p;
+        let conditions = zmp_conditions(&data.wrench, p, phi_ddot);
+        let free = solve_free_accelerations(&conditions).ok_or_else(|| EssentialError::SingularAf {
+            theta: theta.to_vec(),
+            theta_dot: theta_dot.to_vec(),
+            determinant: conditions.determinant(),
+            zmp_x: p[0],
+            zmp_y: p[1],
+        })?;
+        data.theta_ddot[0] = free[0];
+        data.theta_ddot[1] = free[1];
+        data.theta_ddot[2..].copy_from_slice(phi_ddot);
+        joint_accelerations_from_theta(data);
+        Ok(free)
+    }
+
+    /// Eqs. (39), (47)-(51): q, qd, the needed columns of `J_theta` and `Jdot_theta thetadot`.
+    fn joint_motion(
+        &self,
+        data: &mut EssentialData,
+        theta: &[f64],
+        theta_dot: &[f64],
+        phi_ddot: &[f64],
+    ) -> Result<(), EssentialError> {
+        self.desired.evaluate(theta, theta_dot, &mut data.desired);
+        let report = inverse_kinematics(&self.task, &mut data.task, &data.desired.xi, &mut data.q, &self.ik)
+            .map_err(|source| EssentialError::InverseKinematics {
+                theta: theta.to_vec(),
+                source: Box::new(source),
+            })?;
+        data.ik_iterations = report.iterations;
+        data.ik_residual = report.residual;
+        let kin_err = |source| EssentialError::Kinematics { theta: theta.to_vec(), source };
+        joint_velocities(&self.task, &mut data.task, &data.desired.xi_dot, &mut data.qd).map_err(kin_err)?;
+        // x and y columns always; an external variable's column only if it accelerates
+        // (the appendix's saving: phi = t has phiddot = 0).
+        for c in 0..self.n_theta() {
+            data.needed[c] = c < 2 || phi_ddot[c - 2] != 0.0;
+            if data.needed[c] {
+                joint_velocities(&self.task, &mut data.task, &data.desired.jd[c], &mut data.j_theta[c])
+                    .map_err(kin_err)?;
+            }
+        }
+        joint_accelerations(
+            &self.task,
+            &mut data.task,
+            &data.qd,
+            &data.desired.jd_dot_theta_dot,
+            &mut data.j_theta_dot_theta_dot,
+        )
+        .map_err(kin_err)?;
+        Ok(())
+    }
+}
+
+/// The largest number of theta components (x, y and up to six external variables).
+pub const MAX_THETA: usize = 8;
+
+/// The ZMP conditions (eqs. 30-32) as `A_f qddot_f + A_phi phiddot + d_R = 0`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ZmpConditions {
+    /// `A_f` (2 x 2).
+    pub a_f: [[f64; 2]; 2],
+    /// `A_phi phiddot` (2).
+    pub a_phi_phi_ddot: [f64; 2],
+    /// `d_R` (2).
+    pub d_r: [f64; 2],
+}
+
+impl ZmpConditions {
+    /// det(A_f).
+    pub fn determinant(&self) -> f64 {
+        self.a_f[0][0] * self.a_f[1][1] - self.a_f[0][1] * self.a_f[1][0]
+    }
+}
+
+/// Eqs. (30)-(32): `p_x,d Fz + My = 0` (eq. 21) and `p_y,d Fz - Mx = 0` (eq. 22) with the
+/// wrench of eq. (29) substituted, split into the CoM part `A_f`, the external part
+/// `A_phi phiddot` and the rest `d_R`.
+pub fn zmp_conditions(wrench: &AffineWrench, p: [f64; 2], phi_ddot: &[f64]) -> ZmpConditions {
+    let row_x = |w: &Force| p[0] * w.linear.z() + w.angular.y();
+    let row_y = |w: &Force| p[1] * w.linear.z() - w.angular.x();
+    let (cx, cy) = (&wrench.columns[0], &wrench.columns[1]);
+    let mut a_phi = [0.0; 2];
+    for (column, &a) in wrench.columns[2..].iter().zip(phi_ddot) {
+        if a != 0.0 {
+            a_phi[0] += row_x(column) * a;
+            a_phi[1] += row_y(column) * a;
+        }
+    }
+    ZmpConditions {
+        a_f: [[row_x(cx), row_x(cy)], [row_y(cx), row_y(cy)]],
+        a_phi_phi_ddot: a_phi,
+        d_r: [row_x(&wrench.constant), row_y(&wrench.constant)],
+    }
+}
+
+/// Eq. (33): `qddot_f = -A_f^-1 (A_phi phiddot + d_R)`; `None` when `A_f` is singular
+/// (relative to its scale).
+pub fn solve_free_accelerations(c: &ZmpConditions) -> Option<[f64; 2]> {
+    let det = c.determinant();
+    let scale = c.a_f.iter().flatten().fold(0.0_f64, |m, e| m.max(e.abs()));
+    if !det.is_finite() || det.abs() <= 1e-12 * scale * scale {
+        return None;
+    }
+    let r = [-(c.a_phi_phi_ddot[0] + c.d_r[0]), -(c.a_phi_phi_ddot[1] + c.d_r[1])];
+    Some([(c.a_f[1][1] * r[0] - c.a_f[0][1] * r[1]) / det, (-c.a_f[1][0] * r[0] + c.a_f[0][0] * r[1]) / det])
+}
+
+/// Eq. (25): `qdd = J_theta thetaddot + Jdot_theta thetadot` (unneeded columns have a zero
+/// thetaddot).
+fn joint_accelerations_from_theta(data: &mut EssentialData) {
+    data.qdd.copy_from_slice(&data.j_theta_dot_theta_dot);
+    for (c, column) in data.j_theta.iter().enumerate() {
+        if data.needed[c] {
+            let a = data.theta_ddot[c];
+            for (qdd, j) in data.qdd.iter_mut().zip(column) {
+                *qdd += j * a;
+            }
+        }
+    }
+}
