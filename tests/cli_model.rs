@@ -39,7 +39,10 @@ fn a_bad_urdf_is_exit_code_2_with_the_reason() {
     let out = egait().arg("model").arg(&path).output().expect("egait runs");
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("joint `j`") && err.contains("zero length") && err.contains("zero_axis.urdf"), "{err}");
+    assert!(
+        err.contains("joint `j`") && err.contains("zero length") && err.contains("zero_axis.urdf"),
+        "{err}"
+    );
 
     let missing = dir.join("missing.urdf");
     let out = egait().arg("model").arg(&missing).output().expect("egait runs");

@@ -1,6 +1,10 @@
 //! Errors of the command and their exit codes (DESIGN.md: 2 for bad input, 1 for a solve
 //! that fails).
 
+use crate::output::OutputError;
+use egait_gait::run::GaitError;
+use egait_gait::spec::SpecError;
+
 /// A failure of the `egait` command.
 #[derive(Debug, thiserror::Error)]
 pub enum CliError {
@@ -12,13 +16,30 @@ pub enum CliError {
         /// What went wrong.
         source: egait_rbd::RbdError,
     },
+    /// The gait spec is invalid.
+    #[error(transparent)]
+    Spec(#[from] SpecError),
+    /// The gait could not be generated.
+    #[error("{spec}: {source}")]
+    Gait {
+        /// The spec's name.
+        spec: String,
+        /// Why.
+        source: Box<GaitError>,
+    },
+    /// The outputs could not be written.
+    #[error(transparent)]
+    Output(#[from] OutputError),
 }
 
 impl CliError {
     /// The process exit code for this error.
     pub fn exit_code(&self) -> u8 {
         match self {
-            CliError::Robot { .. } => 2,
+            CliError::Robot { .. } | CliError::Spec(_) => 2,
+            // A robot that does not suit the spec (legs, frames) is bad input too.
+            CliError::Gait { source, .. } if matches!(**source, GaitError::Robot(_)) => 2,
+            CliError::Gait { .. } | CliError::Output(_) => 1,
         }
     }
 }

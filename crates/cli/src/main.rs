@@ -1,17 +1,24 @@
 //! `egait`: walking gaits for humanoid robots with the essential model.
 
+mod check;
 mod exit;
 mod model_summary;
+mod output;
+mod progress;
+mod run;
 
 use clap::{Parser, Subcommand};
-use exit::CliError;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-/// Walking gaits for humanoid robots with the essential model: ZMP exactly where asked, on
-/// the complete multibody dynamics.
+/// Walking gaits for humanoid robots with the essential model: a 4-state reduced model built
+/// on the complete multibody dynamics, so the ZMP stays exactly where it was asked.
+///
+/// Start with `egait run` (the paper's Case I on the embedded ROMEO), then look at
+/// out/romeo_case1/: trajectory.csv, summary.json, the SVG plots and animation.html.
+/// Gait specs are RON files; specs/README.md documents every field.
 #[derive(Parser, Debug)]
-#[command(name = "egait", version, about, long_about = None)]
+#[command(name = "egait", version, about, long_about)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -19,6 +26,27 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
+    /// Find the periodic gait a spec describes and write its trajectory, summary, plots and
+    /// animation.
+    ///
+    /// Without SPEC, runs the shipped default gait (specs/romeo_case1.ron, embedded) on the
+    /// embedded ROMEO. Exit codes: 0 success, 2 bad input (spec, robot), 1 the solve failed
+    /// (no periodic orbit, a pose out of reach, a violated constraint the spec enforces).
+    Run {
+        /// The gait spec (RON). Default: the embedded romeo_case1.ron.
+        spec: Option<PathBuf>,
+        /// Output folder (default: `out/<spec name>`). Replaced atomically at the end.
+        #[arg(long, short)]
+        out: Option<PathBuf>,
+        /// Print nothing but errors.
+        #[arg(long, short)]
+        quiet: bool,
+    },
+    /// Parse and validate a spec, and print what `egait run` would do with it.
+    Check {
+        /// The gait spec (RON).
+        spec: PathBuf,
+    },
     /// Print a robot model summary: DoF, mass, CoM at the zero pose, soles, joints and limits.
     ///
     /// Without URDF, the embedded ROMEO model (31 DoF) is used.
@@ -31,6 +59,8 @@ enum Command {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Run { spec, out, quiet } => run::run(spec.as_deref(), out.as_deref(), quiet),
+        Command::Check { spec } => check::check(&spec),
         Command::Model { urdf } => model_summary::run(urdf.as_deref()),
     };
     match result {
@@ -39,7 +69,18 @@ fn main() -> ExitCode {
             ExitCode::SUCCESS
         }
         Err(e) => {
-            eprintln!("error: {e}");
+            let mut message = e.to_string();
+            eprintln!("error: {message}");
+            // Causes that the message does not already quote.
+            let mut cause = std::error::Error::source(&e);
+            while let Some(c) = cause {
+                let text = c.to_string();
+                if !message.contains(&text) {
+                    eprintln!("  caused by: {text}");
+                    message = text;
+                }
+                cause = c.source();
+            }
             ExitCode::from(e.exit_code())
         }
     }
@@ -54,9 +95,4 @@ mod tests {
     fn command_line_definition_is_consistent() {
         Cli::command().debug_assert();
     }
-}
-
-#[allow(dead_code)]
-fn _assert_error_is_std_error(e: CliError) -> Box<dyn std::error::Error> {
-    Box::new(e)
 }

@@ -38,7 +38,8 @@ fn render(model: &Model, origin: &str) -> String {
     let _ = writeln!(w, "dof: {}", model.nq());
     let _ = writeln!(w, "mass: {:.3} kg", model.total_mass());
     let _ = writeln!(w, "root link: {root}");
-    let _ = writeln!(w, "com at the zero pose, in {root}: [{:.4}, {:.4}, {:.4}] m", com.x(), com.y(), com.z());
+    let _ =
+        writeln!(w, "com at the zero pose, in {root}: [{:.4}, {:.4}, {:.4}] m", com.x(), com.y(), com.z());
     let _ = writeln!(w, "bodies: {} (fixed links merged), frames: {}", model.n_bodies(), model.frames.len());
     let soles = sole_frames(model);
     if soles.is_empty() {
@@ -72,7 +73,12 @@ fn render(model: &Model, origin: &str) -> String {
             (JointKind::Prismatic, _) => "prismatic",
         };
         let (lo, hi, effort, vel) = match j.limits {
-            Some(l) => (format!("{:.4}", l.lower), format!("{:.4}", l.upper), format!("{:.3}", l.effort), format!("{:.3}", l.velocity)),
+            Some(l) => (
+                format!("{:.4}", l.lower),
+                format!("{:.4}", l.upper),
+                format!("{:.3}", l.effort),
+                format!("{:.3}", l.velocity),
+            ),
             None => ("-".into(), "-".into(), "-".into(), "-".into()),
         };
         let _ = writeln!(

@@ -7,7 +7,7 @@ use crate::tree;
 use crate::urdf::{JointLimits, JointType, ModelWarning, UrdfRobot};
 use std::collections::HashMap;
 
-/// Standard gravity [m/s^2] along -z of the world frame (DESIGN.md).
+/// Standard gravity \[m/s^2\] along -z of the world frame (DESIGN.md).
 pub const STANDARD_GRAVITY: f64 = 9.81;
 
 /// How the root body is attached to the world.
@@ -113,7 +113,7 @@ pub struct Model {
     pub root: RootJoint,
     /// The frame the tree is rooted at.
     pub root_frame: FrameId,
-    /// Gravity in the world frame [m/s^2].
+    /// Gravity in the world frame \[m/s^2\].
     pub gravity: Vec3,
     /// Physically questionable properties of the URDF (loaded as written).
     pub warnings: Vec<ModelWarning>,
@@ -213,7 +213,7 @@ impl Model {
     pub fn n_bodies(&self) -> usize {
         self.parent.len()
     }
-    /// Total mass [kg].
+    /// Total mass \[kg\].
     pub fn total_mass(&self) -> f64 {
         self.inertia.iter().map(|i| i.mass).sum()
     }

@@ -1,7 +1,7 @@
 //! Reading a URDF into a validated, tree-agnostic link graph.
 //!
 //! The graph keeps links and joints exactly as the URDF writes them; rooting the tree at a
-//! chosen link or frame is [`crate::tree`]'s job.
+//! chosen link or frame is the private `tree` module's job.
 
 use crate::error::RbdError;
 use crate::spatial::{Inertia, Mat3, Se3, Vec3, rotation};
@@ -23,13 +23,13 @@ pub enum JointType {
 /// Position, velocity and effort limits of a joint, as the URDF gives them.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct JointLimits {
-    /// Lower position limit [rad or m].
+    /// Lower position limit \[rad or m\].
     pub lower: f64,
-    /// Upper position limit [rad or m].
+    /// Upper position limit \[rad or m\].
     pub upper: f64,
-    /// Effort limit [N m or N].
+    /// Effort limit \[N m or N\].
     pub effort: f64,
-    /// Velocity limit [rad/s or m/s].
+    /// Velocity limit \[rad/s or m/s\].
     pub velocity: f64,
 }
 

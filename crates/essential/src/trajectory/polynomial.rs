@@ -361,7 +361,7 @@ mod tests {
         (a - b).abs() <= tol
     }
 
-    /// Cubic Hermite basis on [s0, s1], written independently of the solver.
+    /// Cubic Hermite basis on \[s0, s1\], written independently of the solver.
     fn hermite_closed_form(s0: f64, v0: f64, d0: f64, s1: f64, v1: f64, d1: f64, s: f64) -> Sample {
         let l = s1 - s0;
         let t = (s - s0) / l;

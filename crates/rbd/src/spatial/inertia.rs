@@ -10,11 +10,11 @@ use std::ops::{Add, AddAssign};
 /// Stored about the origin (not the CoM) so that composite inertias add linearly.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Inertia {
-    /// Mass [kg].
+    /// Mass \[kg\].
     pub mass: f64,
-    /// First moment of mass `m c` [kg m].
+    /// First moment of mass `m c` \[kg m\].
     pub first_moment: Vec3,
-    /// Rotational inertia about the frame origin [kg m^2].
+    /// Rotational inertia about the frame origin \[kg m^2\].
     pub rot_at_origin: Mat3,
 }
 

@@ -1,0 +1,771 @@
+//! The SVG plots, drawn with `plotters`' SVG backend (text is written as SVG `<text>`, laid
+//! out by the viewer: no font file is read, so this works on a machine without fonts):
+//!
+//! - `top_view.svg`: footprints with their sole polygons, the CoM path, the ZMP of the
+//!   complete model and the desired ZMP, axes at equal scale (the paper's Figs. 8, 11b and
+//!   13b); the first two steps again, enlarged, when there are more than two.
+//! - `com_velocity.svg`: the CoM velocity in the stance-sole frame Sigma0 against time
+//!   (Fig. 7), by finite differences of the sampled CoM within each step.
+//! - `ground_forces.svg`: the normal force F_z, the tangential force |F_tan| and the friction
+//!   limit mu F_z against time (Fig. 9).
+//! - `torques.svg`: the joint torques against time: every leg joint, and the upper-body
+//!   joints with the largest peaks.
+//!
+//! Lines are drawn per step (the exchange is instantaneous: the values jump between the last
+//! sample of a step and the first of the next), decimated for drawing to about two points
+//! per pixel while keeping each bucket's minimum and maximum.
+
+use super::OutputError;
+use super::sides::{Side, is_leg_joint, split_side};
+use egait_gait::{GaitResult, Sample};
+use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use std::ops::Range;
+use std::path::Path;
+
+type PlotResult = Result<(), Box<dyn std::error::Error>>;
+type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
+type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+const FONT: &str = "sans-serif";
+const WIDTH: u32 = 1200;
+const LEGEND_WIDTH: u32 = 250;
+const MARGIN: u32 = 14;
+const X_LABELS: u32 = 48;
+const Y_LABELS: u32 = 78;
+
+const TAB_BLUE: RGBColor = RGBColor(31, 119, 180);
+const TAB_ORANGE: RGBColor = RGBColor(255, 127, 14);
+const TAB_GREEN: RGBColor = RGBColor(44, 160, 44);
+const TAB_RED: RGBColor = RGBColor(214, 39, 40);
+const LEFT: RGBColor = RGBColor(47, 111, 223);
+const RIGHT: RGBColor = RGBColor(224, 80, 58);
+/// The desired-ZMP green, pale, drawn wide under the computed ZMP.
+const GREEN_PALE: RGBColor = RGBColor(139, 203, 139);
+const BROWN: RGBColor = RGBColor(140, 86, 75);
+const GREY: RGBColor = RGBColor(140, 140, 140);
+const INK: RGBColor = RGBColor(30, 30, 30);
+const PALETTE: [RGBColor; 10] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+];
+
+/// A curve: one polyline per step (or per run of finite values).
+struct Curve {
+    label: String,
+    color: RGBColor,
+    dashed: bool,
+    width: u32,
+    segments: Vec<Vec<(f64, f64)>>,
+}
+
+/// What a legend entry shows.
+enum Key {
+    Line { color: RGBColor, dashed: bool, width: u32 },
+    Circle(RGBColor),
+    Cross(RGBColor),
+    Patch(RGBColor),
+}
+
+fn plot_error(path: &Path) -> impl FnOnce(Box<dyn std::error::Error>) -> OutputError + use<> {
+    let path = path.to_owned();
+    move |e| OutputError::Plot { path, message: e.to_string() }
+}
+
+/// Draws into an SVG of `size` and writes it to `path`.
+fn write_svg(
+    path: &Path,
+    size: (u32, u32),
+    draw: impl FnOnce(Area) -> PlotResult,
+) -> Result<(), OutputError> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| plot_error(path)(e.into()))?;
+        draw(root.clone()).map_err(plot_error(path))?;
+        root.present().map_err(|e| plot_error(path)(e.into()))?;
+    }
+    super::write_text(path, &svg)
+}
+
+/// The tick-label format of an axis spanning `range`: enough decimals for ticks about a
+/// tenth of the span apart, no trailing zeros, "0" for values that are zero up to rounding
+/// (`-2.8e-17`), scientific notation for a tiny span.
+fn ticks_for(range: &Range<f64>) -> impl Fn(&f64) -> String + use<> {
+    let span = (range.end - range.start).abs();
+    let decimals =
+        if span > 0.0 { (1.0 - (span / 10.0).log10().floor()).clamp(0.0, 8.0) as usize } else { 3 };
+    move |v: &f64| {
+        if v.abs() <= 1e-9 * span {
+            return "0".to_owned();
+        }
+        if span < 1e-6 {
+            return format!("{v:.2e}");
+        }
+        let s = format!("{v:.decimals$}");
+        let s = if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.') } else { &s };
+        if s == "-0" { "0".to_owned() } else { s.to_owned() }
+    }
+}
+
+/// Font sizes (plotters' sizes: the SVG gets them divided by 1.24).
+const TITLE: u32 = 27;
+const CAPTION: u32 = 20;
+const AXIS: u32 = 18;
+const TICKS: u32 = 16;
+const LEGEND: u32 = 17;
+
+fn font(size: u32) -> TextStyle<'static> {
+    (FONT, size).into_font().color(&INK)
+}
+
+/// The index ranges of the samples of each step (consecutive samples with one step number).
+fn step_ranges(samples: &[Sample]) -> Vec<Range<usize>> {
+    let mut out = Vec::new();
+    let mut start = 0;
+    for k in 1..=samples.len() {
+        if k == samples.len() || samples[k].step != samples[start].step {
+            out.push(start..k);
+            start = k;
+        }
+    }
+    out
+}
+
+/// Splits a polyline at non-finite points.
+fn finite_runs(points: impl IntoIterator<Item = (f64, f64)>) -> Vec<Vec<(f64, f64)>> {
+    let mut runs = vec![Vec::new()];
+    for p in points {
+        if p.0.is_finite() && p.1.is_finite() {
+            runs.last_mut().unwrap().push(p);
+        } else if !runs.last().unwrap().is_empty() {
+            runs.push(Vec::new());
+        }
+    }
+    runs.retain(|r| !r.is_empty());
+    runs
+}
+
+/// Keeps at most about `max` points of a time series: per bucket the first, lowest,
+/// highest and last points, in order, so peaks survive.
+fn decimate(points: &[(f64, f64)], max: usize) -> Vec<(f64, f64)> {
+    let bucket = points.len().div_ceil(max.max(4) / 4).max(1);
+    if points.len() <= max || bucket <= 4 {
+        return points.to_vec();
+    }
+    let mut out = Vec::with_capacity(max + 4);
+    for chunk in points.chunks(bucket) {
+        let (mut lo, mut hi) = (0, 0);
+        for (i, p) in chunk.iter().enumerate() {
+            if p.1 < chunk[lo].1 {
+                lo = i;
+            }
+            if p.1 > chunk[hi].1 {
+                hi = i;
+            }
+        }
+        let mut keep = [0, lo.min(hi), lo.max(hi), chunk.len() - 1];
+        keep.sort_unstable();
+        let mut last = usize::MAX;
+        for i in keep {
+            if i != last {
+                out.push(chunk[i]);
+                last = i;
+            }
+        }
+    }
+    out
+}
+
+/// A time series per step, `f` of each sample, decimated for `px` pixels of width.
+fn per_step(result: &GaitResult, px: u32, f: impl Fn(usize, &Sample) -> f64) -> Vec<Vec<(f64, f64)>> {
+    let n = result.samples.len().max(1);
+    let ranges = step_ranges(&result.samples);
+    let mut out = Vec::new();
+    for r in ranges {
+        let budget = (2 * px as usize * r.len() / n).max(8);
+        for run in finite_runs(r.map(|k| (result.samples[k].t, f(k, &result.samples[k])))) {
+            out.push(decimate(&run, budget));
+        }
+    }
+    out
+}
+
+/// A padded range of the finite values in `values`.
+fn padded(values: impl IntoIterator<Item = f64>, include_zero: bool) -> Range<f64> {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for v in values.into_iter().filter(|v| v.is_finite()) {
+        lo = lo.min(v);
+        hi = hi.max(v);
+    }
+    if include_zero {
+        lo = lo.min(0.0);
+        hi = hi.max(0.0);
+    }
+    if !lo.is_finite() {
+        return -1.0..1.0;
+    }
+    let span = hi - lo;
+    let pad = if span > 1e-12 { 0.06 * span } else { 0.1 * lo.abs().max(1e-3) };
+    (lo - pad)..(hi + pad)
+}
+
+fn time_range(result: &GaitResult) -> Range<f64> {
+    let t0 = result.samples.first().map_or(0.0, |s| s.t);
+    let t1 = result.samples.last().map_or(1.0, |s| s.t);
+    if t1 > t0 { t0..t1 } else { t0..t0 + 1.0 }
+}
+
+/// Start times of every step but the first.
+fn boundaries(result: &GaitResult) -> Vec<f64> {
+    step_ranges(&result.samples).iter().skip(1).map(|r| result.samples[r.start].t).collect()
+}
+
+fn draw_curve(chart: &mut Chart, c: &Curve) -> PlotResult {
+    let style = c.color.stroke_width(c.width);
+    for seg in &c.segments {
+        if c.dashed {
+            chart.draw_series(DashedLineSeries::new(seg.iter().copied(), 7, 4, style))?;
+        } else {
+            chart.draw_series(LineSeries::new(seg.iter().copied(), style))?;
+        }
+    }
+    Ok(())
+}
+
+/// A legend in its own strip, entries top to bottom.
+fn draw_legend(area: &Area, heading: Option<&str>, entries: &[(Key, String)]) -> PlotResult {
+    let mut y = 24;
+    if let Some(h) = heading {
+        area.draw(&Text::new(h.to_owned(), (12, y), font(LEGEND).pos(Pos::new(HPos::Left, VPos::Center))))?;
+        y += 26;
+    }
+    for (key, label) in entries {
+        let (x0, x1) = (14, 50);
+        match *key {
+            Key::Line { color, dashed, width } => {
+                let style = color.stroke_width(width);
+                if dashed {
+                    for s in [x0, x0 + 13, x0 + 26] {
+                        area.draw(&PathElement::new(vec![(s, y), ((s + 8).min(x1), y)], style))?;
+                    }
+                } else {
+                    area.draw(&PathElement::new(vec![(x0, y), (x1, y)], style))?;
+                }
+            }
+            Key::Circle(c) => area.draw(&Circle::new(((x0 + x1) / 2, y), 5, c.stroke_width(2)))?,
+            Key::Cross(c) => area.draw(&Cross::new(((x0 + x1) / 2, y), 5, c.stroke_width(2)))?,
+            Key::Patch(c) => {
+                area.draw(&Rectangle::new([(x0 + 4, y - 7), (x1 - 4, y + 7)], c.mix(0.18).filled()))?;
+                area.draw(&Rectangle::new([(x0 + 4, y - 7), (x1 - 4, y + 7)], c.stroke_width(1)))?;
+            }
+        }
+        area.draw(&Text::new(
+            label.clone(),
+            (x1 + 10, y),
+            font(LEGEND).pos(Pos::new(HPos::Left, VPos::Center)),
+        ))?;
+        y += 25;
+    }
+    Ok(())
+}
+
+/// One time plot: curves against t with dashed grey lines at the step exchanges.
+fn time_panel(
+    area: &Area,
+    caption: &str,
+    y_desc: &str,
+    result: &GaitResult,
+    curves: &[Curve],
+    include_zero: bool,
+) -> PlotResult {
+    let t = time_range(result);
+    let y = padded(curves.iter().flat_map(|c| c.segments.iter().flatten().map(|p| p.1)), include_zero);
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, font(CAPTION))
+        .margin(MARGIN)
+        .x_label_area_size(X_LABELS)
+        .y_label_area_size(Y_LABELS)
+        .build_cartesian_2d(t.clone(), y.clone())?;
+    chart
+        .configure_mesh()
+        .x_desc("t [s]")
+        .y_desc(y_desc)
+        .label_style(font(TICKS))
+        .axis_desc_style(font(AXIS))
+        .light_line_style(RGBColor(246, 246, 246))
+        .bold_line_style(RGBColor(215, 215, 215))
+        .x_labels(12)
+        .y_labels(8)
+        .x_label_formatter(&ticks_for(&t))
+        .y_label_formatter(&ticks_for(&y))
+        .draw()?;
+    for b in boundaries(result) {
+        chart.draw_series(DashedLineSeries::new(
+            [(b, y.start), (b, y.end)],
+            5,
+            5,
+            GREY.mix(0.6).stroke_width(1),
+        ))?;
+    }
+    if include_zero && y.start < 0.0 && y.end > 0.0 {
+        chart.draw_series(LineSeries::new(
+            [(t.start, 0.0), (t.end, 0.0)],
+            RGBColor(120, 120, 120).stroke_width(1),
+        ))?;
+    }
+    for c in curves {
+        draw_curve(&mut chart, c)?;
+    }
+    Ok(())
+}
+
+fn legend_of(curves: &[Curve]) -> Vec<(Key, String)> {
+    curves
+        .iter()
+        .map(|c| (Key::Line { color: c.color, dashed: c.dashed, width: c.width.max(2) }, c.label.clone()))
+        .collect()
+}
+
+/// Splits `area` into a plot and a legend strip on the right.
+fn with_legend<'a>(area: &Area<'a>) -> (Area<'a>, Area<'a>) {
+    let (w, _) = area.dim_in_pixel();
+    area.split_horizontally(w.saturating_sub(LEGEND_WIDTH))
+}
+
+// ---------------------------------------------------------------------------------------
+// com_velocity.svg
+
+/// The CoM velocity of every sample in its stance-sole frame (Sigma0 axes), by central
+/// differences within the step (second-order one-sided at its ends); NaN for a step of a
+/// single sample.
+pub fn com_velocity_in_stance(result: &GaitResult) -> Vec<[f64; 2]> {
+    let s = &result.samples;
+    let mut v = vec![[f64::NAN; 2]; s.len()];
+    for r in step_ranges(s) {
+        let (a, b) = (r.start, r.end - 1);
+        for k in r.clone() {
+            let d = |i: usize, j: usize, c: usize| (s[j].com[c] - s[i].com[c]) / (s[j].t - s[i].t);
+            let world = if b == a {
+                [f64::NAN; 2]
+            } else if b - a == 1 {
+                [d(a, b, 0), d(a, b, 1)]
+            } else if k == a {
+                let h = s[a + 1].t - s[a].t;
+                let f = |c: usize| (-3.0 * s[a].com[c] + 4.0 * s[a + 1].com[c] - s[a + 2].com[c]) / (2.0 * h);
+                [f(0), f(1)]
+            } else if k == b {
+                let h = s[b].t - s[b - 1].t;
+                let f = |c: usize| (3.0 * s[b].com[c] - 4.0 * s[b - 1].com[c] + s[b - 2].com[c]) / (2.0 * h);
+                [f(0), f(1)]
+            } else {
+                [d(k - 1, k + 1, 0), d(k - 1, k + 1, 1)]
+            };
+            let (sn, cs) = s[k].sole.yaw.sin_cos();
+            v[k] = [cs * world[0] + sn * world[1], -sn * world[0] + cs * world[1]];
+        }
+    }
+    v
+}
+
+/// Writes `com_velocity.svg`: xdot and ydot in Sigma0 against time (the paper's Fig. 7).
+pub fn write_com_velocity(result: &GaitResult, spec_name: &str, path: &Path) -> Result<(), OutputError> {
+    let v = com_velocity_in_stance(result);
+    let px = WIDTH - LEGEND_WIDTH - Y_LABELS;
+    let curve = |c: usize, label: &str, color| Curve {
+        label: label.to_owned(),
+        color,
+        dashed: false,
+        width: 2,
+        segments: per_step(result, px, |k, _| v[k][c]),
+    };
+    let xdot = [curve(0, "ẋ (forward)", TAB_BLUE)];
+    let ydot = [curve(1, "ẏ (lateral)", TAB_ORANGE)];
+    write_svg(path, (WIDTH, 760), |root| {
+        let body =
+            root.titled(&format!("{spec_name}: CoM velocity in the stance-sole frame Σ0"), font(TITLE))?;
+        let (top, bottom) = body.split_vertically(body.dim_in_pixel().1 / 2);
+        let (plot, legend) = with_legend(&top);
+        time_panel(&plot, "forward", "ẋ [m/s]", result, &xdot, false)?;
+        let mut keys = legend_of(&xdot);
+        keys.push((Key::Line { color: GREY, dashed: true, width: 1 }, "support exchange".into()));
+        draw_legend(&legend, None, &keys)?;
+        let (plot, legend) = with_legend(&bottom);
+        time_panel(&plot, "lateral", "ẏ [m/s]", result, &ydot, true)?;
+        draw_legend(&legend, None, &legend_of(&ydot))?;
+        Ok(())
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// ground_forces.svg
+
+/// Writes `ground_forces.svg`: F_z with the weight, and |F_tan| with the friction limit
+/// mu F_z, against time (the paper's Fig. 9).
+pub fn write_ground_forces(result: &GaitResult, spec_name: &str, path: &Path) -> Result<(), OutputError> {
+    let mu = result.feasibility.friction;
+    let px = WIDTH - LEGEND_WIDTH - Y_LABELS;
+    let curve = |label: String, color, dashed, f: &dyn Fn(&Sample) -> f64| Curve {
+        label,
+        color,
+        dashed,
+        width: 2,
+        segments: per_step(result, px, |_, s| f(s)),
+    };
+    let weight = result.mass * 9.81;
+    let t = time_range(result);
+    let normal = [
+        curve("normal force F_z".into(), TAB_BLUE, false, &|s| s.wrench[2]),
+        Curve {
+            label: format!("weight m g = {weight:.1} N"),
+            color: BROWN,
+            dashed: true,
+            width: 1,
+            segments: if weight.is_finite() {
+                vec![vec![(t.start, weight), (t.end, weight)]]
+            } else {
+                vec![]
+            },
+        },
+    ];
+    let tangential = [
+        curve("tangential |F_tan|".into(), TAB_GREEN, false, &|s| s.wrench[0].hypot(s.wrench[1])),
+        curve(format!("friction limit μ F_z (μ = {mu})"), TAB_RED, true, &|s| mu * s.wrench[2]),
+    ];
+    write_svg(path, (WIDTH, 760), |root| {
+        let body =
+            root.titled(&format!("{spec_name}: ground reaction force on the stance foot"), font(TITLE))?;
+        let (top, bottom) = body.split_vertically(body.dim_in_pixel().1 / 2);
+        let (plot, legend) = with_legend(&top);
+        time_panel(&plot, "normal", "F_z [N]", result, &normal, true)?;
+        let mut keys = legend_of(&normal);
+        keys.push((Key::Line { color: GREY, dashed: true, width: 1 }, "support exchange".into()));
+        draw_legend(&legend, None, &keys)?;
+        let (plot, legend) = with_legend(&bottom);
+        time_panel(&plot, "tangential, and the friction cone", "force [N]", result, &tangential, true)?;
+        draw_legend(&legend, None, &legend_of(&tangential))?;
+        Ok(())
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// torques.svg
+
+/// How many upper-body joints `torques.svg` shows (those with the largest peaks).
+pub const UPPER_BODY_SHOWN: usize = 8;
+
+/// The panels of `torques.svg`, each a caption and joints in URDF order: the leg joints (by
+/// name, see [`is_leg_joint`]), split into the left and the right leg when names tell the
+/// sides (if no name says "leg", the twelve joints with the largest peaks), then the other
+/// joints with the largest peaks (at most [`UPPER_BODY_SHOWN`]).
+pub fn torque_panels(result: &GaitResult) -> Vec<(String, Vec<usize>)> {
+    let n = result.joint_names.len();
+    let peak: Vec<f64> = (0..n)
+        .map(|j| {
+            result
+                .samples
+                .iter()
+                .filter_map(|s| s.tau.get(j))
+                .map(|v| v.abs())
+                .filter(|v| v.is_finite())
+                .fold(0.0, f64::max)
+        })
+        .collect();
+    let by_peak = |mut v: Vec<usize>, keep: usize| {
+        v.sort_by(|&a, &b| peak[b].total_cmp(&peak[a]));
+        v.truncate(keep);
+        v.sort_unstable();
+        v
+    };
+    let side = |j: usize| split_side(&result.joint_names[j]).0;
+    let mut legs: Vec<usize> = (0..n).filter(|&j| is_leg_joint(&result.joint_names[j])).collect();
+    let named = !legs.is_empty();
+    if !named {
+        legs = by_peak((0..n).collect(), 12);
+    }
+    let mut panels = Vec::new();
+    let right: Vec<usize> = legs.iter().copied().filter(|&j| side(j) == Side::Right).collect();
+    let left: Vec<usize> = legs.iter().copied().filter(|&j| side(j) != Side::Right).collect();
+    if named && !right.is_empty() && left.iter().any(|&j| side(j) == Side::Left) {
+        panels.push((format!("left leg ({} joints)", left.len()), left));
+        panels.push((format!("right leg ({} joints)", right.len()), right));
+    } else if named {
+        panels.push((format!("legs ({} joints)", legs.len()), legs.clone()));
+    } else {
+        panels.push((format!("the {} joints with the largest torques", legs.len()), legs.clone()));
+    }
+    let others: Vec<usize> = (0..n).filter(|j| !legs.contains(j)).collect();
+    let total = others.len();
+    let rest = by_peak(others, UPPER_BODY_SHOWN);
+    if !rest.is_empty() {
+        let caption = if rest.len() < total {
+            format!("upper body: the {} largest of {total} joints (right dashed)", rest.len())
+        } else {
+            format!("upper body ({total} joints, right dashed)")
+        };
+        panels.push((caption, rest));
+    }
+    panels
+}
+
+/// Curves for joints, coloured by joint kind (`stem`: the name without its side, the
+/// same colour for a left/right pair); the right one dashed when `dash_right`.
+fn joint_curves(
+    result: &GaitResult,
+    joints: &[usize],
+    stems: &mut Vec<String>,
+    dash_right: bool,
+    px: u32,
+) -> Vec<Curve> {
+    joints
+        .iter()
+        .map(|&j| {
+            let (side, stem) = split_side(&result.joint_names[j]);
+            let colour = match stems.iter().position(|s| *s == stem) {
+                Some(i) => i,
+                None => {
+                    stems.push(stem);
+                    stems.len() - 1
+                }
+            };
+            Curve {
+                label: result.joint_names[j].clone(),
+                color: PALETTE[colour % PALETTE.len()],
+                dashed: dash_right && side == Side::Right,
+                width: 2,
+                segments: per_step(result, px, |_, s| s.tau[j]),
+            }
+        })
+        .collect()
+}
+
+/// Writes `torques.svg`: joint torques against time, a panel per leg and one for the
+/// busiest upper-body joints, each with its legend (one colour per joint kind).
+pub fn write_torques(result: &GaitResult, spec_name: &str, path: &Path) -> Result<(), OutputError> {
+    let n = result.joint_names.len();
+    if let Some((k, _)) = result.samples.iter().enumerate().find(|(_, s)| s.tau.len() != n) {
+        return Err(OutputError::Inconsistent {
+            path: path.to_owned(),
+            message: format!(
+                "sample {k} has {} torques, expected {n} (one per joint)",
+                result.samples[k].tau.len()
+            ),
+        });
+    }
+    let panels = torque_panels(result);
+    let px = WIDTH - LEGEND_WIDTH - Y_LABELS;
+    let mut stems = Vec::new();
+    let last = panels.len().saturating_sub(1);
+    let curves: Vec<Vec<Curve>> = panels
+        .iter()
+        .enumerate()
+        .map(|(i, (caption, joints))| {
+            let upper = i == last && caption.starts_with("upper");
+            joint_curves(result, joints, &mut stems, upper, px)
+        })
+        .collect();
+    let heights: Vec<u32> = panels.iter().map(|(_, j)| (j.len() as u32 * 25 + 70).max(320)).collect();
+    write_svg(path, (WIDTH, 48 + heights.iter().sum::<u32>()), |root| {
+        let mut area = root.titled(&format!("{spec_name}: joint torques (inverse dynamics)"), font(TITLE))?;
+        for (((caption, _), curves), h) in panels.iter().zip(&curves).zip(&heights) {
+            let (panel, rest) = area.split_vertically(*h);
+            let (plot, legend) = with_legend(&panel);
+            time_panel(&plot, caption, "τ [N m]", result, curves, true)?;
+            draw_legend(&legend, None, &legend_of(curves))?;
+            area = rest;
+        }
+        Ok(())
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// top_view.svg
+
+/// The box holding the footprints of `steps` and the CoM and ZMP paths of their samples.
+fn extent(result: &GaitResult, steps: Range<usize>) -> (Range<f64>, Range<f64>) {
+    let mut xs = Vec::new();
+    let mut ys = Vec::new();
+    for f in result.footprints.iter().filter(|f| steps.contains(&f.step)) {
+        for p in &f.polygon {
+            xs.push(p[0]);
+            ys.push(p[1]);
+        }
+    }
+    for s in result.samples.iter().filter(|s| steps.contains(&s.step)) {
+        for p in [[s.com[0], s.com[1]], s.zmp, s.zmp_desired] {
+            xs.push(p[0]);
+            ys.push(p[1]);
+        }
+    }
+    let span = |v: &[f64]| {
+        let lo = v.iter().copied().filter(|x| x.is_finite()).fold(f64::INFINITY, f64::min);
+        let hi = v.iter().copied().filter(|x| x.is_finite()).fold(f64::NEG_INFINITY, f64::max);
+        if lo.is_finite() { (lo - 0.04)..(hi + 0.04) } else { -0.5..0.5 }
+    };
+    (span(&xs), span(&ys))
+}
+
+/// Height in pixels of a top-view panel for a data box, the plot being `plot_w` pixels wide.
+fn panel_height(x: &Range<f64>, y: &Range<f64>, plot_w: u32) -> u32 {
+    let plot_h = plot_w as f64 * (y.end - y.start) / (x.end - x.start);
+    (plot_h.clamp(170.0, 560.0) as u32) + 2 * MARGIN + X_LABELS + 30
+}
+
+/// Ranges that contain `x` and `y` and give both axes the same scale on `area`.
+fn equal_scale(
+    area: &Area,
+    x: Range<f64>,
+    y: Range<f64>,
+) -> Result<(Range<f64>, Range<f64>), Box<dyn std::error::Error>> {
+    let probe = ChartBuilder::on(area)
+        .margin(MARGIN)
+        .x_label_area_size(X_LABELS)
+        .y_label_area_size(Y_LABELS)
+        .build_cartesian_2d(x.clone(), y.clone())?;
+    let (pw, ph) = probe.plotting_area().dim_in_pixel();
+    let (pw, ph) = (pw.max(1) as f64, ph.max(1) as f64);
+    let scale = (pw / (x.end - x.start)).min(ph / (y.end - y.start));
+    let (cx, cy) = ((x.start + x.end) / 2.0, (y.start + y.end) / 2.0);
+    let (hx, hy) = (pw / scale / 2.0, ph / scale / 2.0);
+    Ok(((cx - hx)..(cx + hx), (cy - hy)..(cy + hy)))
+}
+
+fn top_panel(area: &Area, caption: &str, result: &GaitResult, steps: Range<usize>) -> PlotResult {
+    let (x, y) = extent(result, steps.clone());
+    let area = area.titled(caption, font(CAPTION))?;
+    let (x, y) = equal_scale(&area, x, y)?;
+    let mut chart = ChartBuilder::on(&area)
+        .margin(MARGIN)
+        .x_label_area_size(X_LABELS)
+        .y_label_area_size(Y_LABELS)
+        .build_cartesian_2d(x.clone(), y.clone())?;
+    chart
+        .configure_mesh()
+        .x_desc("x [m] (world)")
+        .y_desc("y [m]")
+        .label_style(font(TICKS))
+        .axis_desc_style(font(AXIS))
+        .light_line_style(RGBColor(246, 246, 246))
+        .bold_line_style(RGBColor(218, 218, 218))
+        .x_labels(14)
+        .y_labels(10)
+        .x_label_formatter(&ticks_for(&x))
+        .y_label_formatter(&ticks_for(&y))
+        .draw()?;
+    let inside = |p: &[f64; 2]| x.contains(&p[0]) && y.contains(&p[1]);
+    for f in result.footprints.iter().filter(|f| f.polygon.iter().all(inside) && !f.polygon.is_empty()) {
+        let c = if f.stance == egait_gait::Stance::Left { LEFT } else { RIGHT };
+        let pts: Vec<(f64, f64)> = f.polygon.iter().map(|p| (p[0], p[1])).collect();
+        chart.draw_series(std::iter::once(Polygon::new(pts.clone(), c.mix(0.13).filled())))?;
+        let mut closed = pts;
+        closed.push(closed[0]);
+        chart.draw_series(LineSeries::new(closed, c.stroke_width(1)))?;
+        let origin = (f.sole.x, f.sole.y);
+        chart.draw_series(std::iter::once(Cross::new(origin, 4, c.stroke_width(1))))?;
+        // The step number beside the sole, on its outer side.
+        let (lo, hi) = f
+            .polygon
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p[1]), hi.max(p[1])));
+        let (at, v) = if f.stance == egait_gait::Stance::Left { (hi, VPos::Bottom) } else { (lo, VPos::Top) };
+        chart.draw_series(std::iter::once(Text::new(
+            format!("{}", f.step),
+            (f.sole.x, at),
+            (FONT, 14).into_font().color(&c).pos(Pos::new(HPos::Center, v)),
+        )))?;
+    }
+    let (plot_w, _) = chart.plotting_area().dim_in_pixel();
+    let budget = 4 * plot_w as usize;
+    // Desired ZMP under the computed one, per step.
+    for r in
+        step_ranges(&result.samples).into_iter().filter(|r| steps.contains(&result.samples[r.start].step))
+    {
+        let step = &result.samples[r.clone()];
+        for run in finite_runs(step.iter().map(|s| (s.zmp_desired[0], s.zmp_desired[1]))) {
+            // A dot too: a constant desired ZMP is a path of zero length.
+            chart.draw_series(std::iter::once(Circle::new(run[0], 3, GREEN_PALE.filled())))?;
+            chart.draw_series(LineSeries::new(decimate_path(&run, budget), GREEN_PALE.stroke_width(5)))?;
+        }
+        for run in finite_runs(step.iter().map(|s| (s.zmp[0], s.zmp[1]))) {
+            chart.draw_series(LineSeries::new(decimate_path(&run, budget), TAB_RED.stroke_width(1)))?;
+        }
+        let (first, last) = (&step[0], &step[step.len() - 1]);
+        if first.zmp.iter().all(|v| v.is_finite()) {
+            chart.draw_series(std::iter::once(Circle::new(
+                (first.zmp[0], first.zmp[1]),
+                5,
+                TAB_RED.stroke_width(1),
+            )))?;
+        }
+        if last.zmp.iter().all(|v| v.is_finite()) {
+            chart.draw_series(std::iter::once(Cross::new(
+                (last.zmp[0], last.zmp[1]),
+                5,
+                TAB_RED.stroke_width(1),
+            )))?;
+        }
+    }
+    let com = result.samples.iter().filter(|s| steps.contains(&s.step)).map(|s| (s.com[0], s.com[1]));
+    for run in finite_runs(com) {
+        chart.draw_series(LineSeries::new(decimate_path(&run, budget), TAB_BLUE.stroke_width(2)))?;
+    }
+    Ok(())
+}
+
+/// Keeps every k-th point of a path (and its last) so that it has at most about `max`.
+fn decimate_path(points: &[(f64, f64)], max: usize) -> Vec<(f64, f64)> {
+    let k = points.len().div_ceil(max.max(2)).max(1);
+    let mut out: Vec<(f64, f64)> = points.iter().step_by(k).copied().collect();
+    if (points.len() - 1) % k != 0 {
+        out.push(points[points.len() - 1]);
+    }
+    out
+}
+
+/// Writes `top_view.svg`: footprints and sole polygons, CoM path, ZMP and desired ZMP seen
+/// from above at equal scale, the whole walk and, when it has more than two steps, its
+/// first two steps enlarged (the paper's Figs. 8, 11b, 13b).
+pub fn write_top_view(result: &GaitResult, spec_name: &str, path: &Path) -> Result<(), OutputError> {
+    let n_steps = result.samples.last().map_or(0, |s| s.step + 1).max(result.footprints.len());
+    let plot_w = WIDTH - LEGEND_WIDTH - Y_LABELS - 2 * MARGIN;
+    let (x, y) = extent(result, 0..usize::MAX);
+    let h_all = panel_height(&x, &y, plot_w);
+    let zoom = n_steps > 2;
+    let h_zoom = if zoom {
+        let (x, y) = extent(result, 0..2);
+        panel_height(&x, &y, plot_w)
+    } else {
+        0
+    };
+    let keys = [
+        (Key::Patch(LEFT), "left footprint".to_owned()),
+        (Key::Patch(RIGHT), "right footprint".to_owned()),
+        (Key::Cross(GREY), "sole origin, step number".to_owned()),
+        (Key::Line { color: TAB_BLUE, dashed: false, width: 2 }, "CoM".to_owned()),
+        (Key::Line { color: GREEN_PALE, dashed: false, width: 5 }, "ZMP desired".to_owned()),
+        (Key::Line { color: TAB_RED, dashed: false, width: 1 }, "ZMP (complete model)".to_owned()),
+        (Key::Circle(TAB_RED), "ZMP at a step's start".to_owned()),
+        (Key::Cross(TAB_RED), "ZMP at a step's end".to_owned()),
+    ];
+    write_svg(path, (WIDTH, 48 + h_all + h_zoom), |root| {
+        let body = root.titled(&format!("{spec_name}: top view (equal axes)"), font(TITLE))?;
+        let (left, legend) = with_legend(&body);
+        draw_legend(&legend, None, &keys)?;
+        let (all, rest) = left.split_vertically(h_all);
+        top_panel(&all, &format!("the whole walk: {n_steps} steps"), result, 0..usize::MAX)?;
+        if zoom {
+            top_panel(&rest, "the first two steps", result, 0..2)?;
+        }
+        Ok(())
+    })
+}

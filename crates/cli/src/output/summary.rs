@@ -1,0 +1,205 @@
+//! `summary.json`: the figures of a run (DESIGN.md, "Output files"), pretty-printed, keys in
+//! the order of DESIGN.md's example:
+//!
+//! ```text
+//! { "spec", "robot": {"name", "dof", "mass"}, "model", "phase",
+//!   "periodic": {"converged", "residual", "iterations", "method", "residual_history",
+//!                "start_state", "end_state"},
+//!   "lip_end_state", "zmp_max_error", "zmp_min_margin", "fz_min", "friction_ratio_max",
+//!   "friction", "torque_max_abs": {joint: N m, ...},
+//!   "swing_min_height", "torque_over_limit": {joint: {"max_abs", "limit"}, ...},
+//!   "joint_limit_excursions": {joint: rad, ...},
+//!   "impacts": [{"normal_impulse", "friction_ratio", "takeoff_velocity"}, ...],
+//!   "steps", "samples", "solve_seconds" }
+//! ```
+//!
+//! Objects keyed by joint keep URDF order. `friction` is the coefficient the friction
+//! figures were checked against. JSON has no NaN or infinity: a non-finite number is
+//! written `null` (e.g. `"residual": null` for a search that diverged).
+
+use super::OutputError;
+use egait_gait::{GaitResult, ImpactCheck};
+use serde::Serialize;
+use serde::ser::{SerializeMap, Serializer};
+use std::path::Path;
+
+#[derive(Serialize)]
+struct Summary<'a> {
+    spec: &'a str,
+    robot: Robot<'a>,
+    model: &'a str,
+    phase: &'a str,
+    periodic: Periodic<'a>,
+    lip_end_state: [Num; 4],
+    zmp_max_error: Num,
+    zmp_min_margin: Num,
+    fz_min: Num,
+    friction_ratio_max: Num,
+    friction: Num,
+    torque_max_abs: JointMap<'a, Num>,
+    swing_min_height: Num,
+    torque_over_limit: JointMap<'a, OverLimit>,
+    joint_limit_excursions: JointMap<'a, Num>,
+    impacts: Vec<Impact>,
+    steps: usize,
+    samples: usize,
+    solve_seconds: Num,
+}
+
+#[derive(Serialize)]
+struct Robot<'a> {
+    name: &'a str,
+    dof: usize,
+    mass: Num,
+}
+
+#[derive(Serialize)]
+struct Periodic<'a> {
+    converged: bool,
+    residual: Num,
+    iterations: usize,
+    method: &'a str,
+    residual_history: Vec<Num>,
+    start_state: [Num; 4],
+    end_state: [Num; 4],
+}
+
+#[derive(Serialize)]
+struct OverLimit {
+    max_abs: Num,
+    limit: Num,
+}
+
+#[derive(Serialize)]
+struct Impact {
+    normal_impulse: Num,
+    friction_ratio: Num,
+    takeoff_velocity: Num,
+}
+
+/// A number that is written `null` when it is not finite (explicitly, whatever the JSON
+/// library's own choice).
+#[derive(Clone, Copy)]
+struct Num(f64);
+
+impl Serialize for Num {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        if self.0.is_finite() { s.serialize_f64(self.0) } else { s.serialize_none() }
+    }
+}
+
+fn nums<const N: usize>(a: [f64; N]) -> [Num; N] {
+    a.map(Num)
+}
+
+/// A JSON object from (joint, value) pairs, in the given order.
+struct JointMap<'a, T>(Vec<(&'a str, T)>);
+
+impl<T: Serialize> Serialize for JointMap<'_, T> {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        let mut map = s.serialize_map(Some(self.0.len()))?;
+        for (k, v) in &self.0 {
+            map.serialize_entry(k, v)?;
+        }
+        map.end()
+    }
+}
+
+fn summary<'a>(r: &'a GaitResult, spec_name: &'a str) -> Summary<'a> {
+    let f = &r.feasibility;
+    let p = &r.periodic;
+    Summary {
+        spec: spec_name,
+        robot: Robot { name: &r.robot, dof: r.joint_names.len(), mass: Num(r.mass) },
+        model: &r.model,
+        phase: &r.phase,
+        periodic: Periodic {
+            converged: p.converged,
+            residual: Num(p.residual),
+            iterations: p.iterations,
+            method: &p.method,
+            residual_history: p.residual_history.iter().copied().map(Num).collect(),
+            start_state: nums(p.start_state),
+            end_state: nums(p.end_state),
+        },
+        lip_end_state: nums(r.lip_end_state),
+        zmp_max_error: Num(f.zmp_max_error),
+        zmp_min_margin: Num(f.zmp_min_margin),
+        fz_min: Num(f.fz_min),
+        friction_ratio_max: Num(f.friction_ratio_max),
+        friction: Num(f.friction),
+        torque_max_abs: JointMap(f.torque_max_abs.iter().map(|(j, t)| (j.as_str(), Num(*t))).collect()),
+        swing_min_height: Num(f.swing_min_height),
+        torque_over_limit: JointMap(
+            f.torque_over_limit
+                .iter()
+                .map(|(j, t, l)| (j.as_str(), OverLimit { max_abs: Num(*t), limit: Num(*l) }))
+                .collect(),
+        ),
+        joint_limit_excursions: JointMap(
+            f.joint_limit_excursions.iter().map(|(j, e)| (j.as_str(), Num(*e))).collect(),
+        ),
+        impacts: f.impacts.iter().map(impact).collect(),
+        steps: r.steps,
+        samples: r.samples.len(),
+        solve_seconds: Num(r.solve_seconds),
+    }
+}
+
+fn impact(i: &ImpactCheck) -> Impact {
+    Impact {
+        normal_impulse: Num(i.normal_impulse),
+        friction_ratio: Num(i.friction_ratio),
+        takeoff_velocity: Num(i.takeoff_velocity),
+    }
+}
+
+/// The summary as JSON text: pretty-printed, arrays of numbers on one line (as in
+/// DESIGN.md's example), with a final newline.
+pub fn summary_json(result: &GaitResult, spec_name: &str) -> Result<String, serde_json::Error> {
+    let mut text = inline_number_arrays(&serde_json::to_string_pretty(&summary(result, spec_name))?);
+    text.push('\n');
+    Ok(text)
+}
+
+/// Puts every array holding only numbers (or `null`) of pretty-printed JSON on one line:
+/// `[1.0, 2.0]` instead of one element per line. Strings are left untouched.
+fn inline_number_arrays(pretty: &str) -> String {
+    let b = pretty.as_bytes();
+    let mut out = String::with_capacity(pretty.len());
+    let (mut i, mut copied, mut in_string) = (0, 0, false);
+    while i < b.len() {
+        match b[i] {
+            b'\\' if in_string => i += 1,
+            b'"' => in_string = !in_string,
+            b'[' if !in_string => {
+                let close = b[i + 1..]
+                    .iter()
+                    .position(|&c| matches!(c, b']' | b'[' | b'{' | b'"'))
+                    .map(|k| i + 1 + k);
+                if let Some(j) = close.filter(|&j| b[j] == b']') {
+                    let items: Vec<&str> =
+                        pretty[i + 1..j].split(',').map(str::trim).filter(|s| !s.is_empty()).collect();
+                    out.push_str(&pretty[copied..i]);
+                    out.push('[');
+                    out.push_str(&items.join(", "));
+                    out.push(']');
+                    i = j + 1;
+                    copied = i;
+                    continue;
+                }
+            }
+            _ => {}
+        }
+        i += 1;
+    }
+    out.push_str(&pretty[copied..]);
+    out
+}
+
+/// Writes `summary.json` at `path`.
+pub fn write_summary(result: &GaitResult, spec_name: &str, path: &Path) -> Result<(), OutputError> {
+    let text = summary_json(result, spec_name)
+        .map_err(|source| OutputError::Json { path: path.to_owned(), source })?;
+    super::write_text(path, &text)
+}

@@ -1,0 +1,151 @@
+//! Contact feasibility over a gait: the ZMP inside the sole polygon, unilateral contact and
+//! friction, the swing sole above the ground, joint and torque limits.
+
+use crate::result::{Feasibility, ImpactCheck};
+
+/// Signed distance from `p` to the boundary of the convex counter-clockwise polygon `poly`:
+/// positive inside, negative outside.
+pub fn signed_distance_inside(poly: &[[f64; 2]], p: [f64; 2]) -> f64 {
+    let n = poly.len();
+    let mut inside = f64::INFINITY;
+    let mut outside: f64 = 0.0;
+    let mut is_outside = false;
+    for i in 0..n {
+        let (a, b) = (poly[i], poly[(i + 1) % n]);
+        let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
+        let len = ex.hypot(ey);
+        // Distance to the edge's supporting line, positive on the inner (left) side.
+        let d = (ex * (p[1] - a[1]) - ey * (p[0] - a[0])) / len;
+        inside = inside.min(d);
+        if d < 0.0 {
+            is_outside = true;
+            // Distance to the segment itself.
+            let t = (((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / (len * len)).clamp(0.0, 1.0);
+            let (cx, cy) = (a[0] + t * ex - p[0], a[1] + t * ey - p[1]);
+            outside = outside.max(cx.hypot(cy));
+        }
+    }
+    if is_outside { -outside } else { inside }
+}
+
+/// Accumulates the feasibility figures sample by sample.
+#[derive(Clone, Debug)]
+pub struct FeasibilityAccumulator {
+    figures: Feasibility,
+    torque_max: Vec<f64>,
+    joint_excursion: Vec<f64>,
+    names: Vec<String>,
+    effort: Vec<Option<f64>>,
+    limits: Vec<Option<(f64, f64)>>,
+    margin: f64,
+}
+
+impl FeasibilityAccumulator {
+    /// For joints `names` with their effort and position limits.
+    pub fn new(
+        names: Vec<String>,
+        effort: Vec<Option<f64>>,
+        limits: Vec<Option<(f64, f64)>>,
+        friction: f64,
+        margin: f64,
+    ) -> Self {
+        let n = names.len();
+        FeasibilityAccumulator {
+            figures: Feasibility {
+                zmp_max_error: 0.0,
+                zmp_min_margin: f64::INFINITY,
+                fz_min: f64::INFINITY,
+                friction_ratio_max: 0.0,
+                friction,
+                swing_min_height: f64::INFINITY,
+                torque_max_abs: Vec::new(),
+                torque_over_limit: Vec::new(),
+                joint_limit_excursions: Vec::new(),
+                impacts: Vec::new(),
+            },
+            torque_max: vec![0.0; n],
+            joint_excursion: vec![0.0; n],
+            names,
+            effort,
+            limits,
+            margin,
+        }
+    }
+
+    /// One sample: ZMP of the complete model and desired, the stance polygon (Sigma0), the
+    /// ground wrench `[fx, fy, fz, ..]`, joint positions and torques, and the swing height
+    /// when it counts (None near lift-off and touch-down).
+    #[allow(clippy::too_many_arguments)]
+    pub fn add(
+        &mut self,
+        zmp: [f64; 2],
+        zmp_desired: [f64; 2],
+        polygon: &[[f64; 2]],
+        wrench: &[f64; 6],
+        q: &[f64],
+        tau: &[f64],
+        swing_height: Option<f64>,
+    ) {
+        let f = &mut self.figures;
+        f.zmp_max_error = f.zmp_max_error.max((zmp[0] - zmp_desired[0]).hypot(zmp[1] - zmp_desired[1]));
+        f.zmp_min_margin = f.zmp_min_margin.min(signed_distance_inside(polygon, zmp) - self.margin);
+        f.fz_min = f.fz_min.min(wrench[2]);
+        let ratio = if wrench[2] > 0.0 { wrench[0].hypot(wrench[1]) / wrench[2] } else { f64::INFINITY };
+        f.friction_ratio_max = f.friction_ratio_max.max(ratio);
+        if let Some(h) = swing_height {
+            f.swing_min_height = f.swing_min_height.min(h);
+        }
+        for (j, (&t, &v)) in tau.iter().zip(q).enumerate() {
+            self.torque_max[j] = self.torque_max[j].max(t.abs());
+            if let Some((lo, hi)) = self.limits[j] {
+                let excess = if v < lo {
+                    v - lo
+                } else if v > hi {
+                    v - hi
+                } else {
+                    0.0
+                };
+                if excess.abs() > self.joint_excursion[j].abs() {
+                    self.joint_excursion[j] = excess;
+                }
+            }
+        }
+    }
+
+    /// One impact's checks.
+    pub fn add_impact(&mut self, check: ImpactCheck) {
+        self.figures.impacts.push(check);
+    }
+
+    /// The figures.
+    pub fn finish(mut self) -> Feasibility {
+        let f = &mut self.figures;
+        for (j, name) in self.names.iter().enumerate() {
+            f.torque_max_abs.push((name.clone(), self.torque_max[j]));
+            if let Some(limit) = self.effort[j]
+                && limit > 0.0
+                && self.torque_max[j] > limit
+            {
+                f.torque_over_limit.push((name.clone(), self.torque_max[j], limit));
+            }
+            if self.joint_excursion[j] != 0.0 {
+                f.joint_limit_excursions.push((name.clone(), self.joint_excursion[j]));
+            }
+        }
+        self.figures
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn signed_distance_of_a_rectangle() {
+        let r = [[-1.0, -0.5], [2.0, -0.5], [2.0, 0.5], [-1.0, 0.5]];
+        assert!((signed_distance_inside(&r, [0.0, 0.0]) - 0.5).abs() < 1e-15);
+        assert!((signed_distance_inside(&r, [0.0, 0.75]) + 0.25).abs() < 1e-15);
+        // Outside past a corner: Euclidean distance to the corner.
+        assert!((signed_distance_inside(&r, [3.0, 1.5]) + 2f64.sqrt()).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,210 @@
+//! One step's desired motion (sections 6.1-6.3), built from the step parameters and the
+//! state just after the exchange: every controlled variable starts where the exchange left
+//! it, with the velocity the exchange gave it (`h(q+, qd+)`, section 6.2), and ends at the
+//! step's target.
+
+use crate::exchange::PostExchange;
+use crate::result::Stance;
+use crate::spec::{JointTarget, Phase, StepSpec, SwingShape, ZmpSpec};
+use crate::symmetry::Mirror;
+use egait_essential::trajectory::{CycloidAdvance, CycloidLift, Polynomial, Profile, TrajectoryError};
+use egait_essential::{Abscissa, ControlledVariable, DesiredMotion, External, StepEnd, ZmpPath};
+use egait_kinematics::{
+    COM_Z, FIRST_JOINT, PELVIS_PITCH, PELVIS_ROLL, PELVIS_YAW, SWING_PITCH, SWING_ROLL, SWING_X, SWING_Y,
+    SWING_YAW, SWING_Z, TaskModel,
+};
+use egait_rbd::Model;
+
+/// A step's parameters resolved for the foot it stands on: specs are written for a right
+/// stance (swing foot at +y, the paper's convention); a left stance uses their mirror image.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StepDef {
+    /// The stance foot.
+    pub stance: Stance,
+    /// Phase variable.
+    pub phase: Phase,
+    /// Trajectory shape.
+    pub shape: SwingShape,
+    /// Duration T \[s\].
+    pub duration: f64,
+    /// Landing position of the swing sole in Sigma0 `(S, +-D)` \[m\].
+    pub landing: [f64; 2],
+    /// Landing yaw of the swing sole \[rad\].
+    pub landing_yaw: f64,
+    /// CoM height at the ends z0 \[m\].
+    pub com_height: f64,
+    /// CoM bump at mid-step \[m\].
+    pub com_bump: f64,
+    /// Swing height at mid-step \[m\].
+    pub swing_height: f64,
+    /// Landing vertical velocity \[m/s\].
+    pub landing_velocity: f64,
+    /// Desired ZMP, in this stance's Sigma0.
+    pub zmp: ZmpSpec,
+    /// Pelvis roll, pitch, yaw at the end \[rad\].
+    pub pelvis_end: [f64; 3],
+    /// End value of every joint (URDF order; only the non-leg ones are used) \[rad\].
+    pub joint_end: Vec<f64>,
+}
+
+impl StepDef {
+    /// Resolves `spec` for `stance` (mirrored through E for a left stance).
+    pub fn resolve(spec: &StepSpec, stance: Stance, phase: Phase, mirror: &Mirror, model: &Model) -> StepDef {
+        let m = match stance {
+            Stance::Right => 1.0,
+            Stance::Left => -1.0,
+        };
+        let mut written = vec![0.0; model.nq()];
+        for (name, target) in &spec.upper_body {
+            if let Ok(j) = model.joint_index(name) {
+                written[j] = match target {
+                    JointTarget::Constant(v) => *v,
+                    JointTarget::Ramp(_, end) => *end,
+                };
+            }
+        }
+        let joint_end = if stance == Stance::Right { written } else { mirror.mirrored(&written) };
+        let zmp = match &spec.zmp {
+            ZmpSpec::Fixed(x, y) => ZmpSpec::Fixed(*x, m * y),
+            ZmpSpec::Path { x, y } => ZmpSpec::Path { x: *x, y: (m * y.0, m * y.1, m * y.2) },
+        };
+        StepDef {
+            stance,
+            phase,
+            shape: spec.swing,
+            duration: spec.duration,
+            landing: [spec.length, m * spec.width],
+            landing_yaw: m * spec.foot_yaw_end,
+            com_height: spec.com_height,
+            com_bump: spec.com_bump,
+            swing_height: spec.swing_height,
+            landing_velocity: spec.landing_velocity,
+            zmp,
+            pelvis_end: [m * spec.pelvis_end.0, spec.pelvis_end.1, m * spec.pelvis_end.2],
+            joint_end,
+        }
+    }
+
+    /// The value every task coordinate (xi index >= 2) has at the end of the step.
+    pub fn end_value(&self, task: &TaskModel, i: usize) -> f64 {
+        match i {
+            COM_Z => self.com_height,
+            SWING_X => self.landing[0],
+            SWING_Y => self.landing[1],
+            SWING_Z | SWING_ROLL | SWING_PITCH => 0.0,
+            SWING_YAW => self.landing_yaw,
+            PELVIS_ROLL => self.pelvis_end[0],
+            PELVIS_PITCH => self.pelvis_end[1],
+            PELVIS_YAW => self.pelvis_end[2],
+            _ => self.joint_end[task.other_joints()[i - FIRST_JOINT]],
+        }
+    }
+
+    /// The rate every task coordinate has at the end of the step: zero but the swing sole's
+    /// vertical velocity (the landing velocity, polynomial shape).
+    pub fn end_rate(&self, i: usize) -> f64 {
+        if i == SWING_Z && self.shape == SwingShape::Polynomial { self.landing_velocity } else { 0.0 }
+    }
+
+    /// `xi` and `xi_dot` at the end of the step for the CoM end state `end`: the target of the
+    /// IK that gives the configuration just before the exchange.
+    pub fn end_task_state(&self, task: &TaskModel, end: [f64; 4]) -> (Vec<f64>, Vec<f64>) {
+        let n = task.n();
+        let mut xi = vec![0.0; n];
+        let mut xi_dot = vec![0.0; n];
+        xi[0] = end[0];
+        xi[1] = end[1];
+        xi_dot[0] = end[2];
+        xi_dot[1] = end[3];
+        for i in 2..n {
+            xi[i] = self.end_value(task, i);
+            xi_dot[i] = self.end_rate(i);
+        }
+        (xi, xi_dot)
+    }
+}
+
+/// A step ready to integrate: desired motion, ZMP, external variables and end condition.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StepPlan {
+    /// `q_c^d(theta)`.
+    pub desired: DesiredMotion,
+    /// The desired ZMP.
+    pub zmp: ZmpPath,
+    /// External variables (time, or none).
+    pub external: External,
+    /// Where the step ends.
+    pub end: StepEnd,
+    /// CoM state at the start (after the exchange).
+    pub start: [f64; 4],
+}
+
+/// Builds the step's trajectories. `end_guess` is the CoM state expected at the end of the
+/// step: for virtual constraints its x is where the step ends and its xdot turns the landing
+/// velocity into a slope (eq. 55).
+pub fn plan_step(
+    def: &StepDef,
+    task: &TaskModel,
+    post: &PostExchange,
+    end_guess: [f64; 4],
+) -> Result<StepPlan, TrajectoryError> {
+    let (s0, s1, abscissa, rate0, rate1) = match def.phase {
+        Phase::Time => (0.0, def.duration, Abscissa::External(0), 1.0, 1.0),
+        Phase::Com => (post.state[0], end_guess[0], Abscissa::ComX, post.state[2], end_guess[2]),
+    };
+    let sm = 0.5 * (s0 + s1);
+    let n = task.n();
+    let mut variables = Vec::with_capacity(n - 2);
+    for i in 2..n {
+        let (v0, d0) = (post.xi[i], post.xi_dot[i] / rate0);
+        let (v1, d1) = (def.end_value(task, i), def.end_rate(i) / rate1);
+        let profile = match def.shape {
+            SwingShape::Cycloid => match i {
+                SWING_Z => Profile::CycloidLift(CycloidLift::new(def.swing_height, def.duration)?),
+                _ => Profile::CycloidAdvance(CycloidAdvance::new(v0, v1 - v0, def.duration)?),
+            },
+            SwingShape::Polynomial => Profile::Polynomial(match i {
+                // Eq. (54): the CoM height rises by alpha_z at mid-step.
+                COM_Z => Polynomial::quintic_through_midpoint(
+                    s0,
+                    v0,
+                    d0,
+                    sm,
+                    def.com_height + def.com_bump,
+                    0.0,
+                    s1,
+                    v1,
+                    d1,
+                )?,
+                // Eq. (55): the swing sole reaches h_z at mid-step and lands with v_z.
+                SWING_Z => {
+                    Polynomial::quintic_through_midpoint(s0, v0, d0, sm, def.swing_height, 0.0, s1, v1, d1)?
+                }
+                // Eqs. (56)-(57): cubics from the exchange to the target.
+                _ => Polynomial::cubic_hermite(s0, v0, d0, s1, v1, d1)?,
+            }),
+        };
+        variables.push(ControlledVariable { profile, abscissa });
+    }
+    let n_external = usize::from(def.phase == Phase::Time);
+    let zmp = match def.zmp {
+        ZmpSpec::Fixed(x, y) => ZmpPath::fixed(x, y),
+        ZmpSpec::Path { x, y } => ZmpPath {
+            x: ControlledVariable {
+                profile: Profile::Polynomial(Polynomial::cubic_hermite(s0, x.0, 0.0, s1, x.1, 0.0)?),
+                abscissa,
+            },
+            y: ControlledVariable {
+                profile: Profile::Polynomial(Polynomial::quartic_through_midpoint(
+                    s0, y.0, 0.0, sm, y.1, s1, y.2, 0.0,
+                )?),
+                abscissa,
+            },
+        },
+    };
+    let (external, end) = match def.phase {
+        Phase::Time => (External::time(), StepEnd::Time(def.duration)),
+        Phase::Com => (External::none(), StepEnd::ComX { x_end: s1, t_max: 4.0 * def.duration }),
+    };
+    Ok(StepPlan { desired: DesiredMotion { variables, n_external }, zmp, external, end, start: post.state })
+}

@@ -1,0 +1,199 @@
+//! What a gait run produces: the sampled trajectory of every output step, placed in the
+//! world, and the figures that summarise it. The CLI writes these to files
+//! (`trajectory.csv`, `summary.json`, plots, animation); nothing here does I/O.
+
+/// Which foot is on the ground.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Stance {
+    /// Standing on the left sole.
+    Left,
+    /// Standing on the right sole.
+    Right,
+}
+
+impl Stance {
+    /// The other foot.
+    pub fn other(self) -> Stance {
+        match self {
+            Stance::Left => Stance::Right,
+            Stance::Right => Stance::Left,
+        }
+    }
+    /// `"left"` or `"right"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Stance::Left => "left",
+            Stance::Right => "right",
+        }
+    }
+}
+
+/// A planar pose on the ground: position and heading of a sole in the world.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct GroundPose {
+    /// x \[m\].
+    pub x: f64,
+    /// y \[m\].
+    pub y: f64,
+    /// Heading (rotation about z) \[rad\].
+    pub yaw: f64,
+}
+
+impl GroundPose {
+    /// A point given in this pose's frame, in the world.
+    pub fn to_world(&self, p: [f64; 2]) -> [f64; 2] {
+        let (s, c) = self.yaw.sin_cos();
+        [self.x + c * p[0] - s * p[1], self.y + s * p[0] + c * p[1]]
+    }
+    /// A vector (no translation) given in this pose's frame, in the world.
+    pub fn rotate(&self, v: [f64; 2]) -> [f64; 2] {
+        let (s, c) = self.yaw.sin_cos();
+        [c * v[0] - s * v[1], s * v[0] + c * v[1]]
+    }
+    /// The pose `other`, given in this pose's frame, in the world.
+    pub fn compose(&self, other: &GroundPose) -> GroundPose {
+        let [x, y] = self.to_world([other.x, other.y]);
+        GroundPose { x, y, yaw: self.yaw + other.yaw }
+    }
+}
+
+/// One sample of the gait, every quantity in the world frame except where said.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sample {
+    /// Time since the start of the first output step \[s\].
+    pub t: f64,
+    /// Step number, from 0.
+    pub step: usize,
+    /// Stance foot.
+    pub stance: Stance,
+    /// Stance sole in the world.
+    pub sole: GroundPose,
+    /// Pose of the URDF root link in the world: position and unit quaternion `[w, x, y, z]`.
+    pub base_position: [f64; 3],
+    /// Orientation of the URDF root link in the world.
+    pub base_quaternion: [f64; 4],
+    /// CoM \[m\].
+    pub com: [f64; 3],
+    /// ZMP of the complete model (RNEA on q, qd, qdd) \[m\].
+    pub zmp: [f64; 2],
+    /// Desired ZMP \[m\].
+    pub zmp_desired: [f64; 2],
+    /// Ground wrench on the stance foot in Sigma0 (the stance-sole frame), about its origin:
+    /// `[fx, fy, fz, mx, my, mz]` \[N, N m\].
+    pub wrench: [f64; 6],
+    /// Joint positions, URDF order \[rad, m\].
+    pub q: Vec<f64>,
+    /// Joint velocities.
+    pub dq: Vec<f64>,
+    /// Joint accelerations.
+    pub ddq: Vec<f64>,
+    /// Joint torques (RNEA).
+    pub tau: Vec<f64>,
+    /// World positions of every body frame origin (for stick-figure drawing), body order.
+    pub body_positions: Vec<[f64; 3]>,
+}
+
+/// A footprint: where a sole stood during one step, and its support polygon in the world.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Footprint {
+    /// Step number.
+    pub step: usize,
+    /// Which foot.
+    pub stance: Stance,
+    /// Sole pose.
+    pub sole: GroundPose,
+    /// Support polygon vertices in the world (counter-clockwise).
+    pub polygon: Vec<[f64; 2]>,
+}
+
+/// The result of the periodic-orbit search.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PeriodicReport {
+    /// True when the residual met the tolerance.
+    pub converged: bool,
+    /// Final residual (max norm).
+    pub residual: f64,
+    /// Newton iterations.
+    pub iterations: usize,
+    /// Residual after each iteration.
+    pub residual_history: Vec<f64>,
+    /// x+* just after the exchange, Sigma0 of the first step: `[x, y, xdot, ydot]`.
+    pub start_state: [f64; 4],
+    /// x-* just before the exchange, Sigma0 of the first step.
+    pub end_state: [f64; 4],
+    /// How periodicity was imposed: `"mirror"` (one step and its mirror image) or
+    /// `"two-step"` (the real left and right models).
+    pub method: String,
+}
+
+/// Contact and actuation figures over every sample of the gait.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Feasibility {
+    /// Max |ZMP(complete model) - ZMP desired| \[m\].
+    pub zmp_max_error: f64,
+    /// Min signed distance of the ZMP inside the sole polygon, minus the margin \[m\] (< 0:
+    /// outside).
+    pub zmp_min_margin: f64,
+    /// Min normal force \[N\].
+    pub fz_min: f64,
+    /// Max |F_tan| / F_z.
+    pub friction_ratio_max: f64,
+    /// Friction coefficient used.
+    pub friction: f64,
+    /// Min height of the swing sole before landing, over the interior of every step \[m\].
+    pub swing_min_height: f64,
+    /// Max |tau| per joint (URDF order) \[N m\].
+    pub torque_max_abs: Vec<(String, f64)>,
+    /// Joints over their URDF effort limit: name, max |tau|, limit.
+    pub torque_over_limit: Vec<(String, f64, f64)>,
+    /// Joints outside their URDF position limits: name, worst excursion (signed) \[rad\].
+    pub joint_limit_excursions: Vec<(String, f64)>,
+    /// Every impact's physical check, one per exchange with impact.
+    pub impacts: Vec<ImpactCheck>,
+}
+
+/// The physical checks of one impact.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ImpactCheck {
+    /// Normal impulse \[N s\] (must be > 0).
+    pub normal_impulse: f64,
+    /// |tangential impulse| / normal impulse (must be <= mu).
+    pub friction_ratio: f64,
+    /// Vertical velocity of the old stance sole just after the impact \[m/s\] (must be >= 0:
+    /// it leaves the ground).
+    pub takeoff_velocity: f64,
+}
+
+/// Everything a run produces.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GaitResult {
+    /// Robot name.
+    pub robot: String,
+    /// Joint names, URDF order.
+    pub joint_names: Vec<String>,
+    /// Body names (for the stick figure), body order of `Sample::body_positions`.
+    pub body_names: Vec<String>,
+    /// Parent of each body (`usize::MAX` for the root), for drawing links.
+    pub body_parents: Vec<usize>,
+    /// Robot mass \[kg\].
+    pub mass: f64,
+    /// `"essential"` or `"lip"`.
+    pub model: String,
+    /// `"time"` or `"com"`.
+    pub phase: String,
+    /// The periodic orbit.
+    pub periodic: PeriodicReport,
+    /// The 3D LIP periodic state for the same (first) step.
+    pub lip_end_state: [f64; 4],
+    /// Every sample, uniform dt, both ends of every step included.
+    pub samples: Vec<Sample>,
+    /// Footprints of the stance soles.
+    pub footprints: Vec<Footprint>,
+    /// Feasibility figures.
+    pub feasibility: Feasibility,
+    /// Number of output steps.
+    pub steps: usize,
+    /// Wall time of the solve \[s\].
+    pub solve_seconds: f64,
+}

@@ -1,0 +1,270 @@
+//! From a spec to a periodic orbit: the steps of the cycle, the LIP seed, the mirror search
+//! and its two-step refinement on the real models.
+
+use crate::cycle::{Cycle, CycleKind, SearchError, Solved};
+use crate::plan::StepDef;
+use crate::result::Stance;
+use crate::robot::WalkingRobot;
+use crate::spec::ZmpSpec;
+use crate::spec::{GaitSpec, SymmetryMethod};
+use crate::symmetry::mirror_state;
+use egait_essential::lip::{LipError, LipParameters, lip_periodic_step, lip_rhs};
+use egait_essential::ode::{OdeError, Options, Solution, integrate};
+use egait_essential::trajectory::Polynomial;
+use std::convert::Infallible;
+
+/// The cycle's step definitions: `(first stance, spec.steps[0])`, then
+/// `(other stance, spec.steps[1] or its mirror of steps[0])`.
+pub fn step_defs(spec: &GaitSpec, robot: &WalkingRobot) -> [StepDef; 2] {
+    let model = robot.left.task.model();
+    let first = spec.first_stance;
+    let second_spec = spec.steps.get(1).unwrap_or(&spec.steps[0]);
+    [
+        StepDef::resolve(&spec.steps[0], first, spec.phase, &robot.mirror, model),
+        StepDef::resolve(second_spec, first.other(), spec.phase, &robot.mirror, model),
+    ]
+}
+
+/// The 3D LIP periodic step of `def` (ZMP at the stance origin), in its stance's Sigma0:
+/// `(start, end)`.
+pub fn lip_periodic(
+    def: &StepDef,
+    gravity: f64,
+) -> Result<([f64; 4], [f64; 4]), egait_essential::lip::LipError> {
+    let lip = LipParameters::new(def.com_height, gravity)?;
+    let p = lip_periodic_step(&lip, def.landing[0], def.landing[1].abs(), def.duration)?;
+    Ok(match def.stance {
+        Stance::Right => (p.start, p.end),
+        Stance::Left => (mirror_state(p.start), mirror_state(p.end)),
+    })
+}
+
+/// The ZMP path of `def` as a function of time (the seed uses time even for virtual
+/// constraints).
+fn zmp_of_time(def: &StepDef) -> impl Fn(f64) -> [f64; 2] + use<> {
+    let t1 = def.duration;
+    let (px, py) = match def.zmp {
+        ZmpSpec::Fixed(x, y) => (None, [x, y]),
+        ZmpSpec::Path { x, y } => (
+            Some((
+                Polynomial::cubic_hermite(0.0, x.0, 0.0, t1, x.1, 0.0),
+                Polynomial::quartic_through_midpoint(0.0, y.0, 0.0, 0.5 * t1, y.1, t1, y.2, 0.0),
+            )),
+            [0.0, 0.0],
+        ),
+    };
+    move |t| match &px {
+        Some((Ok(x), Ok(y))) => [x.eval(t).value, y.eval(t).value],
+        _ => py,
+    }
+}
+
+/// The 3D LIP's periodic step for `def`'s ZMP path (fixed or moving), through the same
+/// exchange as a straight step (`x+ = x- - S`, `xdot+ = xdot-`, `y+ = D - y-`,
+/// `ydot+ = -ydot-`, D signed by the stance): the LIP is linear, so its periodic state
+/// solves two 2 x 2 systems built from the homogeneous solution and one particular solution
+/// (integrated with the ZMP path). Returns the periodic step's dense solution from t = 0.
+pub fn lip_orbit(def: &StepDef, gravity: f64, ode: &Options) -> Result<Solution<4>, SeedError> {
+    let lip = LipParameters::new(def.com_height, gravity)?;
+    let zmp = zmp_of_time(def);
+    let rhs = |t: f64, s: &[f64; 4]| Ok::<_, Infallible>(lip_rhs(s, zmp(t), &lip));
+    let t1 = def.duration;
+    let particular = integrate(rhs, 0.0, [0.0; 4], t1, ode)?.final_state();
+    let w = lip.omega();
+    let (c, sh) = ((w * t1).cosh(), (w * t1).sinh());
+    let solve2 = |a: [[f64; 2]; 2], b: [f64; 2]| {
+        let det = a[0][0] * a[1][1] - a[0][1] * a[1][0];
+        [(b[0] * a[1][1] - a[0][1] * b[1]) / det, (a[0][0] * b[1] - a[1][0] * b[0]) / det]
+    };
+    let [x0, v0] =
+        solve2([[c - 1.0, sh / w], [w * sh, c - 1.0]], [def.landing[0] - particular[0], -particular[2]]);
+    let [y0, u0] =
+        solve2([[1.0 + c, sh / w], [w * sh, 1.0 + c]], [def.landing[1] - particular[1], -particular[3]]);
+    Ok(integrate(rhs, 0.0, [x0, y0, v0, u0], t1, ode)?)
+}
+
+/// Why the LIP seed could not be computed.
+#[derive(Debug, Clone, thiserror::Error)]
+pub enum SeedError {
+    /// Bad LIP parameters.
+    #[error(transparent)]
+    Lip(#[from] LipError),
+    /// The LIP integration failed.
+    #[error(transparent)]
+    Ode(#[from] OdeError<Infallible>),
+}
+
+/// What the search found, and how.
+#[derive(Debug, Clone)]
+pub struct Orbit {
+    /// The converged cycle: one step (mirror) or two.
+    pub solved: Solved,
+    /// The step definitions of the cycle.
+    pub defs: Vec<StepDef>,
+    /// `"mirror"`, `"two-step"` or `"mirror + two-step"`.
+    pub method: String,
+    /// Iterations over both searches.
+    pub iterations: usize,
+    /// Residual history over both searches.
+    pub history: Vec<f64>,
+}
+
+/// Finds the periodic orbit of the spec's steps on `robot`: directly from the LIP seed
+/// and, when that fails, by continuation from the same gait without its refinements.
+pub fn find_orbit(spec: &GaitSpec, robot: &WalkingRobot) -> Result<Orbit, SearchError> {
+    let direct = match find_orbit_from(spec, robot, None) {
+        Ok(orbit) => return Ok(orbit),
+        Err(e) => e,
+    };
+    continuation(spec, robot).map_err(|(reached, last)| SearchError::Continuation {
+        direct: Box::new(direct),
+        reached,
+        last: Box::new(last),
+    })
+}
+
+/// The spec with its refinements scaled by `lambda` in [0, 1]: ZMP offsets and path, CoM
+/// bump, landing velocity, landing yaw and pelvis targets. At 0 the steps keep their length,
+/// width, duration, heights and posture, with the ZMP at the stance origin: the problem
+/// closest to the LIP, where its seed works.
+pub fn scaled_spec(spec: &GaitSpec, lambda: f64) -> GaitSpec {
+    let mut s = spec.clone();
+    for step in &mut s.steps {
+        step.zmp = match step.zmp {
+            ZmpSpec::Fixed(x, y) => ZmpSpec::Fixed(lambda * x, lambda * y),
+            ZmpSpec::Path { x, y } => ZmpSpec::Path {
+                x: (lambda * x.0, lambda * x.1),
+                y: (lambda * y.0, lambda * y.1, lambda * y.2),
+            },
+        };
+        step.com_bump *= lambda;
+        step.landing_velocity *= lambda;
+        step.foot_yaw_end *= lambda;
+        step.pelvis_end =
+            (lambda * step.pelvis_end.0, lambda * step.pelvis_end.1, lambda * step.pelvis_end.2);
+    }
+    s
+}
+
+/// Continuation in `lambda` from 0 to 1 ([`scaled_spec`]), each solution seeding the next,
+/// the increment halved when a stage fails.
+/// On failure: how far lambda got, and the failure beyond it.
+fn continuation(spec: &GaitSpec, robot: &WalkingRobot) -> Result<Orbit, (f64, SearchError)> {
+    let mut seed = None;
+    let (mut done, mut increment) = (0.0_f64, 0.25_f64);
+    let mut lambda = 0.0;
+    let (mut iterations, mut history) = (0, Vec::new());
+    loop {
+        match find_orbit_from(&scaled_spec(spec, lambda), robot, seed.clone()) {
+            Ok(orbit) => {
+                iterations += orbit.iterations;
+                history.extend(&orbit.history);
+                if lambda >= 1.0 {
+                    let method = format!("{} (continuation in {} stages)", orbit.method, history.len());
+                    return Ok(Orbit { method, iterations, history, ..orbit });
+                }
+                seed = Some(orbit.solved.z);
+                done = lambda;
+                increment = (increment * 1.5).min(0.5);
+                lambda = (done + increment).min(1.0);
+            }
+            Err(e) => {
+                if seed.is_none() {
+                    return Err((0.0, e));
+                }
+                increment *= 0.5;
+                if increment < 1.0 / 64.0 {
+                    return Err((done, e));
+                }
+                lambda = done + increment;
+            }
+        }
+    }
+}
+
+/// One search at the spec's parameters, from `seed` (unknowns of the final cycle) or the
+/// LIP.
+pub fn find_orbit_from(
+    spec: &GaitSpec,
+    robot: &WalkingRobot,
+    seed: Option<Vec<f64>>,
+) -> Result<Orbit, SearchError> {
+    let [first, second] = step_defs(spec, robot);
+    let ode = Options::with_tolerances(spec.solver.rtol, spec.solver.atol);
+    let g = spec.gravity;
+    let seed_of = |def: &StepDef| lip_orbit(def, g, &ode).map_err(|e| SearchError::Seed(e.to_string()));
+    let seeds = [seed_of(&first)?, seed_of(&second)?];
+    let lip_state = |k: usize, t: f64| seeds[k].state_at(t).unwrap_or_else(|_| seeds[k].final_state());
+    let (tol, max_it, k) = (spec.solver.tolerance, spec.solver.max_iterations, spec.solver.segments);
+    let two_specs = spec.steps.len() == 2;
+    let method = if two_specs { SymmetryMethod::TwoStep } else { spec.solver.symmetry };
+    let two_step = |seed: Option<Vec<f64>>| -> Result<Solved, SearchError> {
+        let mut cycle = Cycle::new(
+            robot,
+            vec![first.clone(), second.clone()],
+            None,
+            CycleKind::Sequence,
+            spec.impact,
+            k,
+            ode,
+        );
+        let seed = seed.unwrap_or_else(|| cycle.lip_seed(lip_state));
+        cycle.solve(seed, tol, max_it)
+    };
+    let two_step_len = 2 * 4 * k;
+    match (method, seed) {
+        (SymmetryMethod::TwoStep, seed) => {
+            let solved = two_step(seed)?;
+            let (iterations, history) = (solved.iterations, solved.history.clone());
+            Ok(Orbit { solved, defs: vec![first, second], method: "two-step".into(), iterations, history })
+        }
+        (SymmetryMethod::MirrorThenTwoStep, Some(seed)) if seed.len() == two_step_len => {
+            let solved = two_step(Some(seed))?;
+            let (iterations, history) = (solved.iterations, solved.history.clone());
+            Ok(Orbit {
+                solved,
+                defs: vec![first, second],
+                method: "mirror + two-step".into(),
+                iterations,
+                history,
+            })
+        }
+        (SymmetryMethod::Mirror | SymmetryMethod::MirrorThenTwoStep, seed) => {
+            let mut cycle = Cycle::new(
+                robot,
+                vec![first.clone()],
+                Some(second.clone()),
+                CycleKind::Mirror,
+                spec.impact,
+                k,
+                ode,
+            );
+            let seed = seed.unwrap_or_else(|| cycle.lip_seed(|_, t| lip_state(0, t)));
+            let mirror = cycle.solve(seed, tol, max_it)?;
+            if method == SymmetryMethod::Mirror {
+                let (iterations, history) = (mirror.iterations, mirror.history.clone());
+                return Ok(Orbit {
+                    solved: mirror,
+                    defs: vec![first],
+                    method: "mirror".into(),
+                    iterations,
+                    history,
+                });
+            }
+            // The second step's unknowns: the mirror image of the first's.
+            let mut z = mirror.z.clone();
+            z.extend(mirror.z.chunks(4).flat_map(|b| mirror_state([b[0], b[1], b[2], b[3]])));
+            let solved = two_step(Some(z))?;
+            let iterations = mirror.iterations + solved.iterations;
+            let mut history = mirror.history.clone();
+            history.extend(&solved.history);
+            Ok(Orbit {
+                solved,
+                defs: vec![first, second],
+                method: "mirror + two-step".into(),
+                iterations,
+                history,
+            })
+        }
+    }
+}

@@ -1,0 +1,34 @@
+//! The gait spec (RON): types, parsing with positions, validation against the robot.
+//!
+//! [`load_spec`] reads a spec file, loads the robot it names and validates them together;
+//! [`parse_spec`] and [`validate`] are the two halves. Every error is a [`SpecError`] whose
+//! message names the file, line and column, the field, the offending value and what would be
+//! accepted (exit code 2); legal but odd settings are [`SpecWarning`]s. Fields, units and
+//! defaults: `specs/README.md`.
+//!
+//! ```
+//! use egait_gait::spec::load_spec_str;
+//!
+//! let text = r#"(
+//!     steps: [(length: 0.3, width: 0.15, duration: -0.5, com_height: 0.65, swing_height: 0.05)],
+//! )"#;
+//! let err = load_spec_str(text, "walk.ron").unwrap_err();
+//! assert_eq!(
+//!     err.to_string(),
+//!     "walk.ron:2:40: `steps[0].duration` = -0.5: must be > 0; accepted: a finite number > 0 [s]"
+//! );
+//! ```
+
+mod error;
+mod fields;
+mod load;
+mod parse;
+mod source;
+pub mod types;
+mod validate;
+
+pub use error::{NameKind, SpecError, SpecWarning};
+pub use load::{DEFAULT_SPEC, DEFAULT_SPEC_NAME, LoadedSpec, load_robot, load_spec, load_spec_str};
+pub use parse::parse_spec;
+pub use types::*;
+pub use validate::{MAX_OUTPUT_STEPS, MAX_SAMPLES, MAX_SEGMENTS, validate};

@@ -1,0 +1,643 @@
+//! Validation of a parsed spec against itself and against the robot: ranges, combinations
+//! of options, the sole polygon, and every link and joint name.
+
+use super::error::{NameKind, SpecError, SpecWarning, closest};
+use super::fields::accepted;
+use super::source::{LineCol, SourceMap, strip_bom};
+use super::types::{
+    GaitSpec, JointTarget, ModelKind, Phase, SoleFrame, StepSpec, SwingShape, SymmetryMethod, ZmpSpec,
+};
+use egait_rbd::urdf::{JointType, UrdfRobot};
+use std::path::Path;
+
+/// Most samples a run may write (all output steps together).
+pub const MAX_SAMPLES: f64 = 1e7;
+/// Most output steps.
+pub const MAX_OUTPUT_STEPS: usize = 10_000;
+/// Most shooting segments per step.
+pub const MAX_SEGMENTS: usize = 1000;
+
+/// Validates a parsed spec against `robot`, the URDF it names. `file` and `text` (the spec
+/// as written) place each error on its field: the line and column of the field's key, or
+/// of its nearest written parent when the field is defaulted.
+///
+/// Checks: 1 or 2 steps; every number finite and in range (step length and width >= 0,
+/// duration, CoM height, friction, gravity, tolerances > 0, swing height >= 0, landing
+/// velocity <= 0, `sample_period` in (0, shortest duration], `output_steps`, `segments`,
+/// `max_iterations` >= 1); the sole polygon convex, counter-clockwise, with at least 3
+/// vertices, around the origin; `phase: Com` needs `swing: Polynomial`; `model: Lip` needs
+/// `phase: Time`; two steps need `solver.symmetry: TwoStep` or `MirrorThenTwoStep`; the
+/// pelvis and sole links exist; every `upper_body` joint exists, moves, is off the legs and
+/// appears once per step; `mirror_pairs` name joints; `foot_yaw_start`, when given, is the
+/// yaw the previous step lands with.
+///
+/// Returns the warnings: `impact: true` with a cycloid swing (which lands with zero velocity:
+/// no impact), fields a cycloid swing ignores, upper-body targets outside the URDF's limits,
+/// durations that are no whole number of sample periods.
+pub fn validate(
+    spec: &GaitSpec,
+    robot: &UrdfRobot,
+    file: &Path,
+    text: &str,
+) -> Result<Vec<SpecWarning>, SpecError> {
+    let text = strip_bom(text);
+    let mut check = Check { file, text, map: SourceMap::new(text), warnings: Vec::new() };
+    check.name(spec)?;
+    check.step_count(spec)?;
+    check.numbers(spec)?;
+    check.polygon(spec)?;
+    check.options(spec)?;
+    check.robot_names(spec, robot)?;
+    check.foot_yaw(spec)?;
+    check.limit_warnings(spec, robot);
+    check.sampling_warnings(spec);
+    Ok(check.warnings)
+}
+
+/// How a number must lie.
+#[derive(Clone, Copy)]
+enum Range {
+    Finite,
+    NonNegative,
+    Positive,
+    NonPositive,
+}
+
+/// `{:?}` of a float: `0.5`, `-1e-12`, `NaN`, `inf`, never 300 digits.
+fn num(v: f64) -> String {
+    format!("{v:?}")
+}
+
+struct Check<'a> {
+    file: &'a Path,
+    text: &'a str,
+    map: SourceMap,
+    warnings: Vec<SpecWarning>,
+}
+
+impl Check<'_> {
+    /// Where `path` is written (its key), and whether it is written at all.
+    fn locate(&self, path: &str) -> (LineCol, bool) {
+        match self.map.find(self.text, path) {
+            Some(found) => (found.at, found.exact),
+            None => (LineCol { line: 1, column: 1 }, false),
+        }
+    }
+
+    fn error(
+        &self,
+        path: &str,
+        value: String,
+        message: impl Into<String>,
+        accept: impl Into<String>,
+    ) -> SpecError {
+        let (at, written) = self.locate(path);
+        SpecError::Field {
+            file: self.file.into(),
+            line: at.line,
+            column: at.column,
+            field: path.into(),
+            value: if written { value } else { format!("{value} (default)") }.into(),
+            message: message.into().into(),
+            accepted: accept.into().into(),
+        }
+    }
+
+    /// An error whose accepted text is the field's own description.
+    fn bad(&self, path: &str, value: String, message: impl Into<String>) -> SpecError {
+        self.error(path, value, message, accepted(path))
+    }
+
+    fn unknown(
+        &self,
+        path: &str,
+        kind: NameKind,
+        name: &str,
+        among: &'static str,
+        available: Vec<String>,
+    ) -> SpecError {
+        let (at, _) = self.locate(path);
+        SpecError::UnknownName {
+            file: self.file.into(),
+            line: at.line,
+            column: at.column,
+            field: path.into(),
+            kind,
+            name: name.into(),
+            suggestion: closest(name, available.iter().map(String::as_str)).map(String::into_boxed_str),
+            among,
+            available: available.into(),
+        }
+    }
+
+    fn warn(&mut self, path: &str, message: String) {
+        let (at, _) = self.locate(path);
+        self.warnings.push(SpecWarning {
+            file: self.file.to_owned(),
+            line: at.line,
+            column: at.column,
+            field: path.to_owned(),
+            message,
+        });
+    }
+
+    fn number(&self, path: &str, v: f64, range: Range) -> Result<(), SpecError> {
+        if !v.is_finite() {
+            return Err(self.bad(path, num(v), "not a finite number"));
+        }
+        let (ok, rule) = match range {
+            Range::Finite => (true, ""),
+            Range::NonNegative => (v >= 0.0, "must be >= 0"),
+            Range::Positive => (v > 0.0, "must be > 0"),
+            Range::NonPositive => (v <= 0.0, "must be <= 0"),
+        };
+        if ok { Ok(()) } else { Err(self.bad(path, num(v), rule)) }
+    }
+
+    fn name(&self, spec: &GaitSpec) -> Result<(), SpecError> {
+        let Some(name) = &spec.name else { return Ok(()) };
+        let bad = name.is_empty()
+            || name == "."
+            || name == ".."
+            || name.chars().any(|c| c == '/' || c == '\\' || c.is_control());
+        if bad {
+            return Err(self.bad(
+                "name",
+                format!("{name:?}"),
+                "not usable as a folder name (the default output is out/<name>)",
+            ));
+        }
+        Ok(())
+    }
+
+    fn step_count(&self, spec: &GaitSpec) -> Result<(), SpecError> {
+        let n = spec.steps.len();
+        if n == 0 || n > 2 {
+            return Err(self.bad("steps", format!("{n} steps"), "a gait has 1 or 2 distinct steps"));
+        }
+        Ok(())
+    }
+
+    fn numbers(&self, spec: &GaitSpec) -> Result<(), SpecError> {
+        use Range::*;
+        for (i, (x, y)) in spec.sole_polygon.iter().enumerate() {
+            self.number(&format!("sole_polygon[{i}].0"), *x, Finite)?;
+            self.number(&format!("sole_polygon[{i}].1"), *y, Finite)?;
+        }
+        for (side, sole) in [("left", &spec.soles.left), ("right", &spec.soles.right)] {
+            if let SoleFrame::Offset { xyz, .. } = sole {
+                for (k, v) in [xyz.0, xyz.1, xyz.2].into_iter().enumerate() {
+                    self.number(&format!("soles.{side}.xyz.{k}"), v, Finite)?;
+                }
+            }
+        }
+        self.number("zmp_margin", spec.zmp_margin, NonNegative)?;
+        self.number("friction", spec.friction, Positive)?;
+        self.number("gravity", spec.gravity, Positive)?;
+        self.number("sample_period", spec.sample_period, Positive)?;
+        for (i, step) in spec.steps.iter().enumerate() {
+            self.step_numbers(i, step)?;
+        }
+        let shortest = spec.steps.iter().map(|s| s.duration).fold(f64::INFINITY, f64::min);
+        if spec.sample_period > shortest {
+            return Err(self.error(
+                "sample_period",
+                num(spec.sample_period),
+                format!("longer than the shortest step ({} s)", num(shortest)),
+                format!("a finite number in (0, {}] [s]", num(shortest)),
+            ));
+        }
+        if spec.output_steps == 0 || spec.output_steps > MAX_OUTPUT_STEPS {
+            return Err(self.error(
+                "output_steps",
+                spec.output_steps.to_string(),
+                "out of range",
+                format!("a whole number from 1 to {MAX_OUTPUT_STEPS}"),
+            ));
+        }
+        let longest = spec.steps.iter().map(|s| s.duration).fold(0.0, f64::max);
+        let samples = spec.output_steps as f64 * (longest / spec.sample_period + 1.0);
+        if samples > MAX_SAMPLES {
+            return Err(self.error(
+                "sample_period",
+                num(spec.sample_period),
+                format!("{} output steps would make about {samples:.3e} samples", spec.output_steps),
+                format!(
+                    "a period of at least {} s here (at most {MAX_SAMPLES:.0e} samples), or fewer output_steps",
+                    num(spec.output_steps as f64 * longest / MAX_SAMPLES)
+                ),
+            ));
+        }
+        let s = &spec.solver;
+        self.number("solver.rtol", s.rtol, Positive)?;
+        self.number("solver.atol", s.atol, Positive)?;
+        self.number("solver.tolerance", s.tolerance, Positive)?;
+        if s.max_iterations == 0 {
+            return Err(self.bad("solver.max_iterations", "0".into(), "must be >= 1"));
+        }
+        if s.segments == 0 || s.segments > MAX_SEGMENTS {
+            return Err(self.bad("solver.segments", s.segments.to_string(), "out of range"));
+        }
+        Ok(())
+    }
+
+    fn step_numbers(&self, i: usize, step: &StepSpec) -> Result<(), SpecError> {
+        use Range::*;
+        let p = |f: &str| format!("steps[{i}].{f}");
+        self.number(&p("length"), step.length, NonNegative)?;
+        self.number(&p("width"), step.width, NonNegative)?;
+        self.number(&p("duration"), step.duration, Positive)?;
+        self.number(&p("com_height"), step.com_height, Positive)?;
+        self.number(&p("swing_height"), step.swing_height, NonNegative)?;
+        self.number(&p("foot_yaw_end"), step.foot_yaw_end, Finite)?;
+        if let Some(yaw) = step.foot_yaw_start {
+            self.number(&p("foot_yaw_start"), yaw, Finite)?;
+        }
+        self.number(&p("com_bump"), step.com_bump, Finite)?;
+        if step.com_height + step.com_bump <= 0.0 {
+            return Err(self.bad(
+                &p("com_bump"),
+                num(step.com_bump),
+                format!("puts the CoM at mid-step below the ground (com_height {})", num(step.com_height)),
+            ));
+        }
+        self.number(&p("landing_velocity"), step.landing_velocity, NonPositive)?;
+        match &step.zmp {
+            ZmpSpec::Fixed(x, y) => {
+                self.number(&p("zmp.0"), *x, Finite)?;
+                self.number(&p("zmp.1"), *y, Finite)?;
+            }
+            ZmpSpec::Path { x, y } => {
+                for (k, v) in [x.0, x.1].into_iter().enumerate() {
+                    self.number(&p(&format!("zmp.x.{k}")), v, Finite)?;
+                }
+                for (k, v) in [y.0, y.1, y.2].into_iter().enumerate() {
+                    self.number(&p(&format!("zmp.y.{k}")), v, Finite)?;
+                }
+            }
+        }
+        let (r, pi, yaw) = step.pelvis_end;
+        for (k, v) in [r, pi, yaw].into_iter().enumerate() {
+            self.number(&p(&format!("pelvis_end.{k}")), v, Finite)?;
+        }
+        for (j, (_, target)) in step.upper_body.iter().enumerate() {
+            match target {
+                JointTarget::Constant(v) => self.number(&p(&format!("upper_body[{j}].1.0")), *v, Finite)?,
+                JointTarget::Ramp(a, b) => {
+                    self.number(&p(&format!("upper_body[{j}].1.0")), *a, Finite)?;
+                    self.number(&p(&format!("upper_body[{j}].1.1")), *b, Finite)?;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Convex, counter-clockwise, at least 3 vertices, the origin strictly inside.
+    fn polygon(&self, spec: &GaitSpec) -> Result<(), SpecError> {
+        let poly = &spec.sole_polygon;
+        let n = poly.len();
+        let show = || {
+            let v: Vec<String> = poly.iter().map(|(x, y)| format!("({}, {})", num(*x), num(*y))).collect();
+            format!("[{}]", v.join(", "))
+        };
+        if n < 3 {
+            return Err(self.bad("sole_polygon", show(), format!("{n} vertices do not make a polygon")));
+        }
+        let vertex = |k: usize| poly.get(k % n).copied().unwrap_or((0.0, 0.0));
+        let cross = |a: (f64, f64), b: (f64, f64), c: (f64, f64)| {
+            (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0)
+        };
+        let area2: f64 = (0..n).map(|k| cross((0.0, 0.0), vertex(k), vertex(k + 1))).sum();
+        if area2.is_nan() || area2 <= 0.0 {
+            return Err(self.bad(
+                "sole_polygon",
+                show(),
+                "the vertices run clockwise (or enclose no area); list them counter-clockwise",
+            ));
+        }
+        for k in 0..n {
+            let turn = cross(vertex(k), vertex(k + 1), vertex(k + 2));
+            if turn.is_nan() || turn <= 0.0 {
+                let path = format!("sole_polygon[{}]", (k + 1) % n);
+                let (x, y) = vertex(k + 1);
+                return Err(self.error(
+                    &path,
+                    format!("({}, {})", num(x), num(y)),
+                    "the polygon is not strictly convex at this vertex (a right turn, or three vertices in line)",
+                    accepted("sole_polygon"),
+                ));
+            }
+        }
+        // Every edge leaves the origin on its left and the vertices wind once around it.
+        let mut winding = 0.0;
+        for k in 0..n {
+            let (a, b) = (vertex(k), vertex(k + 1));
+            let c = a.0 * b.1 - a.1 * b.0;
+            if c <= 0.0 {
+                return Err(self.error(
+                    "sole_polygon",
+                    show(),
+                    format!("the origin (the sole frame's origin) is not inside the polygon: the edge from vertex {k} to vertex {} leaves it out", (k + 1) % n),
+                    accepted("sole_polygon"),
+                ));
+            }
+            winding += c.atan2(a.0 * b.0 + a.1 * b.1);
+        }
+        if (winding - std::f64::consts::TAU).abs() > 1e-6 {
+            return Err(self.bad(
+                "sole_polygon",
+                show(),
+                "the vertices wind more than once around the origin",
+            ));
+        }
+        Ok(())
+    }
+
+    fn options(&mut self, spec: &GaitSpec) -> Result<(), SpecError> {
+        if spec.model == ModelKind::Lip && spec.phase != Phase::Time {
+            return Err(self.error(
+                "phase",
+                "Com".into(),
+                "the 3D LIP generates the CoM against time",
+                "`phase: Time` with `model: Lip`, or `model: Essential` with `phase: Com`",
+            ));
+        }
+        if spec.steps.len() == 2 && spec.solver.symmetry == SymmetryMethod::Mirror {
+            return Err(self.error(
+                "solver.symmetry",
+                "Mirror".into(),
+                "two different steps (S1, S2) cannot be the mirror image of each other",
+                "`TwoStep` or `MirrorThenTwoStep` with two steps (or a single step with `Mirror`)",
+            ));
+        }
+        for (i, step) in spec.steps.iter().enumerate() {
+            let cycloid = step.swing == SwingShape::Cycloid;
+            let swing = format!("steps[{i}].swing");
+            if spec.phase == Phase::Com && cycloid {
+                return Err(self.error(
+                    &swing,
+                    "Cycloid".into(),
+                    "a cycloid is a law of time; with `phase: Com` the trajectories are polynomials of the CoM x",
+                    "`swing: Polynomial` with `phase: Com`, or `phase: Time`",
+                ));
+            }
+            if cycloid && spec.impact {
+                self.warn(
+                    "impact",
+                    format!(
+                        "`impact: true` with `{swing}: Cycloid`: the cycloid lands the swing foot with zero velocity, so the impact changes nothing; use `swing: Polynomial` with a negative `landing_velocity` for an impact"
+                    ),
+                );
+            }
+            if cycloid && step.com_bump != 0.0 {
+                self.warn(
+                    &format!("steps[{i}].com_bump"),
+                    format!(
+                        "ignored with `swing: Cycloid` (the CoM height stays at com_height); it is {}",
+                        num(step.com_bump)
+                    ),
+                );
+            }
+            if cycloid && step.landing_velocity != 0.0 {
+                self.warn(
+                    &format!("steps[{i}].landing_velocity"),
+                    format!(
+                        "ignored with `swing: Cycloid` (the cycloid lands with zero velocity); it is {}",
+                        num(step.landing_velocity)
+                    ),
+                );
+            }
+            if spec.model == ModelKind::Lip && step.com_bump != 0.0 && !cycloid {
+                self.warn(
+                    &format!("steps[{i}].com_bump"),
+                    "the 3D LIP assumes a constant CoM height: with a CoM bump, the LIP's CoM no longer puts the complete model's ZMP where asked".into(),
+                );
+            }
+        }
+        Ok(())
+    }
+
+    fn robot_names(&self, spec: &GaitSpec, robot: &UrdfRobot) -> Result<(), SpecError> {
+        let links: Vec<String> = robot.links.iter().map(|l| l.name.clone()).collect();
+        let link = |path: &str, name: &str| -> Result<usize, SpecError> {
+            robot
+                .link_index(name)
+                .ok_or_else(|| self.unknown(path, NameKind::Link, name, "its links", links.clone()))
+        };
+        let pelvis = link("pelvis", &spec.pelvis)?;
+        let sole_link = |side: &str, sole: &SoleFrame| match sole {
+            SoleFrame::Frame(name) => link(&format!("soles.{side}"), name).map(|i| (i, name.clone())),
+            SoleFrame::Offset { link: name, .. } => {
+                link(&format!("soles.{side}.link"), name).map(|i| (i, name.clone()))
+            }
+        };
+        let (left, left_name) = sole_link("left", &spec.soles.left)?;
+        let (right, right_name) = sole_link("right", &spec.soles.right)?;
+        if left == right {
+            return Err(self.error(
+                "soles.right",
+                format!("{right_name:?}"),
+                "the left and right soles are on the same link",
+                "a link of the right foot, different from the left sole's",
+            ));
+        }
+        for (side, index, name) in [("left", left, &left_name), ("right", right, &right_name)] {
+            if index == pelvis {
+                return Err(self.error(
+                    "pelvis",
+                    format!("{:?}", spec.pelvis),
+                    format!("the pelvis is the {side} sole's link `{name}`"),
+                    "the link between the legs whose orientation is controlled, e.g. \"body\" on ROMEO",
+                ));
+            }
+        }
+        let left_chain = chain(robot, pelvis, left);
+        let right_chain = chain(robot, pelvis, right);
+        let leg = |j: usize| {
+            if left_chain.contains(&j) {
+                Some(("left", &left_name))
+            } else if right_chain.contains(&j) {
+                Some(("right", &right_name))
+            } else {
+                None
+            }
+        };
+        let movable: Vec<String> = robot
+            .joints
+            .iter()
+            .enumerate()
+            .filter(|(j, joint)| joint.kind != JointType::Fixed && leg(*j).is_none())
+            .map(|(_, joint)| joint.name.clone())
+            .collect();
+        let all_joints: Vec<String> = robot.joints.iter().map(|j| j.name.clone()).collect();
+        let joint_index = |name: &str| robot.joints.iter().position(|j| j.name == name);
+        for (i, step) in spec.steps.iter().enumerate() {
+            for (k, (name, _)) in step.upper_body.iter().enumerate() {
+                let path = format!("steps[{i}].upper_body[{k}]");
+                let Some(j) = joint_index(name) else {
+                    return Err(self.unknown(
+                        &path,
+                        NameKind::Joint,
+                        name,
+                        "its moving joints off the legs",
+                        movable.clone(),
+                    ));
+                };
+                let moving = format!("a moving joint off the legs: {}", movable.join(", "));
+                if robot.joints.get(j).is_some_and(|joint| joint.kind == JointType::Fixed) {
+                    return Err(self.error(
+                        &path,
+                        format!("{name:?}"),
+                        "a fixed joint has no angle to set",
+                        moving,
+                    ));
+                }
+                if let Some((side, sole)) = leg(j) {
+                    return Err(self.error(
+                        &path,
+                        format!("{name:?}"),
+                        format!(
+                            "a leg joint (on the chain from the pelvis `{}` to the {side} sole `{sole}`): the legs follow from the CoM, the swing sole and the pelvis",
+                            spec.pelvis
+                        ),
+                        moving,
+                    ));
+                }
+                if let Some(first) = step.upper_body.iter().take(k).position(|(n, _)| n == name) {
+                    return Err(self.error(
+                        &path,
+                        format!("{name:?}"),
+                        format!("given twice in this step (also at steps[{i}].upper_body[{first}])"),
+                        "each joint at most once per step",
+                    ));
+                }
+            }
+        }
+        for (k, (a, b)) in spec.mirror_pairs.iter().enumerate() {
+            for (side, name) in [(0, a), (1, b)] {
+                if joint_index(name).is_none() {
+                    return Err(self.unknown(
+                        &format!("mirror_pairs[{k}].{side}"),
+                        NameKind::Joint,
+                        name,
+                        "its joints",
+                        all_joints.clone(),
+                    ));
+                }
+            }
+            if a == b {
+                return Err(self.error(
+                    &format!("mirror_pairs[{k}]"),
+                    format!("({a:?}, {b:?})"),
+                    "a joint paired with itself",
+                    "two different joints (\"LeftJoint\", \"RightJoint\")",
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn foot_yaw(&self, spec: &GaitSpec) -> Result<(), SpecError> {
+        let n = spec.steps.len();
+        for (i, step) in spec.steps.iter().enumerate() {
+            let Some(start) = step.foot_yaw_start else { continue };
+            let previous = (i + n - 1) % n;
+            let Some(expected) = spec.steps.get(previous).map(|s| s.foot_yaw_end) else { continue };
+            if (start - expected).abs() > 1e-9 {
+                return Err(self.error(
+                    &format!("steps[{i}].foot_yaw_start"),
+                    num(start),
+                    format!(
+                        "the swing foot lifts off with the yaw the previous step (steps[{previous}]) lands it with, {} rad (a step's start comes from the exchange)",
+                        num(expected)
+                    ),
+                    format!("`None` or {} (steps[{previous}].foot_yaw_end)", num(expected)),
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn sampling_warnings(&mut self, spec: &GaitSpec) {
+        for (i, step) in spec.steps.iter().enumerate() {
+            let r = step.duration / spec.sample_period;
+            if (r - r.round()).abs() > 1e-6 * r.max(1.0) {
+                self.warn(
+                    &format!("steps[{i}].duration"),
+                    format!(
+                        "{} s is not a whole number of sample periods ({} s): the last sample of the step falls short of its end",
+                        num(step.duration),
+                        num(spec.sample_period)
+                    ),
+                );
+            }
+        }
+    }
+
+    /// Upper-body targets outside the URDF's joint limits (reported by the run, fatal only
+    /// with `fail_on.joint_limits`).
+    fn limit_warnings(&mut self, spec: &GaitSpec, robot: &UrdfRobot) {
+        for (i, step) in spec.steps.iter().enumerate() {
+            for (k, (name, target)) in step.upper_body.iter().enumerate() {
+                let Some(limits) = robot.joints.iter().find(|j| &j.name == name).and_then(|j| j.limits)
+                else {
+                    continue;
+                };
+                let values = match target {
+                    JointTarget::Constant(v) => vec![*v],
+                    JointTarget::Ramp(a, b) => vec![*a, *b],
+                };
+                for v in values {
+                    if v < limits.lower || v > limits.upper {
+                        self.warn(
+                            &format!("steps[{i}].upper_body[{k}]"),
+                            format!(
+                                "target {} rad of `{name}` is outside its URDF limits [{}, {}]; reported by the run, fatal with `fail_on.joint_limits`",
+                                num(v),
+                                num(limits.lower),
+                                num(limits.upper)
+                            ),
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The joints on the URDF tree path between links `a` and `b` (through their lowest common
+/// ancestor), by index.
+fn chain(robot: &UrdfRobot, a: usize, b: usize) -> Vec<usize> {
+    // parent[link] = the joint whose child is `link`.
+    let mut parent = vec![None; robot.links.len()];
+    for (j, joint) in robot.joints.iter().enumerate() {
+        if let Some(slot) = parent.get_mut(joint.child) {
+            *slot = Some(j);
+        }
+    }
+    // The links and joints from `link` up to the root; bounded against malformed trees.
+    let up = |mut link: usize| {
+        let mut path = vec![(link, None)];
+        for _ in 0..robot.links.len() {
+            let Some(j) = parent.get(link).copied().flatten() else { break };
+            let Some(joint) = robot.joints.get(j) else { break };
+            path.push((joint.parent, Some(j)));
+            link = joint.parent;
+        }
+        path
+    };
+    let from_a = up(a);
+    let from_b = up(b);
+    let mut joints = Vec::new();
+    // Climb from `a` to the first link on `b`'s way up, then down `b`'s side.
+    for (link, joint) in &from_a {
+        if let Some(j) = joint {
+            joints.push(*j);
+        }
+        if let Some(pos) = from_b.iter().position(|(l, _)| l == link) {
+            joints.extend(from_b.iter().take(pos + 1).filter_map(|(_, j)| *j));
+            return joints;
+        }
+    }
+    joints
+}

@@ -1,0 +1,241 @@
+//! Mutated shipped specs and random text never make parsing or validation panic: the
+//! answer is a spec or a [`SpecError`] with a message.
+
+use egait_gait::spec::{SpecError, parse_spec, validate};
+use egait_rbd::urdf::UrdfRobot;
+use proptest::prelude::*;
+use std::path::Path;
+use std::sync::OnceLock;
+
+fn romeo() -> &'static UrdfRobot {
+    static ROBOT: OnceLock<UrdfRobot> = OnceLock::new();
+    ROBOT.get_or_init(|| UrdfRobot::from_str(egait_rbd::robots::ROMEO_URDF).expect("ROMEO"))
+}
+
+fn shipped() -> &'static [String] {
+    static TEXTS: OnceLock<Vec<String>> = OnceLock::new();
+    TEXTS.get_or_init(|| {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../specs");
+        ["romeo_case1.ron", "romeo_case1_lip.ron", "romeo_case2.ron", "romeo_case3.ron"]
+            .iter()
+            .map(|f| std::fs::read_to_string(dir.join(f)).expect("shipped spec"))
+            .collect()
+    })
+}
+
+const TOKENS: &[&str] = &[
+    "(",
+    ")",
+    "[",
+    "]",
+    "{",
+    "}",
+    ",",
+    ":",
+    "\"",
+    "'",
+    "//",
+    "/*",
+    "*/",
+    "#",
+    "NaN",
+    "-NaN",
+    "inf",
+    "-inf",
+    "1e999",
+    "-1e308",
+    "-1",
+    "0",
+    "0.0",
+    "1e-320",
+    "18446744073709551616",
+    "Some(",
+    "None",
+    "true",
+    "r#\"",
+    "b\"",
+    "Lip",
+    "Com",
+    "Polynomial",
+    "TwoStep",
+    "Mirror",
+    "Ramp(",
+    "Constant(",
+    "Path(x: (",
+    "Offset(link: ",
+    "\"LKneePitch\"",
+    "\"r_sole\"",
+    "\"\"",
+    "é",
+    "\u{0}",
+    "\n",
+    " ",
+    "steps: [",
+    "duration: ",
+    "upper_body: [",
+];
+
+/// One edit of a text held as characters (so every cut is on a character boundary).
+#[derive(Clone, Debug)]
+enum Edit {
+    Delete {
+        at: usize,
+        len: usize,
+    },
+    Insert {
+        at: usize,
+        token: usize,
+    },
+    InsertChar {
+        at: usize,
+        c: char,
+    },
+    Swap {
+        a: usize,
+        b: usize,
+        len: usize,
+    },
+    /// Replace the `n`-th number with a bad one.
+    Number {
+        n: usize,
+        with: usize,
+    },
+    /// Misspell the `n`-th identifier: drop, double or change one of its letters.
+    Misspell {
+        n: usize,
+        how: usize,
+        at: usize,
+    },
+}
+
+fn edit() -> impl Strategy<Value = Edit> {
+    prop_oneof![
+        (any::<usize>(), 1..20usize).prop_map(|(at, len)| Edit::Delete { at, len }),
+        (any::<usize>(), 0..TOKENS.len()).prop_map(|(at, token)| Edit::Insert { at, token }),
+        (any::<usize>(), any::<char>()).prop_map(|(at, c)| Edit::InsertChar { at, c }),
+        (any::<usize>(), any::<usize>(), 1..12usize).prop_map(|(a, b, len)| Edit::Swap { a, b, len }),
+        (any::<usize>(), 0..BAD_NUMBERS.len()).prop_map(|(n, with)| Edit::Number { n, with }),
+        (any::<usize>(), 0..3usize, any::<usize>()).prop_map(|(n, how, at)| Edit::Misspell { n, how, at }),
+    ]
+}
+
+const BAD_NUMBERS: &[&str] =
+    &["NaN", "inf", "-inf", "1e300", "-1e300", "-0.5", "0", "-0.0", "1e-300", "99999999999999999999"];
+
+/// Byte-free spans `[start, end)` of runs of characters satisfying `pred`.
+fn runs(chars: &[char], pred: impl Fn(char) -> bool) -> Vec<(usize, usize)> {
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < chars.len() {
+        if pred(chars[i]) {
+            let start = i;
+            while i < chars.len() && pred(chars[i]) {
+                i += 1;
+            }
+            out.push((start, i));
+        } else {
+            i += 1;
+        }
+    }
+    out
+}
+
+fn apply(chars: &mut Vec<char>, e: &Edit) {
+    let n = chars.len();
+    match *e {
+        Edit::Delete { at, len } if n > 0 => {
+            let at = at % n;
+            chars.drain(at..(at + len).min(n));
+        }
+        Edit::Insert { at, token } => {
+            let at = at % (n + 1);
+            chars.splice(at..at, TOKENS[token].chars());
+        }
+        Edit::InsertChar { at, c } => chars.insert(at % (n + 1), c),
+        Edit::Swap { a, b, len } if n > 2 * len => {
+            let (a, b) = (a % (n - len), b % (n - len));
+            let (a, b) = (a.min(b), a.max(b));
+            if b >= a + len {
+                for k in 0..len {
+                    chars.swap(a + k, b + k);
+                }
+            }
+        }
+        Edit::Number { n: k, with } => {
+            let numbers = runs(chars, |c| c.is_ascii_digit() || c == '.' || c == '-');
+            if !numbers.is_empty() {
+                let (s, t) = numbers[k % numbers.len()];
+                chars.splice(s..t, BAD_NUMBERS[with].chars());
+            }
+        }
+        Edit::Misspell { n: k, how, at } => {
+            let idents = runs(chars, |c| c.is_ascii_alphabetic() || c == '_');
+            if !idents.is_empty() {
+                let (s, t) = idents[k % idents.len()];
+                let i = s + at % (t - s);
+                match how {
+                    0 => {
+                        chars.remove(i);
+                    }
+                    1 => chars.insert(i, chars[i]),
+                    _ => chars[i] = if chars[i] == 'x' { 'y' } else { 'x' },
+                }
+            }
+        }
+        _ => {}
+    }
+}
+
+/// Parses and validates; panics (failing the property) only if the answer is malformed.
+fn check(text: &str) {
+    let file = Path::new("fuzz.ron");
+    let result = parse_spec(text, file).and_then(|spec| validate(&spec, romeo(), file, text).map(|_| spec));
+    if let Err(e) = result {
+        let message = e.to_string();
+        assert!(!message.is_empty());
+        assert_eq!(e.exit_code(), 2);
+        if let Some((line, column)) = e.position() {
+            assert!(message.starts_with(&format!("fuzz.ron:{line}:{column}: ")), "{message}");
+            assert!(line >= 1 && column >= 1);
+            assert!(line <= text.matches('\n').count() + 1, "line {line} past the end: {message}");
+        }
+        assert!(message.contains("accepted: "), "{message}");
+        assert!(!matches!(e, SpecError::Io { .. }));
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn mutated_shipped_specs_never_panic(which in 0..4usize, edits in prop::collection::vec(edit(), 1..5)) {
+        let mut chars: Vec<char> = shipped()[which].chars().collect();
+        for e in &edits {
+            apply(&mut chars, e);
+        }
+        check(&chars.into_iter().collect::<String>());
+    }
+
+    #[test]
+    fn bad_numbers_in_shipped_specs_are_reported(
+        which in 0..4usize,
+        edits in prop::collection::vec((any::<usize>(), 0..BAD_NUMBERS.len()), 1..4),
+    ) {
+        let mut chars: Vec<char> = shipped()[which].chars().collect();
+        for &(n, with) in &edits {
+            apply(&mut chars, &Edit::Number { n, with });
+        }
+        check(&chars.into_iter().collect::<String>());
+    }
+
+    #[test]
+    fn random_text_never_panics(text in ".{0,200}") {
+        check(&text);
+    }
+
+    #[test]
+    fn random_ron_tokens_never_panic(tokens in prop::collection::vec(0..TOKENS.len(), 0..60)) {
+        let text: String = tokens.iter().map(|&t| TOKENS[t]).collect::<Vec<_>>().join(" ");
+        check(&format!("({text})"));
+    }
+}
