@@ -5,9 +5,8 @@ use crate::cycle::{Cycle, CycleKind, EvaluatedStep, Infeasible, SearchError};
 use crate::feasibility::FeasibilityAccumulator;
 use crate::result::{GaitResult, PeriodicReport};
 use crate::robot::{RobotError, WalkingRobot};
-use crate::search::{Orbit, find_orbit, lip_periodic, step_defs};
+use crate::search::{Orbit, find_orbit, lip_periodic, step_defs, with_mirrored_step};
 use crate::spec::{GaitSpec, ModelKind, Phase};
-use crate::symmetry::mirror_state;
 use crate::walk::{CoMSource, WalkError, sample_walk};
 use egait_essential::lip::LipParameters;
 use egait_essential::ode::Options;
@@ -139,8 +138,7 @@ fn real_steps(
         return Ok(orbit.solved.steps.clone());
     }
     let [first, second] = step_defs(spec, robot);
-    let mut z = orbit.solved.z.clone();
-    z.extend(orbit.solved.z.chunks(4).flat_map(|b| mirror_state([b[0], b[1], b[2], b[3]])));
+    let z = with_mirrored_step(&orbit.solved.z);
     let mut cycle = Cycle::new(
         robot,
         vec![first, second],

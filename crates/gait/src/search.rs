@@ -109,6 +109,22 @@ pub struct Orbit {
     pub history: Vec<f64>,
 }
 
+impl Orbit {
+    /// The orbit of one search, its iterations and history taken from it.
+    fn new(solved: Solved, defs: Vec<StepDef>, method: &str) -> Orbit {
+        let (iterations, history) = (solved.iterations, solved.history.clone());
+        Orbit { solved, defs, method: method.to_owned(), iterations, history }
+    }
+}
+
+/// The unknowns of a two-step cycle whose second step is the mirror image of the first
+/// (mirror-cycle unknowns `z`, followed by their mirror images).
+pub fn with_mirrored_step(z: &[f64]) -> Vec<f64> {
+    let mut out = z.to_vec();
+    out.extend(z.chunks(4).flat_map(|b| mirror_state([b[0], b[1], b[2], b[3]])));
+    out
+}
+
 /// Finds the periodic orbit of the spec's steps on `robot`: directly from the LIP seed
 /// and, when that fails, by continuation from the same gait without its refinements.
 pub fn find_orbit(spec: &GaitSpec, robot: &WalkingRobot) -> Result<Orbit, SearchError> {
@@ -213,21 +229,9 @@ pub fn find_orbit_from(
     };
     let two_step_len = 2 * 4 * k;
     match (method, seed) {
-        (SymmetryMethod::TwoStep, seed) => {
-            let solved = two_step(seed)?;
-            let (iterations, history) = (solved.iterations, solved.history.clone());
-            Ok(Orbit { solved, defs: vec![first, second], method: "two-step".into(), iterations, history })
-        }
+        (SymmetryMethod::TwoStep, seed) => Ok(Orbit::new(two_step(seed)?, vec![first, second], "two-step")),
         (SymmetryMethod::MirrorThenTwoStep, Some(seed)) if seed.len() == two_step_len => {
-            let solved = two_step(Some(seed))?;
-            let (iterations, history) = (solved.iterations, solved.history.clone());
-            Ok(Orbit {
-                solved,
-                defs: vec![first, second],
-                method: "mirror + two-step".into(),
-                iterations,
-                history,
-            })
+            Ok(Orbit::new(two_step(Some(seed))?, vec![first, second], "mirror + two-step"))
         }
         (SymmetryMethod::Mirror | SymmetryMethod::MirrorThenTwoStep, seed) => {
             let mut cycle = Cycle::new(
@@ -242,29 +246,13 @@ pub fn find_orbit_from(
             let seed = seed.unwrap_or_else(|| cycle.lip_seed(|_, t| lip_state(0, t)));
             let mirror = cycle.solve(seed, tol, max_it)?;
             if method == SymmetryMethod::Mirror {
-                let (iterations, history) = (mirror.iterations, mirror.history.clone());
-                return Ok(Orbit {
-                    solved: mirror,
-                    defs: vec![first],
-                    method: "mirror".into(),
-                    iterations,
-                    history,
-                });
+                return Ok(Orbit::new(mirror, vec![first], "mirror"));
             }
-            // The second step's unknowns: the mirror image of the first's.
-            let mut z = mirror.z.clone();
-            z.extend(mirror.z.chunks(4).flat_map(|b| mirror_state([b[0], b[1], b[2], b[3]])));
-            let solved = two_step(Some(z))?;
-            let iterations = mirror.iterations + solved.iterations;
-            let mut history = mirror.history.clone();
-            history.extend(&solved.history);
-            Ok(Orbit {
-                solved,
-                defs: vec![first, second],
-                method: "mirror + two-step".into(),
-                iterations,
-                history,
-            })
+            let solved = two_step(Some(with_mirrored_step(&mirror.z)))?;
+            let mut orbit = Orbit::new(solved, vec![first, second], "mirror + two-step");
+            orbit.iterations += mirror.iterations;
+            orbit.history.splice(0..0, mirror.history.iter().copied());
+            Ok(orbit)
         }
     }
 }
