@@ -310,3 +310,44 @@ fn joint_accelerations_from_theta(data: &mut EssentialData) {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use egait_rbd::Vec3;
+
+    /// A ground wrench whose CoM-acceleration columns cannot move the ZMP (both columns
+    /// proportional: x and y push the same way) makes A_f singular: no acceleration is
+    /// returned, rather than an infinite one.
+    #[test]
+    fn a_singular_a_f_gives_no_accelerations() {
+        let column = Force::new(Vec3::new(1.0, -2.0, 0.0), Vec3::new(3.0, 0.0, 5.0));
+        let wrench = AffineWrench {
+            columns: vec![column, column * 2.0],
+            constant: Force::new(Vec3::new(0.1, 0.2, 0.0), Vec3::new(0.0, 0.0, 400.0)),
+        };
+        let conditions = zmp_conditions(&wrench, [0.01, -0.02], &[]);
+        assert_eq!(conditions.determinant(), 0.0);
+        assert!(solve_free_accelerations(&conditions).is_none());
+    }
+
+    /// Eq. (33) solves eqs. (30)-(31): the accelerations it returns zero both ZMP conditions.
+    #[test]
+    fn free_accelerations_zero_the_zmp_conditions() {
+        let wrench = AffineWrench {
+            columns: vec![
+                Force::new(Vec3::new(0.3, -26.0, 0.1), Vec3::new(40.0, 0.2, 1.5)),
+                Force::new(Vec3::new(25.0, 0.4, -0.2), Vec3::new(0.1, 40.0, -0.7)),
+                Force::new(Vec3::new(1.0, 2.0, 3.0), Vec3::new(4.0, 5.0, 6.0)),
+            ],
+            constant: Force::new(Vec3::new(2.0, -3.0, 0.5), Vec3::new(0.5, 0.1, 398.0)),
+        };
+        let (p, phi_ddot) = ([0.03, -0.01], [0.7]);
+        let c = zmp_conditions(&wrench, p, &phi_ddot);
+        let a = solve_free_accelerations(&c).expect("regular A_f");
+        let w = wrench.evaluate(&[a[0], a[1], phi_ddot[0]]);
+        // Eqs. (21)-(22) on the resulting wrench.
+        assert!((p[0] * w.linear.z() + w.angular.y()).abs() < 1e-12);
+        assert!((p[1] * w.linear.z() - w.angular.x()).abs() < 1e-12);
+    }
+}
