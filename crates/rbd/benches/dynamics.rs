@@ -1,9 +1,9 @@
 //! Criterion benchmarks of the hot algorithms on ROMEO (31 DoF), rooted (fixed) at l_sole
 //! unless the id says free-flyer, at a fixed, random-looking state.
 //!
-//! Ids: `rnea/romeo`, `rnea/romeo_free_flyer`, `crba/romeo`, `fk_acceleration/romeo` (FK
-//! with velocities and accelerations), `com_jacobian/romeo`, `frame_jacobian/romeo` (FK then
-//! the 6 x 31 Jacobian of r_gripper). Reference (Pinocchio on ROMEO): RNEA 3.6-4.0 us,
+//! Ids: `rnea/romeo`, `rnea/romeo_free_flyer`, `crba/romeo`, `crba/romeo_free_flyer`,
+//! `fk_acceleration/romeo` (FK with velocities and accelerations), `com_jacobian/romeo`,
+//! `frame_jacobian/romeo` (FK then the 6 x 31 Jacobian of r_gripper). Reference (Pinocchio on ROMEO): RNEA 3.6-4.0 us,
 //! CRBA 1.8 us, FK vel+acc 2.4 us, CoM 1.2 us.
 //!
 //! Run: `cargo bench -p egait-rbd -- --warm-up-time 1 --measurement-time 3`.
@@ -79,6 +79,11 @@ fn benches(c: &mut Criterion) {
     c.benchmark_group("rnea").bench_function("romeo_free_flyer", |b| {
         b.iter(|| {
             black_box(rnea(&free, &mut fdata, black_box(&q), black_box(&qd), black_box(&qdd)));
+        })
+    });
+    c.benchmark_group("crba").bench_function("romeo_free_flyer", |b| {
+        b.iter(|| {
+            black_box(crba(&free, &mut fdata, black_box(&q)));
         })
     });
 }

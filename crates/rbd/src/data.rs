@@ -62,6 +62,11 @@ pub struct Data {
     pub subtree_first_moment: Vec<Vec3>,
     /// A zero joint vector (accelerations for bias forces and drifts).
     pub(crate) zeros: Vec<f64>,
+    /// Pose of each body in the root body's frame (CRBA's working frame).
+    pub(crate) root_m_i: Vec<Se3>,
+    /// CRBA's force columns `F_i = Ic_i S_i`, the wrench a unit acceleration of the joint of
+    /// body `i` needs, in the root body's frame.
+    pub(crate) ic_s_root: Vec<Force>,
 }
 
 impl Data {
@@ -90,6 +95,8 @@ impl Data {
             subtree_mass: vec![0.0; nb],
             subtree_first_moment: vec![Vec3::ZERO; nb],
             zeros: vec![0.0; nq],
+            root_m_i: vec![Se3::IDENTITY; nb],
+            ic_s_root: vec![Force::ZERO; nb],
         }
     }
 

@@ -1,6 +1,6 @@
 //! One-degree-of-freedom joint models: the motion a joint adds between two bodies.
 
-use crate::spatial::{Mat3, Motion, Se3, Vec3, rotation};
+use crate::spatial::{Force, Inertia, Mat3, Motion, Se3, Vec3, rotation};
 
 /// How a joint moves its body relative to the parent body.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -46,7 +46,7 @@ impl JointModel {
         match self.kind {
             JointKind::Revolute => {
                 let (s, c) = q.sin_cos();
-                Se3 { rot: x_tree.rot * rotation_about(self.axis, s, c), trans: x_tree.trans }
+                Se3 { rot: rotate_about(&x_tree.rot, self.axis, s, c), trans: x_tree.trans }
             }
             JointKind::Prismatic => {
                 Se3 { rot: x_tree.rot, trans: x_tree.trans + x_tree.rot * (self.axis * q) }
@@ -54,9 +54,31 @@ impl JointModel {
         }
     }
 
+    /// `a_m_b.act_motion(&self.motion_subspace())`: the motion subspace of a body whose pose
+    /// in frame A is `a_m_b`, expressed in A, without the products by its zero half.
+    #[inline]
+    pub(crate) fn motion_subspace_in(&self, a_m_b: &Se3) -> Motion {
+        let w = times_axis(&a_m_b.rot, self.axis);
+        match self.kind {
+            JointKind::Revolute => Motion::new(w, a_m_b.trans.cross(w)),
+            JointKind::Prismatic => Motion::new(Vec3::ZERO, w),
+        }
+    }
+
+    /// `inertia.mul_motion(&self.motion_subspace())`: the momentum of the body per unit joint
+    /// rate, without the products by the zero half of `S`.
+    #[inline]
+    pub(crate) fn momentum_per_rate(&self, inertia: &Inertia) -> Force {
+        let (a, h) = (self.axis, inertia.first_moment);
+        match self.kind {
+            JointKind::Revolute => Force::new(times_axis(&inertia.rot_at_origin, a), a.cross(h)),
+            JointKind::Prismatic => Force::new(h.cross(a), a * inertia.mass),
+        }
+    }
+
     /// `S . f`: the generalized force of this joint for the wrench `f` acting on its body.
     #[inline]
-    pub fn project(&self, f: &crate::spatial::Force) -> f64 {
+    pub fn project(&self, f: &Force) -> f64 {
         match self.kind {
             JointKind::Revolute => self.axis.dot(f.angular),
             JointKind::Prismatic => self.axis.dot(f.linear),
@@ -64,23 +86,49 @@ impl JointModel {
     }
 }
 
-/// Rotation about a unit axis, with a fast path for the (signed) coordinate axes that most
-/// URDFs use.
+/// `r * rotation::axis_angle_sin_cos(axis, s, c)`: the joint frame `r` turned about the unit
+/// `axis`. For a (signed) coordinate axis, the axis most URDF joints use, the joint rotation
+/// only mixes the two columns of `r` spanning the plane it turns: 12 products instead of a
+/// 3x3 matrix product's 27, on the path of every FK, RNEA and CRBA.
 #[inline]
-fn rotation_about(axis: Vec3, s: f64, c: f64) -> Mat3 {
+fn rotate_about(r: &Mat3, axis: Vec3, s: f64, c: f64) -> Mat3 {
     let [x, y, z] = axis.0;
     if y == 0.0 && z == 0.0 {
-        let s = s * x;
-        Mat3([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+        turn_columns(r, 1, 2, s * x, c)
     } else if x == 0.0 && z == 0.0 {
-        let s = s * y;
-        Mat3([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+        turn_columns(r, 2, 0, s * y, c)
     } else if x == 0.0 && y == 0.0 {
-        let s = s * z;
-        Mat3([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        turn_columns(r, 0, 1, s * z, c)
     } else {
-        rotation::axis_angle_sin_cos(axis, s, c)
+        *r * rotation::axis_angle_sin_cos(axis, s, c)
     }
+}
+
+/// `m * axis`, read off a column of `m` for a (signed) coordinate axis.
+#[inline]
+fn times_axis(m: &Mat3, axis: Vec3) -> Vec3 {
+    let [x, y, z] = axis.0;
+    if y == 0.0 && z == 0.0 {
+        m.column(0) * x
+    } else if x == 0.0 && z == 0.0 {
+        m.column(1) * y
+    } else if x == 0.0 && y == 0.0 {
+        m.column(2) * z
+    } else {
+        *m * axis
+    }
+}
+
+/// `r` times the rotation by angle (sine `s`, cosine `c`) that turns axis `a` towards axis
+/// `b`: columns `a` and `b` become `c r_a + s r_b` and `c r_b - s r_a`; the third is kept.
+#[inline(always)]
+fn turn_columns(r: &Mat3, a: usize, b: usize, s: f64, c: f64) -> Mat3 {
+    let mut out = *r;
+    for (row, r_row) in out.0.iter_mut().zip(&r.0) {
+        row[a] = c * r_row[a] + s * r_row[b];
+        row[b] = c * r_row[b] - s * r_row[a];
+    }
+    out
 }
 
 #[cfg(test)]
@@ -88,12 +136,36 @@ mod tests {
     use super::*;
 
     #[test]
-    fn coordinate_axis_fast_path_equals_rodrigues() {
-        for axis in [Vec3::X, -Vec3::X, Vec3::Y, -Vec3::Y, Vec3::Z, -Vec3::Z] {
-            let (s, c) = 0.7_f64.sin_cos();
-            let fast = rotation_about(axis, s, c);
-            let general = rotation::axis_angle_sin_cos(axis, s, c);
-            assert!((fast - general).max_abs() < 1e-15, "axis {axis:?}");
+    fn rotate_about_equals_the_matrix_product() {
+        let r = rotation::from_rpy(0.3, -1.1, 2.4);
+        let tilted = Vec3::new(0.48, -0.6, 0.64);
+        for axis in [Vec3::X, -Vec3::X, Vec3::Y, -Vec3::Y, Vec3::Z, -Vec3::Z, tilted] {
+            let (s, c) = (-0.9_f64).sin_cos();
+            let fast = rotate_about(&r, axis, s, c);
+            let product = r * rotation::axis_angle_sin_cos(axis, s, c);
+            assert!((fast - product).max_abs() < 1e-15, "axis {axis:?}");
+        }
+    }
+
+    #[test]
+    fn subspace_shortcuts_equal_the_spatial_products() {
+        let pose = Se3::new(rotation::from_rpy(0.3, -1.1, 2.4), Vec3::new(0.2, -0.4, 0.9));
+        let inertia = Inertia::from_com(
+            1.7,
+            Vec3::new(0.05, -0.1, 0.2),
+            Mat3::symmetric(0.02, 0.001, -0.003, 0.03, 0.002, 0.015),
+        );
+        for kind in [JointKind::Revolute, JointKind::Prismatic] {
+            let joint = JointModel { kind, axis: Vec3::new(0.48, -0.6, 0.64) };
+            let s = joint.motion_subspace();
+            let (j, expected) = (joint.motion_subspace_in(&pose), pose.act_motion(&s));
+            assert!(
+                (j.angular - expected.angular).max_abs() + (j.linear - expected.linear).max_abs() < 1e-15
+            );
+            let (f, expected) = (joint.momentum_per_rate(&inertia), inertia.mul_motion(&s));
+            assert!(
+                (f.angular - expected.angular).max_abs() + (f.linear - expected.linear).max_abs() < 1e-15
+            );
         }
     }
 }

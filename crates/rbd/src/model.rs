@@ -118,6 +118,10 @@ pub struct Model {
     /// Physically questionable properties of the URDF (loaded as written).
     pub warnings: Vec<ModelWarning>,
     frame_index: HashMap<String, FrameId>,
+    /// The moving bodies, deepest first (then by index): an order in which every body comes
+    /// after its children, and bodies of the same depth, whose updates are independent, come
+    /// together (so the CPU can overlap them).
+    pub(crate) deepest_first: Vec<usize>,
 }
 
 impl Model {
@@ -174,6 +178,12 @@ impl Model {
             .zip(&t.link_frame)
             .map(|(l, &(body, placement))| Frame { name: l.name.clone(), body, placement })
             .collect();
+        let mut depth = vec![0usize; nb];
+        for i in 1..nb {
+            depth[i] = depth[t.parent[i]] + 1;
+        }
+        let mut deepest_first: Vec<usize> = (1..nb).collect();
+        deepest_first.sort_by_key(|&i| (std::cmp::Reverse(depth[i]), i));
         let frame_index = frames.iter().enumerate().map(|(i, f)| (f.name.clone(), i)).collect();
         Ok(Model {
             name: robot.name.clone(),
@@ -191,6 +201,7 @@ impl Model {
             gravity: Vec3::new(0.0, 0.0, -STANDARD_GRAVITY),
             warnings: robot.warnings.clone(),
             frame_index,
+            deepest_first,
         })
     }
 

@@ -1,52 +1,67 @@
 //! Composite-rigid-body algorithm: the joint-space inertia matrix `A(q)` of eq. (6).
+//!
+//! For a body `k` in the subtree of body `i`, `A_ik = S_i . (Ic_k S_k)`: the wrench that a unit
+//! acceleration of joint `k` needs (`Ic_k` the composite inertia of `k`'s subtree), projected
+//! on joint `i`; `A_ik = 0` when neither body is an ancestor of the other. Both factors are
+//! taken in the root body's frame, `J_i = X_i S_i` and `F_k = X_k* Ic_k S_k` (`X_i` the pose of
+//! body `i` in the root frame), so every entry is one dot product of 6-vectors. Carrying each
+//! `F_k` up through its ancestors' frames instead (Featherstone's loop, or Pinocchio's block
+//! form of it) costs a spatial transform per entry.
 
 use crate::data::Data;
 use crate::model::{Model, RootJoint};
+use crate::spatial::Se3;
 use faer::Mat;
 
 /// Fills `data.mass_matrix` (nv x nv, symmetric, both triangles) and returns it. Velocity
 /// coordinates: the free-flyer root twist first (if any), then the joints in URDF order.
-/// Also leaves the body poses in `data.li_m_i` (not `data.o_m_i`).
+/// Also leaves the body poses in `data.li_m_i` (not `data.o_m_i`) and the composite inertias
+/// (body frames) in `data.ic`.
 pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> &'d Mat<f64> {
     assert_eq!(q.len(), model.nq(), "q needs {} entries", model.nq());
     let nb = model.n_bodies();
+    // Forward: each body's pose in its parent and in the root frame.
+    let root_m_i = &mut data.root_m_i;
+    root_m_i[0] = Se3::IDENTITY;
     for i in 1..nb {
-        data.li_m_i[i] = model.joint[i].placement(&model.x_tree[i], q[model.q_index[i]]);
+        let li_m_i = model.joint[i].placement(&model.x_tree[i], q[model.q_index[i]]);
+        data.li_m_i[i] = li_m_i;
+        root_m_i[i] = root_m_i[model.parent[i]] * li_m_i;
     }
+    // Backward, children before parents: when body i is reached its composite inertia is
+    // complete, and so is the column F_k of every body k in its subtree, hence row i of A.
+    // Taking the bodies by depth, deepest first, puts independent composite updates side by
+    // side, which the CPU overlaps, rather than one chain of dependent transforms after another.
     data.ic.copy_from_slice(&model.inertia);
-    for i in (1..nb).rev() {
+    let (a, f_root) = (&mut data.mass_matrix, &mut data.ic_s_root);
+    let root_dofs = model.root_dofs();
+    for &i in &model.deepest_first {
+        let (joint, x) = (&model.joint[i], &root_m_i[i]);
+        let j_root = joint.motion_subspace_in(x);
+        f_root[i] = x.act_force(&joint.momentum_per_rate(&data.ic[i]));
+        let vi = root_dofs + model.q_index[i];
+        let subtree = i..model.subtree_end[i];
+        for (f, &qk) in f_root[subtree.clone()].iter().zip(&model.q_index[subtree]) {
+            let (vk, a_ik) = (root_dofs + qk, j_root.dot(f));
+            a[(vi, vk)] = a_ik;
+            a[(vk, vi)] = a_ik;
+        }
         let to_parent = data.ic[i].transformed(&data.li_m_i[i]);
         data.ic[model.parent[i]] += to_parent;
     }
-    let free = matches!(model.root, RootJoint::FreeFlyer);
-    let m = &mut data.mass_matrix;
-    for i in 1..nb {
-        let vi = model.v_index(model.q_index[i]);
-        let si = model.joint[i].motion_subspace();
-        let mut f = data.ic[i].mul_motion(&si);
-        m[(vi, vi)] = model.joint[i].project(&f);
-        let mut j = i;
-        while model.parent[j] != 0 {
-            f = data.li_m_i[j].act_force(&f);
-            j = model.parent[j];
-            let vj = model.v_index(model.q_index[j]);
-            let mij = model.joint[j].project(&f);
-            m[(vj, vi)] = mij;
-            m[(vi, vj)] = mij;
-        }
-        if free {
-            let f0 = data.li_m_i[j].act_force(&f).to_array();
-            for (r, value) in f0.into_iter().enumerate() {
-                m[(r, vi)] = value;
-                m[(vi, r)] = value;
+    if matches!(model.root, RootJoint::FreeFlyer) {
+        // The root twist's own coordinates are the root frame's, S_root = 1: A_0k = F_k.
+        for (f, &qk) in f_root[1..].iter().zip(&model.q_index[1..]) {
+            let vk = root_dofs + qk;
+            for (r, value) in f.to_array().into_iter().enumerate() {
+                a[(r, vk)] = value;
+                a[(vk, r)] = value;
             }
         }
-    }
-    if free {
         let block = data.ic[0].to_matrix();
         for (r, row) in block.iter().enumerate() {
             for (c, &value) in row.iter().enumerate() {
-                m[(r, c)] = value;
+                a[(r, c)] = value;
             }
         }
     }

@@ -47,15 +47,32 @@ impl Inertia {
         }
     }
     /// This inertia, given in frame B, expressed in frame A where `a_m_b` is B's pose in A.
+    ///
+    /// With `R, t` the rotation and translation of `a_m_b`: `m` is unchanged, `h_A = R h + m t`,
+    /// and summing `m (|Rp + t|^2 1 - (Rp + t)(Rp + t)^T)` over the mass points gives, with
+    /// `u = R h + (m/2) t`,
+    /// `I_A = R I_B R^T + 2 (u . t) 1 - (u t^T + t u^T)`.
+    /// Every term is symmetric, so only the six distinct entries are computed (CRBA's
+    /// composite inertias go through here once per body); `I_B` is read from its upper
+    /// triangle, as the symmetric tensor it is.
     #[inline]
     pub fn transformed(&self, a_m_b: &Se3) -> Inertia {
         let (r, t, m) = (&a_m_b.rot, a_m_b.trans, self.mass);
         let rh = *r * self.first_moment;
-        let rot = Mat3::congruence(r, &self.rot_at_origin);
-        // Sum over mass points of m (|Rp + t|^2 I - (Rp + t)(Rp + t)^T), expanded.
-        let scalar = 2.0 * rh.dot(t) + m * t.dot(t);
-        let cross_terms = Mat3::outer(rh, t) + Mat3::outer(t, rh) + Mat3::outer(t, t).scale(m);
-        Inertia { mass: m, first_moment: rh + t * m, rot_at_origin: rot + Mat3::scalar(scalar) - cross_terms }
+        let rot = Mat3::congruence_symmetric(r, &self.rot_at_origin);
+        let u = rh + t * (0.5 * m);
+        // On the diagonal, 2 (u . t) - 2 u_i t_i: twice the two other products u_j t_j.
+        let ut = [u[0] * t[0], u[1] * t[1], u[2] * t[2]];
+        let off = |i: usize, j: usize| rot.0[i][j] - (u[i] * t[j] + t[i] * u[j]);
+        let rot_at_origin = Mat3::symmetric(
+            rot.0[0][0] + 2.0 * (ut[1] + ut[2]),
+            off(0, 1),
+            off(0, 2),
+            rot.0[1][1] + 2.0 * (ut[0] + ut[2]),
+            off(1, 2),
+            rot.0[2][2] + 2.0 * (ut[0] + ut[1]),
+        );
+        Inertia { mass: m, first_moment: rh + t * m, rot_at_origin }
     }
     /// The 6x6 matrix acting on `[angular; linear]` twists, row-major.
     pub fn to_matrix(&self) -> [[f64; 6]; 6] {

@@ -107,6 +107,27 @@ impl Mat3 {
     pub fn congruence(r: &Mat3, s: &Mat3) -> Mat3 {
         *r * *s * r.transpose()
     }
+    /// `R S R^T` for a symmetric `S` (an inertia tensor, read from its upper triangle) and a
+    /// rotation `R`.
+    ///
+    /// Split `S = s_zz 1 + K E^T + E K^T`, with `E = [e_x e_y]` and
+    /// `K = [[(s_xx - s_zz)/2, s_xy], [0, (s_yy - s_zz)/2], [s_xz, s_yz]]` (3x2). As
+    /// `R R^T = 1`, `R S R^T = s_zz 1 + Y C^T + C Y^T` with `C = R E` (the first two columns
+    /// of `R`) and `Y = R K`: 35 products instead of the 54 of `R S R^T` multiplied out, and
+    /// a result that is exactly symmetric (Pinocchio's `Symmetric3::rotate` is the same idea).
+    #[inline]
+    pub(crate) fn congruence_symmetric(r: &Mat3, s: &Mat3) -> Mat3 {
+        let (r, s) = (&r.0, &s.0);
+        let zz = s[2][2];
+        let k = [[0.5 * (s[0][0] - zz), s[0][1]], [0.0, 0.5 * (s[1][1] - zz)], [s[0][2], s[1][2]]];
+        let y: [[f64; 2]; 3] = std::array::from_fn(|i| {
+            [r[i][0] * k[0][0] + r[i][2] * k[2][0], r[i][0] * k[0][1] + r[i][1] * k[1][1] + r[i][2] * k[2][1]]
+        });
+        let e = |i: usize, j: usize| {
+            y[i][0] * r[j][0] + y[i][1] * r[j][1] + r[i][0] * y[j][0] + r[i][1] * y[j][1]
+        };
+        Mat3::symmetric(e(0, 0) + zz, e(0, 1), e(0, 2), e(1, 1) + zz, e(1, 2), e(2, 2) + zz)
+    }
     /// Eigenvalues of a symmetric matrix, ascending (closed form, trigonometric method).
     pub fn symmetric_eigenvalues(&self) -> [f64; 3] {
         let a = &self.0;
