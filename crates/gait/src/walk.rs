@@ -9,7 +9,7 @@ use crate::robot::WalkingRobot;
 use egait_essential::lip::{LipParameters, lip_closed_form};
 use egait_essential::{EssentialError, essential_rhs};
 use egait_rbd::spatial::rotation::{from_rpy, to_quaternion, to_rpy};
-use egait_rbd::{Data, Mat3, center_of_mass, forward_kinematics, frame_pose, rnea, zmp};
+use egait_rbd::{Data, Mat3, forward_kinematics, frame_pose, rnea, subtree_moments, zmp};
 
 /// How the CoM motion of each sampled state is obtained.
 #[derive(Clone, Copy, Debug)]
@@ -142,7 +142,7 @@ pub fn sample_walk(
                 [w.linear.x(), w.linear.y(), w.linear.z(), w.angular.x(), w.angular.y(), w.angular.z()];
             let p = zmp(&w).map_err(|source| WalkError::NoContact { step: i, t, source })?;
             forward_kinematics(rbd_model, &mut rbd, &data.q);
-            let com = center_of_mass(rbd_model, &mut rbd, &data.q);
+            let com = subtree_moments(rbd_model, &mut rbd);
             let base = frame_pose(rbd_model, &rbd, root_frame);
             let swing = frame_pose(rbd_model, &rbd, swing_frame);
             let interior = t > 0.1 * duration && t < 0.9 * duration;

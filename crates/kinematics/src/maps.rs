@@ -96,24 +96,7 @@ impl Jacobian {
     /// `x = J_xi^-1 r`: `r` in xi order, `x` in `q` order.
     pub(crate) fn solve(&mut self, task: &TaskModel, r: &[f64], x: &mut [f64]) {
         match (self.solver, self.dense.as_mut()) {
-            (LinearSolver::Dense, Some(dense)) => {
-                for (i, &v) in r.iter().enumerate() {
-                    dense.rhs[(i, 0)] = v;
-                }
-                let lu = dense.lu.as_ref();
-                let perm = perm_ref(&dense.perm, &dense.perm_inv);
-                faer_solve::solve_in_place(
-                    lu,
-                    lu,
-                    perm,
-                    dense.rhs.as_mut(),
-                    Par::Seq,
-                    MemStack::new(&mut dense.stack),
-                );
-                for (i, v) in x.iter_mut().enumerate() {
-                    *v = dense.rhs[(i, 0)];
-                }
-            }
+            (LinearSolver::Dense, Some(dense)) => dense.solve(r, x, false),
             _ => {
                 let mut t = [0.0; N_TASK];
                 t.copy_from_slice(&r[..N_TASK]);
@@ -136,24 +119,7 @@ impl Jacobian {
     /// `w = J_xi^-T z`: `z` in `q` order, `w` in xi order.
     pub(crate) fn solve_transpose(&mut self, task: &TaskModel, z: &[f64], w: &mut [f64]) {
         match (self.solver, self.dense.as_mut()) {
-            (LinearSolver::Dense, Some(dense)) => {
-                for (i, &v) in z.iter().enumerate() {
-                    dense.rhs[(i, 0)] = v;
-                }
-                let lu = dense.lu.as_ref();
-                let perm = perm_ref(&dense.perm, &dense.perm_inv);
-                faer_solve::solve_transpose_in_place(
-                    lu,
-                    lu,
-                    perm,
-                    dense.rhs.as_mut(),
-                    Par::Seq,
-                    MemStack::new(&mut dense.stack),
-                );
-                for (i, v) in w.iter_mut().enumerate() {
-                    *v = dense.rhs[(i, 0)];
-                }
-            }
+            (LinearSolver::Dense, Some(dense)) => dense.solve(z, w, true),
             _ => {
                 // J^T = [[A^T, 0], [B^T, I]]: A^T w_task = z_legs, w_other = z_other - B^T w_task.
                 let mut t: [f64; N_TASK] = std::array::from_fn(|k| z[task.leg_joints[k]]);
@@ -176,6 +142,27 @@ impl Jacobian {
 }
 
 /// faer's permutation view of the stored LU permutation (checked, no allocation).
+impl crate::workspace::DenseLu {
+    /// `out = A^-1 b` (or `A^-T b` when `transpose`) through faer's LU factors, reusing the
+    /// right-hand-side buffer and the scratch stack.
+    fn solve(&mut self, b: &[f64], out: &mut [f64], transpose: bool) {
+        for (i, &v) in b.iter().enumerate() {
+            self.rhs[(i, 0)] = v;
+        }
+        let lu = self.lu.as_ref();
+        let perm = perm_ref(&self.perm, &self.perm_inv);
+        let stack = MemStack::new(&mut self.stack);
+        if transpose {
+            faer_solve::solve_transpose_in_place(lu, lu, perm, self.rhs.as_mut(), Par::Seq, stack);
+        } else {
+            faer_solve::solve_in_place(lu, lu, perm, self.rhs.as_mut(), Par::Seq, stack);
+        }
+        for (i, v) in out.iter_mut().enumerate() {
+            *v = self.rhs[(i, 0)];
+        }
+    }
+}
+
 fn perm_ref<'a>(fwd: &'a [usize], inv: &'a [usize]) -> faer::perm::PermRef<'a, usize> {
     faer::perm::PermRef::new_checked(fwd, inv, fwd.len())
 }
