@@ -36,6 +36,7 @@ pub mod joint;
 pub mod model;
 pub mod robots;
 pub mod spatial;
+pub mod text_file;
 mod tree;
 pub mod urdf;
 
