@@ -1,7 +1,7 @@
 //! Errors of the command and their exit codes (DESIGN.md: 2 for bad input, 1 for a solve
 //! that fails).
 
-use crate::output::OutputError;
+use crate::output::{OutputError, Refusal};
 use egait_gait::run::GaitError;
 use egait_gait::spec::SpecError;
 
@@ -27,6 +27,10 @@ pub enum CliError {
         /// Why.
         source: Box<GaitError>,
     },
+    /// The output folder may not be used (`--out` names a folder egait did not write, a
+    /// file, `/`, ...): refused before the solve.
+    #[error(transparent)]
+    OutputRefused(#[from] Refusal),
     /// The outputs could not be written.
     #[error(transparent)]
     Output(#[from] OutputError),
@@ -36,7 +40,9 @@ impl CliError {
     /// The process exit code for this error.
     pub fn exit_code(&self) -> u8 {
         match self {
-            CliError::Robot { .. } | CliError::Spec(_) => 2,
+            CliError::Robot { .. } | CliError::Spec(_) | CliError::OutputRefused(_) => 2,
+            // Refused at the swap: the folder was filled with other files during the solve.
+            CliError::Output(OutputError::Refused(_)) => 2,
             // A robot that does not suit the spec (legs, frames) is bad input too.
             CliError::Gait { source, .. } if matches!(**source, GaitError::Robot(_)) => 2,
             CliError::Gait { .. } | CliError::Output(_) => 1,

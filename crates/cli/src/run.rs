@@ -1,7 +1,7 @@
 //! `egait run`: spec -> periodic gait -> files.
 
 use crate::exit::CliError;
-use crate::output::write_outputs;
+use crate::output::{OutputFolder, interrupt, write_into};
 use crate::progress::Progress;
 use egait_gait::GaitResult;
 use egait_gait::spec::{DEFAULT_SPEC, DEFAULT_SPEC_NAME, load_spec, load_spec_str};
@@ -10,9 +10,14 @@ use std::path::{Path, PathBuf};
 
 /// Runs the spec at `spec` (default: the embedded Case I) and writes its outputs to `out`
 /// (default: `out/<spec name>`); returns the report to print.
+///
+/// The output folder is checked, and the run's staging folder created beside it, before the
+/// solve: a folder egait may not replace is refused at once (`output/folder.rs`).
 pub fn run(spec: Option<&Path>, out: Option<&Path>, quiet: bool) -> Result<String, CliError> {
+    interrupt::install();
     let progress = Progress::new(quiet);
     progress.stage("reading the spec");
+    let spec_path = spec;
     let (spec, robot, warnings) = match spec {
         Some(path) => load_spec(path)?,
         None => load_spec_str(DEFAULT_SPEC, DEFAULT_SPEC_NAME)?,
@@ -24,14 +29,16 @@ pub fn run(spec: Option<&Path>, out: Option<&Path>, quiet: bool) -> Result<Strin
             eprintln!("warning: {w}");
         }
     }
+    let dir = out.map_or_else(|| PathBuf::from("out").join(&name), Path::to_owned);
+    let protect: Vec<&Path> = spec_path.into_iter().collect();
+    let folder = OutputFolder::prepare(&dir, &name, &protect).inspect_err(|_| progress.finish())?;
     progress.stage("finding the periodic gait and sampling it on the complete model");
     let result = egait_gait::run::generate(&spec, &robot).map_err(|source| {
         progress.finish();
         CliError::Gait { spec: name.clone(), source: Box::new(source) }
     })?;
     progress.stage("writing the outputs");
-    let dir = out.map_or_else(|| PathBuf::from("out").join(&name), Path::to_owned);
-    let files = write_outputs(&result, &name, &spec.draw, &dir).inspect_err(|_| progress.finish())?;
+    let files = write_into(folder, &result, &spec.draw).inspect_err(|_| progress.finish())?;
     progress.finish();
     Ok(if quiet { String::new() } else { report(&name, &result, &dir, &files) })
 }

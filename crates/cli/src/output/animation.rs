@@ -4,10 +4,12 @@
 //! footprints with their sole polygons, the CoM and ZMP traces, play/pause, a time slider,
 //! a speed selector and an orbiting camera (drag to orbit, wheel to zoom).
 //!
-//! The data are embedded as compact JSON: at most [`MAX_FRAMES`] frames (samples taken at a
-//! uniform stride, the last one always kept), every coordinate rounded to 4 decimals
-//! (0.1 mm), non-finite values written `null`. Twelve steps of 0.5 s at 1 ms (6012 samples,
-//! ROMEO's 32 bodies: 1504 frames) make a page of about 1.0 MB.
+//! The data are embedded as compact JSON: at most [`frame_budget`] frames (samples taken at
+//! a uniform stride, the last one always kept: at most [`MAX_FRAMES`], [`MAX_FRAME_RATE`]
+//! per second of motion, [`MAX_BODY_POSITIONS`] body positions), every coordinate rounded to
+//! 4 decimals (0.1 mm), non-finite values written `null`. Twelve steps of 0.5 s at 1 ms
+//! (6012 samples, ROMEO's 32 bodies: 721 frames) make a page of about 0.5 MB, and no sample
+//! count makes it much larger.
 //!
 //! The page can be opened at a given time, paused: `animation.html#t=1.25`. Once it has
 //! drawn its first frame it sets `data-status="ok ..."` on `<body>` (or `"error: ..."`,
@@ -22,6 +24,29 @@ use super::sides::{Side, split_side};
 
 /// The largest number of frames embedded in the page.
 pub const MAX_FRAMES: usize = 2000;
+
+/// The most frames per second of motion: the page interpolates between frames, so more
+/// would only grow the file.
+pub const MAX_FRAME_RATE: f64 = 120.0;
+
+/// The most body positions embedded (frames x bodies): a robot with many bodies gets fewer
+/// frames, so the page stays near a megabyte or two.
+pub const MAX_BODY_POSITIONS: usize = 64_000;
+
+/// How many frames the page of `result` embeds at most: [`MAX_FRAMES`], at most
+/// [`MAX_FRAME_RATE`] per second of motion and [`MAX_BODY_POSITIONS`] body positions in
+/// all, never fewer than 2 (the two ends).
+pub fn frame_budget(result: &GaitResult) -> usize {
+    let t = |s: Option<&egait_gait::Sample>| s.map_or(0.0, |s| s.t);
+    let duration = t(result.samples.last()) - t(result.samples.first());
+    let by_rate = if duration.is_finite() && duration >= 0.0 {
+        (duration * MAX_FRAME_RATE).ceil().min(MAX_FRAMES as f64) as usize + 1
+    } else {
+        MAX_FRAMES
+    };
+    let by_bodies = MAX_BODY_POSITIONS / result.body_parents.len().max(1);
+    MAX_FRAMES.min(by_rate).min(by_bodies).max(2)
+}
 
 /// Writes `animation.html` at `path`.
 pub fn write_animation(result: &GaitResult, spec_name: &str, path: &Path) -> Result<(), OutputError> {
@@ -56,6 +81,23 @@ pub fn frame_indices(n_samples: usize, max_frames: usize) -> Vec<usize> {
         idx.push(n_samples - 1);
     }
     idx
+}
+
+/// The most footprints embedded in the page.
+pub const MAX_FOOTPRINTS: usize = 1000;
+
+/// The footprints the page shows: those of the steps its frames are in, and of the step
+/// after each (where the swing foot lands); at most [`MAX_FOOTPRINTS`], evenly thinned (a
+/// walk of thousands of steps would otherwise grow the page and the drawing of each frame).
+pub fn shown_footprints<'a>(r: &'a GaitResult, frames: &[usize]) -> Vec<&'a egait_gait::Footprint> {
+    let mut steps: Vec<usize> =
+        frames.iter().flat_map(|&k| [r.samples[k].step, r.samples[k].step + 1]).collect();
+    steps.sort_unstable();
+    steps.dedup();
+    let kept: Vec<&egait_gait::Footprint> =
+        r.footprints.iter().filter(|f| steps.binary_search(&f.step).is_ok()).collect();
+    let stride = kept.len().div_ceil(MAX_FOOTPRINTS).max(1);
+    kept.into_iter().step_by(stride).collect()
 }
 
 /// The whole page.
@@ -101,7 +143,7 @@ fn html_escape(s: &str) -> String {
 }
 
 fn data_json(r: &GaitResult, spec_name: &str) -> String {
-    let frames = frame_indices(r.samples.len(), MAX_FRAMES);
+    let frames = frame_indices(r.samples.len(), frame_budget(r));
     let nb = r.body_parents.len();
     let mut o = String::with_capacity(frames.len() * (nb * 3 + 8) * 8 + 4096);
     o.push_str("{\"spec\":");
@@ -173,7 +215,7 @@ fn data_json(r: &GaitResult, spec_name: &str) -> String {
     o.push_str(",\"zmp_des\":");
     nums(&mut o, frames.iter().flat_map(|&k| s(k).zmp_desired));
     o.push_str(",\"feet\":[");
-    for (i, f) in r.footprints.iter().enumerate() {
+    for (i, f) in shown_footprints(r, &frames).into_iter().enumerate() {
         if i > 0 {
             o.push(',');
         }

@@ -1,15 +1,18 @@
 //! The files of `egait run` (DESIGN.md, "Output files"): `trajectory.csv`, `summary.json`,
 //! the SVG plots and `animation.html`, written from a [`GaitResult`].
 //!
-//! Everything goes to a fresh temporary folder beside the output folder, which is renamed
-//! into place only once every file is complete: a failed run leaves the previous output (or
-//! nothing) where it was, never a half-written folder.
+//! Everything goes to a fresh staging folder beside the output folder, which is swapped
+//! into place only once every file is complete: a failed or interrupted run leaves the
+//! previous output (or nothing) where it was, never a half-written folder. Only a folder
+//! egait wrote is ever replaced ([`folder`]: the rules, the swap, the clean-up).
 //!
 //! The writers are tested in `crates/cli/tests/` against synthetic results
 //! (`tests/support/synthetic.rs`: ROMEO walking, with real kinematics and dynamics).
 
 pub mod animation;
 pub mod csv;
+pub mod folder;
+pub mod interrupt;
 pub mod plots;
 pub mod sides;
 pub mod summary;
@@ -17,11 +20,10 @@ pub mod summary;
 use egait_gait::GaitResult;
 use egait_gait::spec::Draw;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicU64, Ordering};
-use std::time::{SystemTime, UNIX_EPOCH};
 
 pub use animation::write_animation;
 pub use csv::write_trajectory_csv;
+pub use folder::{OutputFolder, Refusal};
 pub use plots::{write_com_velocity, write_ground_forces, write_top_view, write_torques};
 pub use summary::write_summary;
 
@@ -41,6 +43,10 @@ pub mod names {
     pub const TORQUES: &str = "torques.svg";
     /// The self-contained animation page.
     pub const ANIMATION: &str = "animation.html";
+    /// Every file egait writes into an output folder, but the marker
+    /// ([`folder::MARKER`](super::folder::MARKER)).
+    pub const ALL: [&str; 7] =
+        [TRAJECTORY, SUMMARY, TOP_VIEW, COM_VELOCITY, GROUND_FORCES, TORQUES, ANIMATION];
 }
 
 /// Why the output files could not be written. Every variant names the path concerned.
@@ -80,14 +86,9 @@ pub enum OutputError {
         /// What does not fit.
         message: String,
     },
-    /// The output path cannot be used as a folder.
-    #[error("{}: cannot be used as the output folder: {reason}", .path.display())]
-    BadOutputDir {
-        /// The requested folder.
-        path: PathBuf,
-        /// Why not.
-        reason: &'static str,
-    },
+    /// The output folder may not be used (found before the solve, or again at the swap).
+    #[error(transparent)]
+    Refused(#[from] Refusal),
 }
 
 impl OutputError {
@@ -98,7 +99,7 @@ impl OutputError {
         | OutputError::Json { path, .. }
         | OutputError::Plot { path, .. }
         | OutputError::Inconsistent { path, .. }
-        | OutputError::BadOutputDir { path, .. }) = &mut self;
+        | OutputError::Refused(Refusal { path, .. })) = &mut self;
         if let Ok(rest) = path.strip_prefix(from) {
             *path = to.join(rest);
         }
@@ -111,49 +112,37 @@ impl OutputError {
     }
 }
 
-/// Writes every output of a run into `dir`, replacing it if it exists, and returns the
-/// paths of the files written (inside `dir`).
+/// Writes every output of a run into `dir`, replacing it if egait may (see
+/// [`folder`]), and returns the paths of the files written (inside `dir`).
 ///
-/// The files are first written into a temporary folder beside `dir` (same parent, so the
-/// final rename stays on one file system); `dir` is replaced only once all of them are
-/// complete (old `dir` renamed away, new one renamed in, old one removed). On any error the
-/// temporary folder is removed and `dir` is left as it was. The parent of `dir` is created
-/// if missing. `dir` must not be an existing regular file.
-///
-/// `spec_name` is written into the summary and the page titles; `draw` says which plots and
-/// whether the animation are written (the CSV and the JSON summary always are).
+/// [`OutputFolder::prepare`] then [`write_into`]: a run that solves first calls the two
+/// apart, so that a bad `dir` is refused before the solve.
+#[allow(dead_code)] // the one-call form, for the writers' tests; `egait run` calls the two apart
 pub fn write_outputs(
     result: &GaitResult,
     spec_name: &str,
     draw: &Draw,
     dir: &Path,
 ) -> Result<Vec<PathBuf>, OutputError> {
-    let name = dir
-        .file_name()
-        .ok_or(OutputError::BadOutputDir { path: dir.to_owned(), reason: "it has no final folder name" })?;
-    let parent = match dir.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_owned(),
-        _ => PathBuf::from("."),
-    };
-    if dir.exists() && !dir.is_dir() {
-        return Err(OutputError::BadOutputDir {
-            path: dir.to_owned(),
-            reason: "it exists and is not a folder",
-        });
-    }
-    std::fs::create_dir_all(&parent).map_err(OutputError::io(&parent, "create the folder"))?;
-    let staging = fresh_sibling(&parent, name, "tmp")?;
-    let written = match write_all(result, spec_name, draw, &staging) {
-        Ok(files) => files,
-        Err(e) => {
-            let _ = std::fs::remove_dir_all(&staging);
-            return Err(e.relocated(&staging, dir));
-        }
-    };
-    if let Err(e) = swap_into_place(&staging, dir, &parent, name) {
-        let _ = std::fs::remove_dir_all(&staging);
-        return Err(e);
-    }
+    let folder = OutputFolder::prepare(dir, spec_name, &[])?;
+    write_into(folder, result, draw)
+}
+
+/// Writes every output of a run into the staging folder of `folder`, then puts it in place;
+/// returns the paths of the files written (inside the output folder). On any error the
+/// staging folder is removed and the previous output is left as it was.
+///
+/// `draw` says which plots and whether the animation are written (the CSV and the JSON
+/// summary always are).
+pub fn write_into(
+    folder: OutputFolder,
+    result: &GaitResult,
+    draw: &Draw,
+) -> Result<Vec<PathBuf>, OutputError> {
+    let written = write_all(result, folder.spec_name(), draw, folder.staging())
+        .map_err(|e| e.relocated(folder.staging(), folder.path()))?;
+    let dir = folder.path().to_owned();
+    folder.commit()?;
     Ok(written.iter().map(|f| dir.join(f)).collect())
 }
 
@@ -184,53 +173,6 @@ fn write_all(
         }
     }
     Ok(files)
-}
-
-/// Creates a new, empty folder `parent/.<name>.<tag>-<pid>-<nanos>-<n>` that did not exist.
-fn fresh_sibling(parent: &Path, name: &std::ffi::OsStr, tag: &str) -> Result<PathBuf, OutputError> {
-    static COUNTER: AtomicU64 = AtomicU64::new(0);
-    let nanos = SystemTime::now().duration_since(UNIX_EPOCH).map(|d| d.as_nanos()).unwrap_or(0);
-    loop {
-        let n = COUNTER.fetch_add(1, Ordering::Relaxed);
-        let mut leaf = std::ffi::OsString::from(".");
-        leaf.push(name);
-        leaf.push(format!(".{tag}-{}-{nanos}-{n}", std::process::id()));
-        let path = parent.join(leaf);
-        match std::fs::create_dir(&path) {
-            Ok(()) => return Ok(path),
-            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
-            Err(e) => return Err(OutputError::Io { path, action: "create the temporary folder", source: e }),
-        }
-    }
-}
-
-/// Puts the complete folder `staging` at `dir`: if `dir` exists it is renamed away first,
-/// then `staging` renamed in, then the old folder removed. If the second rename fails the
-/// old folder is put back.
-fn swap_into_place(
-    staging: &Path,
-    dir: &Path,
-    parent: &Path,
-    name: &std::ffi::OsStr,
-) -> Result<(), OutputError> {
-    if !dir.exists() {
-        return std::fs::rename(staging, dir).map_err(OutputError::io(dir, "move the new output into place"));
-    }
-    // A path that does not exist yet, for the old folder: reserve a name, then free it.
-    let old = fresh_sibling(parent, name, "old")?;
-    std::fs::remove_dir(&old).map_err(OutputError::io(&old, "prepare the old output's new name"))?;
-    std::fs::rename(dir, &old).map_err(OutputError::io(dir, "move the previous output aside"))?;
-    if let Err(source) = std::fs::rename(staging, dir) {
-        let _ = std::fs::rename(&old, dir);
-        return Err(OutputError::Io {
-            path: dir.to_owned(),
-            action: "move the new output into place",
-            source,
-        });
-    }
-    // The new output is in place; a leftover old folder is only clutter.
-    let _ = std::fs::remove_dir_all(&old);
-    Ok(())
 }
 
 /// A writer that buffers into a file, with errors that name the path.

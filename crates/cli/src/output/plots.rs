@@ -13,7 +13,10 @@
 //!
 //! Lines are drawn per step (the exchange is instantaneous: the values jump between the last
 //! sample of a step and the first of the next), decimated for drawing to about two points
-//! per pixel while keeping each bucket's minimum and maximum.
+//! per pixel of the whole series, whatever the sample and step counts, while keeping each
+//! bucket's minimum and maximum. A long walk's plots stay small: with more than
+//! [`MAX_EXCHANGE_LINES`] exchanges none is drawn, and its top view draws the footprints
+//! and ZMP of at most [`MAX_TOP_VIEW_STEPS`] steps (every k-th, said in the caption).
 
 use super::OutputError;
 use super::sides::{Side, is_leg_joint, split_side};
@@ -95,8 +98,18 @@ fn write_svg(
         draw(root.clone()).map_err(plot_error(path))?;
         root.present().map_err(|e| plot_error(path)(e.into()))?;
     }
-    super::write_text(path, &svg)
+    super::write_text(path, &svg.replace(DASH_MARK, DASHED))
 }
+
+/// The opacity that marks a curve to be dashed by the SVG itself. plotters draws a dashed
+/// line as one SVG element per dash, so a long zigzag (a decimated series of many steps)
+/// would make a file of tens of thousands of dashes; instead the curve is drawn as one
+/// polyline of this opacity, which `write_svg` turns into a `stroke-dasharray`.
+const DASH_ALPHA: f64 = 0.999_51;
+/// How plotters writes [`DASH_ALPHA`].
+const DASH_MARK: &str = "opacity=\"0.99951\"";
+/// What it becomes: 7 px dashes, 4 px gaps.
+const DASHED: &str = "opacity=\"1\" stroke-dasharray=\"7 4\"";
 
 /// The tick-label format of an axis spanning `range`: enough decimals for ticks about a
 /// tenth of the span apart, no trailing zeros, "0" for values that are zero up to rounding
@@ -187,18 +200,45 @@ fn decimate(points: &[(f64, f64)], max: usize) -> Vec<(f64, f64)> {
     out
 }
 
-/// A time series per step, `f` of each sample, decimated for `px` pixels of width.
-fn per_step(result: &GaitResult, px: u32, f: impl Fn(usize, &Sample) -> f64) -> Vec<Vec<(f64, f64)>> {
-    let n = result.samples.len().max(1);
-    let ranges = step_ranges(&result.samples);
-    let mut out = Vec::new();
-    for r in ranges {
-        let budget = (2 * px as usize * r.len() / n).max(8);
-        for run in finite_runs(r.map(|k| (result.samples[k].t, f(k, &result.samples[k])))) {
-            out.push(decimate(&run, budget));
-        }
+/// The most points a time series is drawn with, per pixel of plot width, all its steps
+/// together: the SVG's size does not grow with the sample count.
+const POINTS_PER_PIXEL: usize = 2;
+
+/// A time series, `f` of each sample, decimated for `px` pixels of width to at most about
+/// `POINTS_PER_PIXEL * px` points (x 1.5 for the ends of the pieces) whatever the sample
+/// count, each bucket keeping its first, lowest, highest and last points so that peaks stay
+/// visible. One polyline per step (the exchange is a jump), unless there are more steps than
+/// the plot can draw apart: then one polyline for the whole run, whose jumps at the
+/// exchanges are vertical strokes. Non-finite values break the line; when they break it too
+/// often to draw, they are skipped.
+fn time_series(result: &GaitResult, px: u32, f: impl Fn(usize, &Sample) -> f64) -> Vec<Vec<(f64, f64)>> {
+    let budget = POINTS_PER_PIXEL * px as usize;
+    let max_pieces = budget / 16;
+    let samples = &result.samples;
+    let steps = step_ranges(samples);
+    let whole: Range<usize> = 0..samples.len();
+    let pieces = if steps.len() <= max_pieces { steps } else { std::iter::once(whole).collect() };
+    let point = |k: usize| (samples[k].t, f(k, &samples[k]));
+    let mut runs: Vec<Vec<(f64, f64)>> =
+        pieces.iter().flat_map(|r| finite_runs(r.clone().map(point))).collect();
+    if runs.len() > max_pieces {
+        runs = pieces
+            .iter()
+            .map(|r| r.clone().map(point).filter(|p| p.0.is_finite() && p.1.is_finite()).collect::<Vec<_>>())
+            .filter(|r| !r.is_empty())
+            .collect();
     }
-    out
+    let total = runs.iter().map(Vec::len).sum::<usize>().max(1);
+    runs.iter().map(|run| decimate(run, (budget * run.len() / total).max(8))).collect()
+}
+
+/// The most support exchanges drawn as dashed lines on a time plot; with more, the lines
+/// would fill the plot (and the file), so none are drawn.
+const MAX_EXCHANGE_LINES: usize = 60;
+
+/// Whether the support exchanges are drawn on the time plots.
+fn exchanges_drawn(result: &GaitResult) -> bool {
+    step_ranges(&result.samples).len() <= MAX_EXCHANGE_LINES + 1
 }
 
 /// A padded range of the finite values in `values`.
@@ -235,7 +275,10 @@ fn draw_curve(chart: &mut Chart, c: &Curve) -> PlotResult {
     let style = c.color.stroke_width(c.width);
     for seg in &c.segments {
         if c.dashed {
-            chart.draw_series(DashedLineSeries::new(seg.iter().copied(), 7, 4, style))?;
+            chart.draw_series(LineSeries::new(
+                seg.iter().copied(),
+                c.color.mix(DASH_ALPHA).stroke_width(c.width),
+            ))?;
         } else {
             chart.draw_series(LineSeries::new(seg.iter().copied(), style))?;
         }
@@ -310,7 +353,8 @@ fn time_panel(
         .x_label_formatter(&ticks_for(&t))
         .y_label_formatter(&ticks_for(&y))
         .draw()?;
-    for b in boundaries(result) {
+    let exchanges = if exchanges_drawn(result) { boundaries(result) } else { Vec::new() };
+    for b in exchanges {
         chart.draw_series(DashedLineSeries::new(
             [(b, y.start), (b, y.end)],
             5,
@@ -387,7 +431,7 @@ pub fn write_com_velocity(result: &GaitResult, spec_name: &str, path: &Path) -> 
         color,
         dashed: false,
         width: 2,
-        segments: per_step(result, px, |k, _| v[k][c]),
+        segments: time_series(result, px, |k, _| v[k][c]),
     };
     let xdot = [curve(0, "ẋ (forward)", TAB_BLUE)];
     let ydot = [curve(1, "ẏ (lateral)", TAB_ORANGE)];
@@ -398,7 +442,9 @@ pub fn write_com_velocity(result: &GaitResult, spec_name: &str, path: &Path) -> 
         let (plot, legend) = with_legend(&top);
         time_panel(&plot, "forward", "ẋ [m/s]", result, &xdot, false)?;
         let mut keys = legend_of(&xdot);
-        keys.push((Key::Line { color: GREY, dashed: true, width: 1 }, "support exchange".into()));
+        if exchanges_drawn(result) {
+            keys.push((Key::Line { color: GREY, dashed: true, width: 1 }, "support exchange".into()));
+        }
         draw_legend(&legend, None, &keys)?;
         let (plot, legend) = with_legend(&bottom);
         time_panel(&plot, "lateral", "ẏ [m/s]", result, &ydot, true)?;
@@ -420,7 +466,7 @@ pub fn write_ground_forces(result: &GaitResult, spec_name: &str, path: &Path) ->
         color,
         dashed,
         width: 2,
-        segments: per_step(result, px, |_, s| f(s)),
+        segments: time_series(result, px, |_, s| f(s)),
     };
     let weight = result.mass * 9.81;
     let t = time_range(result);
@@ -449,7 +495,9 @@ pub fn write_ground_forces(result: &GaitResult, spec_name: &str, path: &Path) ->
         let (plot, legend) = with_legend(&top);
         time_panel(&plot, "normal", "F_z [N]", result, &normal, true)?;
         let mut keys = legend_of(&normal);
-        keys.push((Key::Line { color: GREY, dashed: true, width: 1 }, "support exchange".into()));
+        if exchanges_drawn(result) {
+            keys.push((Key::Line { color: GREY, dashed: true, width: 1 }, "support exchange".into()));
+        }
         draw_legend(&legend, None, &keys)?;
         let (plot, legend) = with_legend(&bottom);
         time_panel(&plot, "tangential, and the friction cone", "force [N]", result, &tangential, true)?;
@@ -543,7 +591,7 @@ fn joint_curves(
                 color: PALETTE[colour % PALETTE.len()],
                 dashed: dash_right && side == Side::Right,
                 width: 2,
-                segments: per_step(result, px, |_, s| s.tau[j]),
+                segments: time_series(result, px, |_, s| s.tau[j]),
             }
         })
         .collect()
@@ -640,7 +688,31 @@ fn equal_scale(
     Ok(((cx - hx)..(cx + hx), (cy - hy)..(cy + hy)))
 }
 
-fn top_panel(area: &Area, caption: &str, result: &GaitResult, steps: Range<usize>) -> PlotResult {
+/// The most steps whose footprints and ZMP paths a top-view panel draws; a longer walk has
+/// every k-th step drawn (the caption says which), the CoM path whole.
+const MAX_TOP_VIEW_STEPS: usize = 100;
+
+/// The stride between the steps a top-view panel draws, for a walk of `n_steps`.
+fn top_view_stride(n_steps: usize) -> usize {
+    n_steps.div_ceil(MAX_TOP_VIEW_STEPS).max(1)
+}
+
+/// A point budget shared among paths in proportion to their lengths (at least 16 each).
+fn shares(budget: usize, runs: &[Vec<(f64, f64)>]) -> Vec<usize> {
+    let total = runs.iter().map(Vec::len).sum::<usize>().max(1);
+    runs.iter().map(|r| (budget * r.len() / total).max(16)).collect()
+}
+
+/// One top-view panel: the footprints and ZMP paths of `steps` (every `stride`-th one) and
+/// the CoM path of all of them, at equal scale.
+fn top_panel(
+    area: &Area,
+    caption: &str,
+    result: &GaitResult,
+    steps: Range<usize>,
+    stride: usize,
+) -> PlotResult {
+    let drawn = |step: usize| step >= steps.start && (step - steps.start) % stride == 0;
     let (x, y) = extent(result, steps.clone());
     let area = area.titled(caption, font(CAPTION))?;
     let (x, y) = equal_scale(&area, x, y)?;
@@ -663,7 +735,13 @@ fn top_panel(area: &Area, caption: &str, result: &GaitResult, steps: Range<usize
         .y_label_formatter(&ticks_for(&y))
         .draw()?;
     let inside = |p: &[f64; 2]| x.contains(&p[0]) && y.contains(&p[1]);
-    for f in result.footprints.iter().filter(|f| f.polygon.iter().all(inside) && !f.polygon.is_empty()) {
+    // The footprints of the drawn steps, and the one after the last (where it lands).
+    let footprint_drawn = |step: usize| step <= steps.end.saturating_add(1) && drawn(step);
+    for f in result
+        .footprints
+        .iter()
+        .filter(|f| footprint_drawn(f.step) && f.polygon.iter().all(inside) && !f.polygon.is_empty())
+    {
         let c = if f.stance == egait_gait::Stance::Left { LEFT } else { RIGHT };
         let pts: Vec<(f64, f64)> = f.polygon.iter().map(|p| (p[0], p[1])).collect();
         chart.draw_series(std::iter::once(Polygon::new(pts.clone(), c.mix(0.13).filled())))?;
@@ -686,18 +764,25 @@ fn top_panel(area: &Area, caption: &str, result: &GaitResult, steps: Range<usize
     }
     let (plot_w, _) = chart.plotting_area().dim_in_pixel();
     let budget = 4 * plot_w as usize;
+    let ranges: Vec<Range<usize>> = step_ranges(&result.samples)
+        .into_iter()
+        .filter(|r| {
+            let step = result.samples[r.start].step;
+            steps.contains(&step) && drawn(step)
+        })
+        .collect();
+    let step_budget = (budget / ranges.len().max(1)).max(16);
     // Desired ZMP under the computed one, per step.
-    for r in
-        step_ranges(&result.samples).into_iter().filter(|r| steps.contains(&result.samples[r.start].step))
-    {
+    for r in ranges {
         let step = &result.samples[r.clone()];
         for run in finite_runs(step.iter().map(|s| (s.zmp_desired[0], s.zmp_desired[1]))) {
             // A dot too: a constant desired ZMP is a path of zero length.
             chart.draw_series(std::iter::once(Circle::new(run[0], 3, GREEN_PALE.filled())))?;
-            chart.draw_series(LineSeries::new(decimate_path(&run, budget), GREEN_PALE.stroke_width(5)))?;
+            chart
+                .draw_series(LineSeries::new(decimate_path(&run, step_budget), GREEN_PALE.stroke_width(5)))?;
         }
         for run in finite_runs(step.iter().map(|s| (s.zmp[0], s.zmp[1]))) {
-            chart.draw_series(LineSeries::new(decimate_path(&run, budget), TAB_RED.stroke_width(1)))?;
+            chart.draw_series(LineSeries::new(decimate_path(&run, step_budget), TAB_RED.stroke_width(1)))?;
         }
         let (first, last) = (&step[0], &step[step.len() - 1]);
         if first.zmp.iter().all(|v| v.is_finite()) {
@@ -716,8 +801,9 @@ fn top_panel(area: &Area, caption: &str, result: &GaitResult, steps: Range<usize
         }
     }
     let com = result.samples.iter().filter(|s| steps.contains(&s.step)).map(|s| (s.com[0], s.com[1]));
-    for run in finite_runs(com) {
-        chart.draw_series(LineSeries::new(decimate_path(&run, budget), TAB_BLUE.stroke_width(2)))?;
+    let runs = finite_runs(com);
+    for (run, max) in runs.iter().zip(shares(budget, &runs)) {
+        chart.draw_series(LineSeries::new(decimate_path(run, max), TAB_BLUE.stroke_width(2)))?;
     }
     Ok(())
 }
@@ -762,9 +848,15 @@ pub fn write_top_view(result: &GaitResult, spec_name: &str, path: &Path) -> Resu
         let (left, legend) = with_legend(&body);
         draw_legend(&legend, None, &keys)?;
         let (all, rest) = left.split_vertically(h_all);
-        top_panel(&all, &format!("the whole walk: {n_steps} steps"), result, 0..usize::MAX)?;
+        let stride = top_view_stride(n_steps);
+        let caption = if stride > 1 {
+            format!("the whole walk: {n_steps} steps (footprints and ZMP of every {stride}th step)")
+        } else {
+            format!("the whole walk: {n_steps} steps")
+        };
+        top_panel(&all, &caption, result, 0..usize::MAX, stride)?;
         if zoom {
-            top_panel(&rest, "the first two steps", result, 0..2)?;
+            top_panel(&rest, "the first two steps", result, 0..2, 1)?;
         }
         Ok(())
     })

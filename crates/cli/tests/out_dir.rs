@@ -1,0 +1,305 @@
+#![cfg(unix)]
+//! `egait run --out DIR` never destroys a user's files (issue 9, section 1), end to end on
+//! the built binary: a folder egait did not write is refused with exit 2 before the solve,
+//! every unusable path too; egait's own folder is replaced; Ctrl-C and SIGTERM leave the
+//! previous output whole and no staging folder; leftovers of killed runs are cleaned; runs
+//! racing on one folder end with one complete output and nothing else.
+//!
+//! The fast spec is the LIP case (`romeo_case1_lip.ron`, no search: well under a second); the
+//! slow one, for "before the solve" and for the signals, is the essential-model Case I
+//! (`romeo_case1.ron`, seconds of solve).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::sync::OnceLock;
+use std::time::{Duration, Instant};
+
+fn egait(args: &[&str], cwd: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_egait")).args(args).current_dir(cwd).output().expect("egait runs")
+}
+
+fn spec(name: &str) -> String {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../specs").join(format!("{name}.ron"));
+    p.canonicalize().expect("the spec exists").to_string_lossy().into_owned()
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("egait-out-dir-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// The staging or set-aside folders in `dir` (this version's names and egait 0.1.0's).
+fn leftovers(dir: &Path) -> Vec<String> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .filter(|n| n.starts_with(".egait-tmp-") || n.starts_with(".egait-old-") || n.contains(".tmp-"))
+        .collect()
+}
+
+/// Sorted names in `dir`.
+fn names(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+/// What a complete output folder holds.
+const COMPLETE: [&str; 8] = [
+    ".egait-output",
+    "animation.html",
+    "com_velocity.svg",
+    "ground_forces.svg",
+    "summary.json",
+    "top_view.svg",
+    "torques.svg",
+    "trajectory.csv",
+];
+
+/// The output in `dir` is complete: every file, the summary valid JSON, the CSV whole.
+fn assert_complete(dir: &Path) {
+    assert_eq!(names(dir), COMPLETE, "{}", dir.display());
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("summary.json")).unwrap()).unwrap();
+    let samples = summary["samples"].as_u64().unwrap() as usize;
+    let csv = std::fs::read_to_string(dir.join("trajectory.csv")).unwrap();
+    assert_eq!(csv.lines().count(), samples + 1, "every row of the CSV");
+}
+
+/// The time of a whole run of the slow spec into a fresh folder (measured once).
+fn slow_run_time() -> Duration {
+    static TIME: OnceLock<Duration> = OnceLock::new();
+    *TIME.get_or_init(|| {
+        let dir = scratch("slow-reference");
+        let start = Instant::now();
+        let out = egait(&["run", &spec("romeo_case1"), "--out", "result", "--quiet"], &dir);
+        let time = start.elapsed();
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert_complete(&dir.join("result"));
+        std::fs::remove_dir_all(&dir).unwrap();
+        time
+    })
+}
+
+/// Runs the slow spec into `out` (from `cwd`), expects a refusal: exit 2, no report, a
+/// message with `expected` in it, in less than half the time of a whole run (so the solve
+/// did not run), and no staging folder left in `cwd`.
+fn assert_refused(cwd: &Path, out: &str, expected: &str) -> String {
+    let start = Instant::now();
+    let o = egait(&["run", &spec("romeo_case1"), "--out", out], cwd);
+    let time = start.elapsed();
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    assert_eq!(o.status.code(), Some(2), "--out {out:?}: {err}");
+    assert!(o.stdout.is_empty(), "--out {out:?}: no report, the solve did not run");
+    assert!(err.contains("cannot be the output folder") && err.contains(expected), "--out {out:?}: {err}");
+    let whole = slow_run_time();
+    assert!(time < whole / 2, "--out {out:?}: refused in {time:?}, a whole run takes {whole:?}");
+    assert!(leftovers(cwd).is_empty(), "{:?}", leftovers(cwd));
+    err
+}
+
+/// `--out "$PWD"`, `--out specs`: a folder of the user's files is refused, before the
+/// solve, naming two of the files and what to do; every file stays as it was.
+#[test]
+fn a_folder_of_user_files_is_refused_before_the_solve_and_left_intact() {
+    let base = scratch("user");
+    let dir = base.join("project");
+    std::fs::create_dir_all(dir.join("src")).unwrap();
+    std::fs::write(dir.join("notes.txt"), "my notes").unwrap();
+    std::fs::write(dir.join("summary.json"), "{}").unwrap();
+    let err = assert_refused(&base, "project", "`notes.txt`, `src/`");
+    assert!(err.contains("choose another --out folder, or empty this one"), "{err}");
+    // The same folder given as the absolute current folder.
+    let err = assert_refused(&dir, dir.to_str().unwrap(), "did not write");
+    assert!(err.contains("notes.txt"), "{err}");
+    assert_eq!(names(&dir), ["notes.txt", "src", "summary.json"]);
+    assert_eq!(std::fs::read_to_string(dir.join("notes.txt")).unwrap(), "my notes");
+    assert_eq!(std::fs::read_to_string(dir.join("summary.json")).unwrap(), "{}");
+    assert!(leftovers(&dir).is_empty());
+    std::fs::remove_dir_all(&base).unwrap();
+}
+
+/// Every kind of unusable `--out` is refused with exit 2 before the solve, with its reason.
+/// (Tests run as root, where permissions do not stop a write: the unwritable parent is
+/// one under /proc, and one that is a regular file.)
+#[test]
+fn every_unusable_out_path_is_refused_before_the_solve() {
+    let base = scratch("bad");
+    std::fs::write(base.join("file.txt"), "x").unwrap();
+    std::os::unix::fs::symlink(base.join("nowhere"), base.join("dangling")).unwrap();
+    let long = "n".repeat(256);
+    let cases: [(&str, &str); 10] = [
+        ("file.txt", "it is a regular file, not a folder"),
+        ("/", "no final folder name"),
+        (".", "no final folder name"),
+        ("..", "no final folder name"),
+        ("./", "no final folder name"),
+        ("sub/..", "no final folder name"),
+        (&long, "its name is 256 bytes long, more than the 255"),
+        ("file.txt/out", "`file.txt` is a regular file, not a folder"),
+        ("/proc/egait-no-such-folder/out", "cannot create the folder `/proc/egait-no-such-folder`"),
+        ("dangling", "symbolic link"),
+    ];
+    for (out, expected) in cases {
+        assert_refused(&base, out, expected);
+    }
+    assert_eq!(std::fs::read_to_string(base.join("file.txt")).unwrap(), "x");
+    assert!(!base.join("sub").exists());
+    std::fs::remove_dir_all(&base).unwrap();
+}
+
+/// A folder that holds the current folder or the spec being run is refused, even when
+/// egait wrote it (replacing it would pull the folder from under the shell, or delete the
+/// spec).
+#[test]
+fn a_folder_holding_the_current_folder_or_the_spec_is_refused() {
+    let base = scratch("in-use");
+    let out = egait(&["run", &spec("romeo_case1_lip"), "--out", "res", "--quiet"], &base);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let res = base.join("res");
+    assert_refused(&res, res.to_str().unwrap(), "the current folder is inside it");
+    std::fs::copy(spec("romeo_case1"), res.join("mine.ron")).unwrap();
+    std::fs::remove_file(res.join("summary.json")).unwrap();
+    let o = egait(&["run", "res/mine.ron", "--out", "res"], &base);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("it contains the spec being run"), "{err}");
+    assert!(res.join("mine.ron").is_file());
+    std::fs::remove_dir_all(&base).unwrap();
+}
+
+/// A folder egait wrote (marked) is replaced whole by the next run, files added to it
+/// included; one written by an egait without the marker (only egait's file names) is
+/// replaced too; one of those plus a file of the user's is not.
+#[test]
+fn egait_replaces_its_own_folders_only() {
+    let base = scratch("own");
+    let run = |out: &str| egait(&["run", &spec("romeo_case1_lip"), "--out", out, "--quiet"], &base);
+    let res = base.join("res");
+    assert!(run("res").status.success());
+    assert_complete(&res);
+    let marker = std::fs::read_to_string(res.join(".egait-output")).unwrap();
+    assert!(marker.contains("egait 0.1.0") && marker.contains("`romeo_case1_lip`"), "{marker}");
+    std::fs::write(res.join("added.txt"), "x").unwrap();
+    std::fs::write(res.join("summary.json"), "old").unwrap();
+    assert!(run("res").status.success());
+    assert_complete(&res);
+    // An output of an egait that wrote no marker.
+    std::fs::remove_file(res.join(".egait-output")).unwrap();
+    assert!(run("res").status.success(), "a folder of egait's file names only");
+    assert_complete(&res);
+    std::fs::remove_file(res.join(".egait-output")).unwrap();
+    std::fs::write(res.join("mine.txt"), "keep me").unwrap();
+    let o = run("res");
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("`mine.txt`"));
+    assert_eq!(std::fs::read_to_string(res.join("mine.txt")).unwrap(), "keep me");
+    // An empty folder and a missing one (with missing parents) are fine.
+    std::fs::create_dir(base.join("empty")).unwrap();
+    assert!(run("empty").status.success());
+    assert_complete(&base.join("empty"));
+    assert!(run("a/b/c").status.success());
+    assert_complete(&base.join("a/b/c"));
+    assert!(leftovers(&base).is_empty() && leftovers(&base.join("a/b")).is_empty());
+    std::fs::remove_dir_all(&base).unwrap();
+}
+
+/// Starts the slow spec into `base/res` and waits until its staging folder exists (made
+/// before the solve).
+fn start_slow_run(base: &Path) -> std::process::Child {
+    let child = Command::new(env!("CARGO_BIN_EXE_egait"))
+        .args(["run", &spec("romeo_case1"), "--out", "res", "--quiet"])
+        .current_dir(base)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let deadline = Instant::now() + Duration::from_secs(60);
+    while !names(base).iter().any(|n| n.starts_with(".egait-tmp-")) {
+        assert!(Instant::now() < deadline, "no staging folder appeared");
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    child
+}
+
+/// SIGTERM and Ctrl-C (SIGINT) during the solve: the run exits with 143 / 130, its staging
+/// folder is gone, the previous output is whole and unchanged.
+#[test]
+fn a_signal_during_a_run_leaves_the_previous_output_whole_and_no_staging() {
+    use rustix::process::{Pid, Signal, kill_process};
+    let base = scratch("signal");
+    let out = egait(&["run", &spec("romeo_case1_lip"), "--out", "res", "--quiet"], &base);
+    assert!(out.status.success());
+    let before = std::fs::read(base.join("res/trajectory.csv")).unwrap();
+    for (signal, code) in [(Signal::TERM, 143), (Signal::INT, 130)] {
+        let child = start_slow_run(&base);
+        kill_process(Pid::from_child(&child), signal).unwrap();
+        let o = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(code), "{signal:?}: {err}");
+        assert!(err.contains("its unfinished output was removed"), "{err}");
+        assert!(leftovers(&base).is_empty(), "{signal:?}: {:?}", leftovers(&base));
+        assert_complete(&base.join("res"));
+        assert_eq!(std::fs::read(base.join("res/trajectory.csv")).unwrap(), before);
+    }
+    std::fs::remove_dir_all(&base).unwrap();
+}
+
+/// The staging and set-aside folders of killed runs (this version's names and egait
+/// 0.1.0's) are removed by the next run into the same parent when their process is gone;
+/// one of a live process stays.
+#[test]
+fn leftovers_of_dead_runs_are_cleaned_by_the_next_run() {
+    let base = scratch("stale");
+    let mut gone = Command::new("true").spawn().unwrap();
+    let dead = gone.id();
+    gone.wait().unwrap();
+    let live = std::process::id();
+    let stale = [
+        format!(".egait-tmp-{dead}-0"),
+        format!(".egait-old-{dead}-3"),
+        format!(".res.tmp-{dead}-1765000000000000000-0"),
+    ];
+    for s in &stale {
+        std::fs::create_dir(base.join(s)).unwrap();
+        std::fs::write(base.join(s).join("trajectory.csv"), "partial").unwrap();
+    }
+    let alive = format!(".egait-tmp-{live}-0");
+    std::fs::create_dir(base.join(&alive)).unwrap();
+    std::fs::write(base.join("keep.egait-tmp-1-0"), "a user file").unwrap();
+    let out = egait(&["run", &spec("romeo_case1_lip"), "--out", "res", "--quiet"], &base);
+    assert!(out.status.success());
+    assert_eq!(names(&base), [alive.clone(), "keep.egait-tmp-1-0".to_owned(), "res".to_owned()]);
+    std::fs::remove_dir_all(&base).unwrap();
+}
+
+/// Runs racing on one `--out` (into a missing folder, then over an existing output) all
+/// succeed and leave one complete output and no other folder.
+#[test]
+fn concurrent_runs_on_one_folder_leave_one_complete_output() {
+    let base = scratch("race");
+    for round in 0..2 {
+        let children: Vec<_> = (0..3)
+            .map(|_| {
+                Command::new(env!("CARGO_BIN_EXE_egait"))
+                    .args(["run", &spec("romeo_case1_lip"), "--out", "res", "--quiet"])
+                    .current_dir(&base)
+                    .stderr(Stdio::piped())
+                    .spawn()
+                    .unwrap()
+            })
+            .collect();
+        for c in children {
+            let o = c.wait_with_output().unwrap();
+            assert!(o.status.success(), "round {round}: {}", String::from_utf8_lossy(&o.stderr));
+        }
+        assert_eq!(names(&base), ["res"], "round {round}");
+        assert_complete(&base.join("res"));
+    }
+    std::fs::remove_dir_all(&base).unwrap();
+}
