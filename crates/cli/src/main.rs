@@ -35,7 +35,7 @@ enum Command {
     Run {
         /// The gait spec (RON). Default: the embedded romeo_case1.ron.
         spec: Option<PathBuf>,
-        /// Output folder (default: `out/<spec name>`). Replaced atomically at the end.
+        /// Output folder (default: `out/<spec name>`). Only a folder egait wrote is replaced.
         #[arg(long, short)]
         out: Option<PathBuf>,
         /// Print nothing but errors.

@@ -184,23 +184,19 @@ impl OutputFolder {
             check_not_in_use(&target, protect).map_err(refuse)?;
         }
         let created = create_parents(&parent).map_err(refuse)?;
-        let folder = |staging| OutputFolder {
+        remove_leftovers(&parent);
+        let staging = fresh_staging(&parent).map_err(|source| {
+            remove_created(&created);
+            refuse(RefusalReason::Parent { parent, action: "create a folder in", source })
+        })?;
+        Ok(OutputFolder {
             shown: dir.to_owned(),
-            target: target.clone(),
+            target,
             staging,
             spec_name: spec_name.to_owned(),
-            created: created.clone(),
+            created,
             committed: false,
-        };
-        remove_leftovers(&parent);
-        match fresh_staging(&parent) {
-            Ok(staging) => Ok(folder(staging)),
-            Err(source) => {
-                let failed = folder(PathBuf::new());
-                drop(failed);
-                Err(refuse(RefusalReason::Parent { parent, action: "create a folder in", source }))
-            }
-        }
+        })
     }
 
     /// The folder the files are written into until [`commit`](OutputFolder::commit).
@@ -251,14 +247,17 @@ impl Drop for OutputFolder {
         if self.committed {
             return;
         }
-        if !self.staging.as_os_str().is_empty() {
-            interrupt::remove_folder(&self.staging);
-            interrupt::forget(&mut interrupt::hold(), &self.staging);
-        }
-        for p in &self.created {
-            if std::fs::remove_dir(p).is_err() {
-                break;
-            }
+        interrupt::remove_folder(&self.staging);
+        interrupt::forget(&mut interrupt::hold(), &self.staging);
+        remove_created(&self.created);
+    }
+}
+
+/// Removes the parent folders `prepare` created (innermost first), as long as they are empty.
+fn remove_created(created: &[PathBuf]) {
+    for p in created {
+        if std::fs::remove_dir(p).is_err() {
+            break;
         }
     }
 }
@@ -394,9 +393,7 @@ fn create_parents(parent: &Path) -> Result<Vec<PathBuf>, RefusalReason> {
     match std::fs::create_dir_all(parent) {
         Ok(()) => {}
         Err(source) => {
-            for p in &missing {
-                let _ = std::fs::remove_dir(p);
-            }
+            remove_created(&missing);
             return Err(match std::fs::metadata(parent) {
                 Ok(m) if !m.is_dir() => RefusalReason::AncestorNotAFolder {
                     ancestor: parent.to_owned(),
@@ -555,8 +552,9 @@ fn exchange_into_place(staging: &Path, target: &Path, shown: &Path) -> Option<Re
     fail(Errno::BUSY)
 }
 
-/// The portable swap: rename the previous output aside, the new one in, remove the old one.
-fn aside_into_place(staging: &Path, target: &Path, shown: &Path) -> Result<(), OutputError> {
+/// The portable swap: rename the previous output aside, the new one in, remove the old one
+/// (public for its test: on Linux it runs only on file systems without `renameat2` flags).
+pub fn aside_into_place(staging: &Path, target: &Path, shown: &Path) -> Result<(), OutputError> {
     let parent = match target.parent() {
         Some(p) if !p.as_os_str().is_empty() => p.to_owned(),
         _ => PathBuf::from("."),
