@@ -25,6 +25,7 @@ use egait_essential::{EssentialError, EssentialModel, StepEnd, StepSolution, int
 use egait_kinematics::{IkOptions, JointLimitPolicy, TaskData, joint_velocities};
 use faer::Mat;
 use faer::linalg::solvers::Solve;
+use std::time::{Duration, Instant};
 
 /// Why a trial point of the search cannot be evaluated (the solver backs off from it).
 #[derive(Debug, Clone, thiserror::Error)]
@@ -91,28 +92,53 @@ pub enum Infeasible {
     },
 }
 
-/// Why the periodic search failed.
+/// Why the periodic search failed. Each variant says its own part and chains its cause
+/// ([`std::error::Error::source`]), down to the IK's reason (coordinate, residual,
+/// near-singular joints).
 #[derive(Debug, Clone, thiserror::Error)]
 pub enum SearchError {
     /// The LIP seed could not be computed.
     #[error("the LIP seed of the search failed: {0}")]
-    Seed(String),
-    /// Neither the direct search nor the continuation from the simpler gait found an orbit.
+    Seed(#[source] crate::search::SeedError),
+    /// Neither the direct search nor the continuation from the simpler gait found an orbit;
+    /// the cause chained is the failure of the stage beyond `reached`.
     #[error(
-        "no periodic orbit from the LIP seed ({direct}); continuation from the same gait with the ZMP at the stance origin, no CoM bump, no landing velocity and no turn reached {:.0}% of the spec's values, then: {last}",
-        100.0 * .reached
+        "no periodic orbit from the LIP seed ({}); continuation from the same gait with the ZMP at the stance origin, no CoM bump, no landing velocity and no turn reached {:.1}% of the spec's values (lambda {:.4}), then the stage at lambda {:.4} failed",
+        .direct.brief(), 100.0 * .reached, .reached, .failed_at
     )]
     Continuation {
         /// Why the direct search failed.
         direct: Box<SearchError>,
-        /// The fraction of the refinements reached.
+        /// The fraction of the refinements reached (the last converged stage).
         reached: f64,
-        /// Why the next continuation stage failed.
+        /// The lambda of the stage that failed last.
+        failed_at: f64,
+        /// Why that stage failed.
+        #[source]
         last: Box<SearchError>,
+    },
+    /// The search ran out of its time budget (`solver.time_budget`); the cause chained is
+    /// the last failure seen before (e.g. why the direct search failed), if any.
+    #[error(
+        "no periodic orbit within the {budget} s budget (solver.time_budget); {}, {}; raise solver.time_budget to search longer",
+        if .best_residual.is_finite() { format!("best residual {:.3e}", .best_residual) } else { "no residual evaluated yet".to_owned() },
+        match .reached { Some(l) => format!("reached lambda {l:.4} of the continuation"), None => "in the search from the LIP seed, before any continuation".to_owned() }
+    )]
+    OutOfTime {
+        /// The budget \[s\].
+        budget: f64,
+        /// The smallest periodicity residual of the search that was running (max norm; NaN
+        /// when the budget ran out between continuation stages, before the next one began).
+        best_residual: f64,
+        /// How far the continuation got (`None`: it had not started).
+        reached: Option<f64>,
+        /// The failure before the budget ran out.
+        #[source]
+        cause: Option<Box<SearchError>>,
     },
     /// The seed itself cannot be evaluated.
     #[error("the initial guess (LIP periodic state) cannot be evaluated: {0}")]
-    InfeasibleSeed(Box<Infeasible>),
+    InfeasibleSeed(#[source] Box<Infeasible>),
     /// Newton's method did not reach the tolerance.
     #[error(
         "no periodic orbit: residual {residual:.3e} after {iterations} iterations (tolerance {tolerance:.1e}); residual history: {}{}",
@@ -129,8 +155,85 @@ pub enum SearchError {
         /// Residual after each iteration.
         history: Vec<f64>,
         /// Why the last rejected trial was infeasible, if it was.
-        last_failure: Option<String>,
+        #[source]
+        last_failure: Option<Box<Infeasible>>,
     },
+}
+
+impl SearchError {
+    /// A one-line summary without the causes (for messages that chain the cause elsewhere).
+    pub fn brief(&self) -> String {
+        match self {
+            SearchError::Seed(_) => "the LIP seed failed".into(),
+            SearchError::Continuation { reached, .. } => {
+                format!("continuation reached lambda {reached:.4}")
+            }
+            SearchError::OutOfTime { budget, .. } => format!("out of the {budget} s budget"),
+            SearchError::InfeasibleSeed(e) => format!("the seed cannot be evaluated: {e}"),
+            SearchError::NoConvergence { residual, iterations, .. } => {
+                format!("residual {residual:.3e} after {iterations} iterations")
+            }
+        }
+    }
+
+    /// The smallest residual this failure reached (NaN when none was evaluated).
+    pub fn best_residual(&self) -> f64 {
+        match self {
+            SearchError::NoConvergence { history, .. } => history.iter().copied().fold(f64::NAN, f64::min),
+            SearchError::OutOfTime { best_residual, .. } => *best_residual,
+            SearchError::Continuation { last, .. } => last.best_residual(),
+            _ => f64::NAN,
+        }
+    }
+}
+
+/// The wall-clock budget of a search (`solver.time_budget`), checked cheaply (one clock
+/// read) between Newton iterations, trial points, Jacobian columns, shooting segments and
+/// continuation stages.
+///
+/// ```
+/// use egait_gait::cycle::Budget;
+/// assert!(!Budget::unlimited().is_spent());
+/// assert!(Budget::new(0.0).is_spent());
+/// assert_eq!(Budget::new(10.0).seconds(), 10.0);
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct Budget {
+    seconds: f64,
+    deadline: Option<Instant>,
+}
+
+impl Budget {
+    /// A budget of `seconds` from now (a budget too long for the clock is unlimited).
+    pub fn new(seconds: f64) -> Budget {
+        let deadline =
+            Duration::try_from_secs_f64(seconds.max(0.0)).ok().and_then(|d| Instant::now().checked_add(d));
+        Budget { seconds, deadline }
+    }
+    /// No limit.
+    pub fn unlimited() -> Budget {
+        Budget { seconds: f64::INFINITY, deadline: None }
+    }
+    /// The budget's length \[s\].
+    pub fn seconds(&self) -> f64 {
+        self.seconds
+    }
+    /// Whether the deadline has passed.
+    pub fn is_spent(&self) -> bool {
+        self.deadline.is_some_and(|d| Instant::now() >= d)
+    }
+}
+
+/// Why a residual or Jacobian evaluation stopped: an infeasible point, or the budget.
+enum Interrupt {
+    Infeasible(Infeasible),
+    OutOfTime,
+}
+
+impl From<Infeasible> for Interrupt {
+    fn from(e: Infeasible) -> Self {
+        Interrupt::Infeasible(e)
+    }
 }
 
 /// How the cycle closes.
@@ -214,6 +317,8 @@ pub struct Cycle<'a> {
     end_warm: Vec<Vec<f64>>,
     /// Per step, per segment IK warm starts from the last accepted evaluation.
     seg_warm: Vec<Vec<Vec<f64>>>,
+    /// When [`Cycle::solve`] must give up.
+    budget: Budget,
 }
 
 /// Size of one state block.
@@ -244,7 +349,26 @@ impl<'a> Cycle<'a> {
             })
             .collect();
         let seg_warm = vec![Vec::new(); steps.len()];
-        Cycle { robot, steps, mirrored, kind, impact, segments: segments.max(1), ode, ik, end_warm, seg_warm }
+        let budget = Budget::unlimited();
+        Cycle {
+            robot,
+            steps,
+            mirrored,
+            kind,
+            impact,
+            segments: segments.max(1),
+            ode,
+            ik,
+            end_warm,
+            seg_warm,
+            budget,
+        }
+    }
+
+    /// The same cycle, its [`Cycle::solve`] bounded by `budget`.
+    pub fn with_budget(mut self, budget: Budget) -> Cycle<'a> {
+        self.budget = budget;
+        self
     }
 
     /// Number of unknowns.
@@ -403,7 +527,7 @@ impl<'a> Cycle<'a> {
     /// Finite-difference Jacobian, exploiting the structure: a node unknown moves one
     /// segment; an end unknown moves the next step's exchange (and, for virtual constraints,
     /// its own step's end).
-    fn jacobian(&mut self, z: &[f64], r0: &[f64], base: &[EvaluatedStep]) -> Result<Mat<f64>, Infeasible> {
+    fn jacobian(&mut self, z: &[f64], r0: &[f64], base: &[EvaluatedStep]) -> Result<Mat<f64>, Interrupt> {
         let n = self.n_unknowns();
         let mut jac = Mat::<f64>::zeros(n, n);
         let n_steps = self.steps.len();
@@ -412,6 +536,9 @@ impl<'a> Cycle<'a> {
         for k in 0..n_steps {
             for j in 0..self.segments {
                 for c in 0..B {
+                    if self.budget.is_spent() {
+                        return Err(Interrupt::OutOfTime);
+                    }
                     let col = self.block(k, j) + c;
                     let h = 1e-7 * z[col].abs().max(1.0);
                     zp[col] = z[col] + h;
@@ -455,7 +582,9 @@ impl<'a> Cycle<'a> {
     }
 
     /// Newton's method from `seed` (with step halving when a trial is infeasible or does not
-    /// lower the residual) to `tolerance` (max norm) in at most `max_iterations`.
+    /// lower the residual) to `tolerance` (max norm) in at most `max_iterations`, within the
+    /// cycle's [`Budget`] (checked between iterations, trial points and Jacobian columns:
+    /// [`SearchError::OutOfTime`] with the best residual reached).
     pub fn solve(
         &mut self,
         seed: Vec<f64>,
@@ -468,14 +597,25 @@ impl<'a> Cycle<'a> {
         let norm = |r: &[f64]| r.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
         let mut history = vec![norm(&r)];
         let mut last_failure = None;
+        let budget = self.budget.seconds();
+        let out_of_time = |history: &[f64]| SearchError::OutOfTime {
+            budget,
+            best_residual: history.iter().copied().fold(f64::INFINITY, f64::min),
+            reached: None,
+            cause: None,
+        };
         for iteration in 0..max_iterations {
             if norm(&r) <= tolerance {
                 return Ok(Solved { z, steps, iterations: iteration, residual: norm(&r), history });
             }
+            if self.budget.is_spent() {
+                return Err(out_of_time(&history));
+            }
             let jac = match self.jacobian(&z, &r, &steps) {
                 Ok(j) => j,
-                Err(e) => {
-                    last_failure = Some(e.to_string());
+                Err(Interrupt::OutOfTime) => return Err(out_of_time(&history)),
+                Err(Interrupt::Infeasible(e)) => {
+                    last_failure = Some(Box::new(e));
                     break;
                 }
             };
@@ -484,6 +624,9 @@ impl<'a> Cycle<'a> {
             let mut lambda = 1.0;
             let mut accepted = false;
             for _ in 0..8 {
+                if self.budget.is_spent() {
+                    return Err(out_of_time(&history));
+                }
                 let trial: Vec<f64> = z.iter().enumerate().map(|(i, v)| v + lambda * delta[(i, 0)]).collect();
                 match self.residual(&trial) {
                     Ok((rt, st)) if norm(&rt).is_finite() && norm(&rt) < norm(&r) => {
@@ -495,7 +638,7 @@ impl<'a> Cycle<'a> {
                         break;
                     }
                     Ok(_) => {}
-                    Err(e) => last_failure = Some(e.to_string()),
+                    Err(e) => last_failure = Some(Box::new(e)),
                 }
                 lambda *= 0.5;
             }

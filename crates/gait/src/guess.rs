@@ -1,7 +1,9 @@
 //! Getting the inverse kinematics started: a bent-knee posture, and continuation in xi from
 //! wherever a guess is to a target that Newton's method cannot reach in one go.
 
-use egait_kinematics::{IkError, IkOptions, TaskData, TaskModel, inverse_kinematics, task_coordinates};
+use egait_kinematics::{
+    IkError, IkOptions, TaskData, TaskModel, inverse_kinematics, task_coordinates, wrap_angle,
+};
 use egait_rbd::{Data, forward_kinematics};
 
 /// A generic bent-knee posture: on each leg, the joints whose axis is the pitch axis at the
@@ -63,7 +65,13 @@ pub fn solve_with_continuation(
         let mut ok = true;
         for k in 1..=substeps {
             let a = k as f64 / substeps as f64;
-            let target: Vec<f64> = xi0.iter().zip(xi_d).map(|(s, e)| s + a * (e - s)).collect();
+            // Angles move to the nearest equivalent of their target, never the long way round.
+            let target: Vec<f64> = (xi0.iter().zip(xi_d).enumerate())
+                .map(|(i, (s, e))| {
+                    let delta = if task.coordinate(i).is_angle() { wrap_angle(e - s) } else { e - s };
+                    s + a * delta
+                })
+                .collect();
             if inverse_kinematics(task, data, &target, q, options).is_err() {
                 ok = false;
                 break;

@@ -11,7 +11,7 @@ use egait_essential::trajectory::{CycloidAdvance, CycloidLift, Polynomial, Profi
 use egait_essential::{Abscissa, ControlledVariable, DesiredMotion, External, StepEnd, ZmpPath};
 use egait_kinematics::{
     COM_Z, FIRST_JOINT, PELVIS_PITCH, PELVIS_ROLL, PELVIS_YAW, SWING_PITCH, SWING_ROLL, SWING_X, SWING_Y,
-    SWING_YAW, SWING_Z, TaskModel,
+    SWING_YAW, SWING_Z, TaskModel, wrap_angle,
 };
 use egait_rbd::Model;
 
@@ -74,13 +74,17 @@ impl StepDef {
             shape: spec.swing,
             duration: spec.duration,
             landing: [spec.length, m * spec.width],
-            landing_yaw: m * spec.foot_yaw_end,
+            landing_yaw: wrap_angle(m * spec.foot_yaw_end),
             com_height: spec.com_height,
             com_bump: spec.com_bump,
             swing_height: spec.swing_height,
             landing_velocity: spec.landing_velocity,
             zmp,
-            pelvis_end: [m * spec.pelvis_end.0, spec.pelvis_end.1, m * spec.pelvis_end.2],
+            pelvis_end: [
+                wrap_angle(m * spec.pelvis_end.0),
+                wrap_angle(spec.pelvis_end.1),
+                wrap_angle(m * spec.pelvis_end.2),
+            ],
             joint_end,
         }
     }
@@ -158,6 +162,9 @@ pub fn plan_step(
     for i in 2..n {
         let (v0, d0) = (post.xi[i], post.xi_dot[i] / rate0);
         let (v1, d1) = (def.end_value(task, i), def.end_rate(i) / rate1);
+        // An angle goes to the nearest equivalent of its target: from yaw 3.1 to the target
+        // -3.1 (its mirror image) is 0.08 rad, not a turn through 0.
+        let v1 = if task.coordinate(i).is_angle() { v0 + wrap_angle(v1 - v0) } else { v1 };
         let profile = match def.shape {
             SwingShape::Cycloid => match i {
                 SWING_Z => Profile::CycloidLift(CycloidLift::new(def.swing_height, def.duration)?),
@@ -207,4 +214,80 @@ pub fn plan_step(
         Phase::Com => (External::none(), StepEnd::ComX { x_end: s1, t_max: 4.0 * def.duration }),
     };
     Ok(StepPlan { desired: DesiredMotion { variables, n_external }, zmp, external, end, start: post.state })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use egait_kinematics::{PELVIS_YAW, TaskData, task_coordinates};
+    use egait_rbd::{Rooting, robots::ROMEO_URDF};
+
+    /// ROMEO on its right sole, a step whose pelvis yaw target is `yaw`, and the state
+    /// after an exchange whose pelvis yaw reads `start`.
+    fn pelvis_yaw_plan(start: f64, yaw: f64) -> StepPlan {
+        let model = Model::from_urdf_str(ROMEO_URDF, &Rooting::fixed("r_sole")).unwrap();
+        let task = TaskModel::new(&model, "body", "l_sole").unwrap();
+        let q = vec![0.0; task.n()];
+        let mut xi = task_coordinates(&task, &mut TaskData::new(&task), &q).to_vec();
+        xi[PELVIS_YAW] = start;
+        let post = PostExchange {
+            q: q.clone(),
+            qd: q.clone(),
+            state: [0.0; 4],
+            com_z: [0.65, 0.0],
+            xi,
+            xi_dot: vec![0.0; task.n()],
+        };
+        let def = StepDef {
+            stance: Stance::Right,
+            phase: Phase::Time,
+            shape: SwingShape::Cycloid,
+            duration: 0.5,
+            landing: [0.3, 0.15],
+            landing_yaw: 0.0,
+            com_height: 0.65,
+            com_bump: 0.0,
+            swing_height: 0.05,
+            landing_velocity: 0.0,
+            zmp: ZmpSpec::Fixed(0.0, 0.0),
+            pelvis_end: [0.0, 0.0, yaw],
+            joint_end: q,
+        };
+        plan_step(&def, &task, &post, [0.0; 4]).unwrap()
+    }
+
+    #[test]
+    fn angles_go_to_the_nearest_equivalent_of_their_target() {
+        // From pelvis yaw 3.1 to the target -3.1 (e.g. the mirror image of 3.1): the desired
+        // yaw moves 0.083 rad across pi, never through 0; the same for 3.1 -> 3.1 + 2 pi.
+        for target in [-3.1, 3.1 + 2.0 * std::f64::consts::PI] {
+            let plan = pelvis_yaw_plan(3.1, target);
+            let yaw = &plan.desired.variables[PELVIS_YAW - 2].profile;
+            for k in 0..=50 {
+                let v = yaw.eval(0.5 * k as f64 / 50.0).value;
+                assert!((3.1..=3.1 + 0.0832).contains(&v), "target {target}: yaw {v} at sample {k}");
+            }
+            let end = yaw.eval(0.5).value;
+            assert!((wrap_angle(end) - wrap_angle(target)).abs() < 1e-12, "ends at {end}");
+        }
+    }
+
+    #[test]
+    fn mirrored_targets_are_wrapped() {
+        // A left-stance step mirrors the pelvis yaw target pi - 0.01 to -(pi - 0.01), and a
+        // target written as 2 pi + 0.2 resolves to 0.2: targets live in (-pi, pi].
+        let model = Model::from_urdf_str(ROMEO_URDF, &Rooting::fixed("r_sole")).unwrap();
+        let urdf = egait_rbd::UrdfRobot::from_str(ROMEO_URDF).unwrap();
+        let mirror = Mirror::from_urdf(&urdf, &[]).unwrap();
+        let mut spec: StepSpec =
+            ron::from_str("(length: 0.3, width: 0.15, duration: 0.5, com_height: 0.65, swing_height: 0.05)")
+                .unwrap();
+        spec.pelvis_end = (0.0, 0.0, std::f64::consts::PI - 0.01);
+        spec.foot_yaw_end = 2.0 * std::f64::consts::PI + 0.2;
+        let left = StepDef::resolve(&spec, Stance::Left, Phase::Time, &mirror, &model);
+        assert!((left.pelvis_end[2] + std::f64::consts::PI - 0.01).abs() < 1e-12, "{:?}", left.pelvis_end);
+        assert!((left.landing_yaw + 0.2).abs() < 1e-12, "{}", left.landing_yaw);
+        let right = StepDef::resolve(&spec, Stance::Right, Phase::Time, &mirror, &model);
+        assert!((right.landing_yaw - 0.2).abs() < 1e-12, "{}", right.landing_yaw);
+    }
 }

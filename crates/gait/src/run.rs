@@ -24,10 +24,10 @@ pub enum GaitError {
     Search(Box<SearchError>),
     /// A step of the orbit could not be re-evaluated for output.
     #[error("evaluating an output step: {0}")]
-    Step(Box<Infeasible>),
+    Step(#[source] Box<Infeasible>),
     /// Sampling failed.
     #[error("sampling the gait: {0}")]
-    Walk(Box<WalkError>),
+    Walk(#[source] Box<WalkError>),
     /// The gait violates a constraint the spec asks to enforce.
     #[error("the gait is infeasible: {0}")]
     Infeasible(String),
@@ -56,7 +56,7 @@ pub fn generate(spec: &GaitSpec, urdf: &UrdfRobot) -> Result<GaitResult, GaitErr
     let started = Instant::now();
     let robot = WalkingRobot::new(urdf, spec)?;
     let defs = step_defs(spec, &robot);
-    let lip = lip_periodic(&defs[0], spec.gravity).map_err(|e| SearchError::Seed(e.to_string()))?;
+    let lip = lip_periodic(&defs[0], spec.gravity).map_err(|e| SearchError::Seed(e.into()))?;
     let ode = Options::with_tolerances(spec.solver.rtol, spec.solver.atol);
     let (steps, periodic, sources) = match spec.model {
         ModelKind::Essential => {
@@ -169,10 +169,9 @@ fn lip_steps(
     let mut steps = Vec::new();
     let mut sources = Vec::new();
     for (s, def) in defs.iter().enumerate() {
-        let (start, end) = lip_periodic(def, spec.gravity).map_err(|e| SearchError::Seed(e.to_string()))?;
+        let (start, end) = lip_periodic(def, spec.gravity).map_err(|e| SearchError::Seed(e.into()))?;
         z[4 * k * s..4 * k * s + 4].copy_from_slice(&end);
-        let p =
-            LipParameters::new(def.com_height, spec.gravity).map_err(|e| SearchError::Seed(e.to_string()))?;
+        let p = LipParameters::new(def.com_height, spec.gravity).map_err(|e| SearchError::Seed(e.into()))?;
         sources.push(CoMSource::Lip { start, lip: p });
     }
     for (s, def) in defs.iter().enumerate() {

@@ -1,7 +1,7 @@
 //! From a spec to a periodic orbit: the steps of the cycle, the LIP seed, the mirror search
 //! and its two-step refinement on the real models.
 
-use crate::cycle::{Cycle, CycleKind, SearchError, Solved};
+use crate::cycle::{Budget, Cycle, CycleKind, SearchError, Solved};
 use crate::plan::StepDef;
 use crate::result::Stance;
 use crate::robot::WalkingRobot;
@@ -107,13 +107,16 @@ pub struct Orbit {
     pub iterations: usize,
     /// Residual history over both searches.
     pub history: Vec<f64>,
+    /// The lambdas of the converged continuation stages, in order (empty when the direct
+    /// search from the LIP seed converged); the last is 1.
+    pub continuation: Vec<f64>,
 }
 
 impl Orbit {
     /// The orbit of one search, its iterations and history taken from it.
     fn new(solved: Solved, defs: Vec<StepDef>, method: &str) -> Orbit {
         let (iterations, history) = (solved.iterations, solved.history.clone());
-        Orbit { solved, defs, method: method.to_owned(), iterations, history }
+        Orbit { solved, defs, method: method.to_owned(), iterations, history, continuation: Vec::new() }
     }
 }
 
@@ -126,16 +129,34 @@ pub fn with_mirrored_step(z: &[f64]) -> Vec<f64> {
 }
 
 /// Finds the periodic orbit of the spec's steps on `robot`: directly from the LIP seed
-/// and, when that fails, by continuation from the same gait without its refinements.
+/// and, when that fails, by continuation from the same gait without its refinements; the
+/// whole within `spec.solver.time_budget` seconds.
 pub fn find_orbit(spec: &GaitSpec, robot: &WalkingRobot) -> Result<Orbit, SearchError> {
-    let direct = match find_orbit_from(spec, robot, None) {
+    find_orbit_within(spec, robot, Budget::new(spec.solver.time_budget))
+}
+
+/// [`find_orbit`] within `budget`.
+pub fn find_orbit_within(
+    spec: &GaitSpec,
+    robot: &WalkingRobot,
+    budget: Budget,
+) -> Result<Orbit, SearchError> {
+    let direct = match find_orbit_from(spec, robot, None, budget) {
         Ok(orbit) => return Ok(orbit),
+        // Out of time already: the continuation has not started.
+        Err(e @ SearchError::OutOfTime { .. }) => return Err(e),
         Err(e) => e,
     };
-    continuation(spec, robot).map_err(|(reached, last)| SearchError::Continuation {
-        direct: Box::new(direct),
-        reached,
-        last: Box::new(last),
+    continuation(spec, robot, budget, &direct).map_err(|failure| match failure {
+        Stop::OutOfTime { reached, best_residual, last } => SearchError::OutOfTime {
+            budget: budget.seconds(),
+            best_residual,
+            reached: Some(reached),
+            cause: Some(Box::new(last.unwrap_or(direct))),
+        },
+        Stop::Failed { reached, failed_at, last } => {
+            SearchError::Continuation { direct: Box::new(direct), reached, failed_at, last: Box::new(last) }
+        }
     })
 }
 
@@ -162,37 +183,137 @@ pub fn scaled_spec(spec: &GaitSpec, lambda: f64) -> GaitSpec {
     s
 }
 
-/// Continuation in `lambda` from 0 to 1 ([`scaled_spec`]), each solution seeding the next,
-/// the increment halved when a stage fails.
-/// On failure: how far lambda got, and the failure beyond it.
-fn continuation(spec: &GaitSpec, robot: &WalkingRobot) -> Result<Orbit, (f64, SearchError)> {
+/// The lambdas of the continuation: from 0, each converged stage lengthens the increment
+/// (x1.5, at most 0.5), each failed one halves the step that failed and retries from the
+/// last converged lambda; never beyond 1, and the gait is accepted only at exactly 1.
+///
+/// ```
+/// use egait_gait::search::LambdaSchedule;
+/// let mut s = LambdaSchedule::new();
+/// assert_eq!(s.current(), 0.0);
+/// assert_eq!(s.converged(), Some(0.375)); // from 0
+/// assert_eq!(s.converged(), Some(0.875)); // from 0.375
+/// assert_eq!(s.current(), 0.875);
+/// assert_eq!(s.converged(), Some(1.0)); // 0.875 + 0.5, capped at 1
+/// assert_eq!(s.failed(), Some(0.9375)); // half of the step to 1 that failed
+/// assert_eq!(s.converged(), Some(1.0));
+/// assert_eq!(s.converged(), None); // 1 converged: done
+/// ```
+#[derive(Clone, Debug)]
+pub struct LambdaSchedule {
+    done: f64,
+    increment: f64,
+    current: f64,
+    converged_once: bool,
+}
+
+impl Default for LambdaSchedule {
+    fn default() -> Self {
+        LambdaSchedule::new()
+    }
+}
+
+impl LambdaSchedule {
+    /// Smallest increment tried before giving up.
+    pub const MIN_INCREMENT: f64 = 1.0 / 64.0;
+
+    /// The schedule at lambda = 0.
+    pub fn new() -> LambdaSchedule {
+        LambdaSchedule { done: 0.0, increment: 0.25, current: 0.0, converged_once: false }
+    }
+    /// The lambda to solve at now.
+    pub fn current(&self) -> f64 {
+        self.current
+    }
+    /// The last converged lambda (0 before any).
+    pub fn reached(&self) -> f64 {
+        self.done
+    }
+    /// Whether any stage converged yet.
+    pub fn started(&self) -> bool {
+        self.converged_once
+    }
+    /// The current stage converged: the next lambda, or `None` when it was 1.
+    pub fn converged(&mut self) -> Option<f64> {
+        self.converged_once = true;
+        self.done = self.current;
+        if self.current >= 1.0 {
+            return None;
+        }
+        self.increment = (self.increment * 1.5).min(0.5);
+        self.current = (self.done + self.increment).min(1.0);
+        Some(self.current)
+    }
+    /// The current stage failed: the next lambda to try (a shorter step from the last
+    /// converged one), or `None` when the increment is exhausted.
+    pub fn failed(&mut self) -> Option<f64> {
+        // Half the step that failed (which the cap at 1 may have shortened), so the next
+        // lambda lies strictly between the last converged one and the one that failed.
+        self.increment = 0.5 * (self.current - self.done);
+        if self.increment < Self::MIN_INCREMENT {
+            return None;
+        }
+        self.current = (self.done + self.increment).min(1.0);
+        Some(self.current)
+    }
+}
+
+/// Why the continuation stopped without an orbit at lambda = 1.
+enum Stop {
+    /// A stage failed and the increment is exhausted (or the problem at lambda 0 failed).
+    Failed { reached: f64, failed_at: f64, last: SearchError },
+    /// The budget ran out.
+    OutOfTime { reached: f64, best_residual: f64, last: Option<SearchError> },
+}
+
+/// Continuation in `lambda` from 0 to 1 ([`scaled_spec`], [`LambdaSchedule`]), each
+/// solution seeding the next, within `budget`.
+fn continuation(
+    spec: &GaitSpec,
+    robot: &WalkingRobot,
+    budget: Budget,
+    direct: &SearchError,
+) -> Result<Orbit, Stop> {
     let mut seed = None;
-    let (mut done, mut increment) = (0.0_f64, 0.25_f64);
-    let mut lambda = 0.0;
-    let (mut iterations, mut history) = (0, Vec::new());
+    let mut schedule = LambdaSchedule::new();
+    let (mut iterations, mut history, mut lambdas) = (0, Vec::new(), Vec::new());
+    let mut last_failure: Option<SearchError> = None;
     loop {
-        match find_orbit_from(&scaled_spec(spec, lambda), robot, seed.clone()) {
+        let lambda = schedule.current();
+        if budget.is_spent() {
+            // Between stages: the best residual of the last failure beyond the converged
+            // lambda, if there was one.
+            let best = if schedule.started() {
+                last_failure.as_ref().map_or(f64::NAN, SearchError::best_residual)
+            } else {
+                direct.best_residual()
+            };
+            return Err(Stop::OutOfTime {
+                reached: schedule.reached(),
+                best_residual: best,
+                last: last_failure,
+            });
+        }
+        match find_orbit_from(&scaled_spec(spec, lambda), robot, seed.clone(), budget) {
             Ok(orbit) => {
                 iterations += orbit.iterations;
                 history.extend(&orbit.history);
-                if lambda >= 1.0 {
-                    let method = format!("{} (continuation in {} stages)", orbit.method, history.len());
-                    return Ok(Orbit { method, iterations, history, ..orbit });
+                lambdas.push(lambda);
+                if schedule.converged().is_none() {
+                    let method = format!("{} (continuation in {} stages)", orbit.method, lambdas.len());
+                    return Ok(Orbit { method, iterations, history, continuation: lambdas, ..orbit });
                 }
                 seed = Some(orbit.solved.z);
-                done = lambda;
-                increment = (increment * 1.5).min(0.5);
-                lambda = (done + increment).min(1.0);
+            }
+            Err(SearchError::OutOfTime { best_residual, cause, .. }) => {
+                let last = cause.map(|c| *c).or(last_failure);
+                return Err(Stop::OutOfTime { reached: schedule.reached(), best_residual, last });
             }
             Err(e) => {
-                if seed.is_none() {
-                    return Err((0.0, e));
+                if !schedule.started() || schedule.failed().is_none() {
+                    return Err(Stop::Failed { reached: schedule.reached(), failed_at: lambda, last: e });
                 }
-                increment *= 0.5;
-                if increment < 1.0 / 64.0 {
-                    return Err((done, e));
-                }
-                lambda = done + increment;
+                last_failure = Some(e);
             }
         }
     }
@@ -204,11 +325,12 @@ pub fn find_orbit_from(
     spec: &GaitSpec,
     robot: &WalkingRobot,
     seed: Option<Vec<f64>>,
+    budget: Budget,
 ) -> Result<Orbit, SearchError> {
     let [first, second] = step_defs(spec, robot);
     let ode = Options::with_tolerances(spec.solver.rtol, spec.solver.atol);
     let g = spec.gravity;
-    let seed_of = |def: &StepDef| lip_orbit(def, g, &ode).map_err(|e| SearchError::Seed(e.to_string()));
+    let seed_of = |def: &StepDef| lip_orbit(def, g, &ode).map_err(SearchError::Seed);
     let seeds = [seed_of(&first)?, seed_of(&second)?];
     let lip_state = |k: usize, t: f64| seeds[k].state_at(t).unwrap_or_else(|_| seeds[k].final_state());
     let (tol, max_it, k) = (spec.solver.tolerance, spec.solver.max_iterations, spec.solver.segments);
@@ -223,7 +345,8 @@ pub fn find_orbit_from(
             spec.impact,
             k,
             ode,
-        );
+        )
+        .with_budget(budget);
         let seed = seed.unwrap_or_else(|| cycle.lip_seed(lip_state));
         cycle.solve(seed, tol, max_it)
     };
@@ -242,7 +365,8 @@ pub fn find_orbit_from(
                 spec.impact,
                 k,
                 ode,
-            );
+            )
+            .with_budget(budget);
             let seed = seed.unwrap_or_else(|| cycle.lip_seed(|_, t| lip_state(0, t)));
             let mirror = cycle.solve(seed, tol, max_it)?;
             if method == SymmetryMethod::Mirror {

@@ -9,7 +9,19 @@
 //! to be square; every other joint is its own coordinate.
 
 use crate::error::TaskModelError;
-use egait_rbd::{FrameId, Mat3, Model, RootJoint, Se3};
+use egait_rbd::{Data, FrameId, Mat3, Model, RootJoint, Se3, forward_kinematics};
+
+/// The axes, in the pelvis body, from which the pelvis roll, pitch and yaw are measured
+/// (DESIGN.md, Conventions): the body's orientation in Sigma0 at q = 0, transposed. Then
+/// `R_pelvis(q) = R_body(q) R_body(0)^T` is the identity at the zero pose (flat feet), so a
+/// URDF whose pelvis has x backward (iCub's `root_link`) asks for no half turn, and a pelvis
+/// aligned with its sole at q = 0 (ROMEO) is measured exactly as before. A constant
+/// rotation on the body's side, so angular velocities, `J_xi` and the drift keep their form.
+fn zero_pose_pelvis_axes(model: &Model, pelvis_body: usize) -> Mat3 {
+    let mut data = Data::new(model);
+    forward_kinematics(model, &mut data, &vec![0.0; model.nq()]);
+    data.o_m_i[pelvis_body].rot.transpose()
+}
 
 /// Number of task coordinates that the legs control: CoM (3), swing-sole position (3) and
 /// roll/pitch/yaw (3), pelvis roll/pitch/yaw (3). The legs must hold exactly this many joints.
@@ -156,7 +168,9 @@ pub struct TaskModel {
     pub(crate) model: Model,
     pub(crate) pelvis_frame: FrameId,
     pub(crate) swing_frame: FrameId,
-    /// Body carrying the pelvis frame, and the pelvis axes in that body.
+    /// Body carrying the pelvis frame, and the axes its roll/pitch/yaw are measured in,
+    /// in that body: `R_body(0)^T`, so that the pelvis orientation is
+    /// `R_body(q) R_body(0)^T` (zero at the zero pose, see [`zero_pose_pelvis_axes`]).
     pub(crate) pelvis_body: usize,
     pub(crate) pelvis_rot: Mat3,
     /// Body carrying the swing sole, and the sole frame's pose in that body.
@@ -250,7 +264,7 @@ impl TaskModel {
             pelvis_frame,
             swing_frame,
             pelvis_body,
-            pelvis_rot: model.frames[pelvis_frame].placement.rot,
+            pelvis_rot: zero_pose_pelvis_axes(model, pelvis_body),
             swing_body,
             swing_placement: model.frames[swing_frame].placement * offset,
             leg_joints,
@@ -260,6 +274,12 @@ impl TaskModel {
             other_joints,
             names,
         })
+    }
+
+    /// The pelvis orientation at the zero pose, in Sigma0 (the rotation its roll, pitch
+    /// and yaw are measured from): `R_pelvis(q) = R_pelvis_body(q) R_zero^T`.
+    pub fn pelvis_zero_pose(&self) -> Mat3 {
+        self.pelvis_rot.transpose()
     }
 
     /// The rbd model the task evaluates (rooted at the stance sole).

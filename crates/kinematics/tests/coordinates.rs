@@ -176,15 +176,107 @@ fn turned_biped() -> TaskModel {
 
 #[test]
 fn frame_placements_enter_the_coordinates() {
-    // At the zero pose of the turned biped: pelvis yaw 0.5, swing roll 0.2 and pitch 0.1 (the frames'
-    // own rotations), the swing sole 1 cm below r_sole, which is 0.2 m to the right.
+    // At the zero pose of the turned biped: the swing sole rolled by 0.2 (its frame's own
+    // rotation), 1 cm below r_sole, which is 0.2 m to the right; the pelvis orientation is
+    // measured from the zero pose (DESIGN.md, Conventions), so its frame's yaw of 0.5 reads
+    // 0, and turning the stance hip yaw by 0.3 turns it by 0.3.
     let task = turned_biped();
     let mut data = TaskData::new(&task);
-    let xi = task_coordinates(&task, &mut data, &vec![0.0; task.n()]).to_vec();
-    let expect =
-        [(PELVIS_YAW, 0.5), (PELVIS_ROLL, 0.0), (SWING_ROLL, 0.2), (SWING_Y, -0.2), (SWING_Z, -0.01)];
+    let mut q = vec![0.0; task.n()];
+    let xi = task_coordinates(&task, &mut data, &q).to_vec();
+    let expect = [
+        (PELVIS_YAW, 0.0),
+        (PELVIS_ROLL, 0.0),
+        (PELVIS_PITCH, 0.0),
+        (SWING_ROLL, 0.2),
+        (SWING_Y, -0.2),
+        (SWING_Z, -0.01),
+    ];
     for (i, v) in expect {
         assert!((xi[i] - v).abs() < 1e-12, "{} = {}, expected {v}", task.coordinate_name(i), xi[i]);
+    }
+    let hip_yaw = task.model().joint_index("l_joint0").unwrap();
+    q[hip_yaw] = 0.3;
+    let xi = task_coordinates(&task, &mut data, &q).to_vec();
+    // The stance hip yaw turns the pelvis by -0.3 about z (the joint moves the foot relative
+    // to the pelvis; rooted at the foot, the pelvis turns the other way).
+    assert!((xi[PELVIS_YAW].abs() - 0.3).abs() < 1e-12, "pelvis yaw {}", xi[PELVIS_YAW]);
+}
+
+/// ROMEO with its pelvis link `body` re-expressed in axes turned by 180 degrees about z,
+/// the robot itself unchanged: like iCub's `root_link`, x points backward.
+fn romeo_with_backward_pelvis_axes(stance: &str, swing: &str) -> TaskModel {
+    let mut urdf = egait_rbd::UrdfRobot::from_str(ROMEO_URDF).unwrap();
+    let body = urdf.link_index("body").unwrap();
+    // New axes B' = B Rz(pi): poses in B become Rz(pi)^T * pose in B'.
+    let turn = Se3 {
+        rot: egait_rbd::spatial::rotation::from_rpy(0.0, 0.0, std::f64::consts::PI),
+        trans: Vec3::ZERO,
+    };
+    let new_from_old = turn.inverse();
+    for joint in urdf.joints.iter_mut() {
+        if joint.parent == body {
+            joint.origin = new_from_old * joint.origin;
+        }
+        if joint.child == body {
+            joint.origin = joint.origin * turn;
+        }
+    }
+    urdf.links[body].inertia = urdf.links[body].inertia.transformed(&new_from_old);
+    let model = Model::new(&urdf, &Rooting::fixed(stance)).unwrap();
+    TaskModel::new(&model, "body", swing).unwrap()
+}
+
+#[test]
+fn a_pelvis_with_x_backward_is_measured_from_its_zero_pose() {
+    // The same configuration gives the same xi on ROMEO and on ROMEO with its pelvis axes
+    // turned by pi (pelvis yaw 0, not pi, at the zero pose), for both stances; and J_xi
+    // and its drift on the turned model still match central differences.
+    for (stance, swing) in [("l_sole", "r_sole"), ("r_sole", "l_sole")] {
+        let (plain, turned) = (romeo(stance, swing), romeo_with_backward_pelvis_axes(stance, swing));
+        let (mut dp, mut dt) = (TaskData::new(&plain), TaskData::new(&turned));
+        let n = plain.n();
+        let mut state = 5u64;
+        for k in 0..4 {
+            let q: Vec<f64> =
+                (0..n).map(|_| if k == 0 { 0.0 } else { 0.4 * common::lcg(&mut state) }).collect();
+            let a = task_coordinates(&plain, &mut dp, &q).to_vec();
+            let b = task_coordinates(&turned, &mut dt, &q).to_vec();
+            for i in 0..n {
+                assert!((a[i] - b[i]).abs() < 1e-12, "{}: {} vs {}", plain.coordinate_name(i), a[i], b[i]);
+            }
+            if k == 0 {
+                assert!(b[PELVIS_YAW].abs() < 1e-12, "pelvis yaw at the zero pose {}", b[PELVIS_YAW]);
+            }
+        }
+        let h = 1e-6;
+        let q: Vec<f64> = (0..n).map(|_| 0.5 * common::lcg(&mut state)).collect();
+        let qd: Vec<f64> = (0..n).map(|_| common::lcg(&mut state)).collect();
+        task_jacobian(&turned, &mut dt, &q).unwrap();
+        let j = task_jacobian_matrix(&turned, &mut dt).unwrap().to_owned();
+        for c in 0..n {
+            let mut qp = q.clone();
+            qp[c] += h;
+            let xp = task_coordinates(&turned, &mut dt, &qp).to_vec();
+            qp[c] -= 2.0 * h;
+            let xm = task_coordinates(&turned, &mut dt, &qp).to_vec();
+            for r in PELVIS_ROLL..=PELVIS_YAW {
+                let fd = wrap_angle_if(r, xp[r] - xm[r]) / (2.0 * h);
+                assert!((fd - j[(r, c)]).abs() < 1e-8, "J[{r}][{c}] = {} vs {fd}", j[(r, c)]);
+            }
+        }
+        let drift = task_drift(&turned, &mut dt, &q, &qd).to_vec();
+        let jqd = |data: &mut TaskData, t: f64| -> Vec<f64> {
+            let qt: Vec<f64> = q.iter().zip(&qd).map(|(q, v)| q + t * v).collect();
+            task_jacobian(&turned, data, &qt).unwrap();
+            let j = task_jacobian_matrix(&turned, data).unwrap();
+            (0..n).map(|r| (0..n).map(|c| j[(r, c)] * qd[c]).sum()).collect()
+        };
+        let (jp, jm) = (jqd(&mut dt, h), jqd(&mut dt, -h));
+        for r in PELVIS_ROLL..=PELVIS_YAW {
+            let fd = (jp[r] - jm[r]) / (2.0 * h);
+            assert!((fd - drift[r]).abs() < 1e-7, "drift[{r}] = {} vs {fd}", drift[r]);
+        }
     }
 }
 

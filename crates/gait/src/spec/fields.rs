@@ -57,7 +57,7 @@ const FIELDS: &[(&str, &str)] = &[
     ("output_steps", "a whole number >= 1 (default 4)"),
     (
         "solver",
-        "`(rtol: .., atol: .., tolerance: .., max_iterations: .., segments: .., symmetry: ..)`, every field optional",
+        "`(rtol: .., atol: .., tolerance: .., max_iterations: .., segments: .., symmetry: .., time_budget: ..)`, every field optional",
     ),
     ("solver.rtol", "a finite number > 0 (default 1e-11)"),
     ("solver.atol", "a finite number > 0 (default 1e-12)"),
@@ -65,6 +65,7 @@ const FIELDS: &[(&str, &str)] = &[
     ("solver.max_iterations", "a whole number >= 1 (default 30)"),
     ("solver.segments", "a whole number from 1 to 1000 (default 4)"),
     ("solver.symmetry", "`Mirror` | `MirrorThenTwoStep` | `TwoStep` (default `MirrorThenTwoStep`)"),
+    ("solver.time_budget", "a finite number > 0 [s]: the periodic search's wall-clock budget (default 10)"),
     (
         "fail_on",
         "`(zmp_outside: bool, contact: bool, joint_limits: bool, torque_limits: bool)`, every field optional",

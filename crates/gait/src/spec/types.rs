@@ -241,6 +241,10 @@ pub struct SolverSpec {
     /// How periodicity is imposed.
     #[serde(default)]
     pub symmetry: SymmetryMethod,
+    /// Wall-clock budget of the periodic search, continuation included \[s\]: a search
+    /// that has not converged by then fails, saying so.
+    #[serde(default = "defaults::time_budget")]
+    pub time_budget: f64,
 }
 
 impl Default for SolverSpec {
@@ -252,6 +256,7 @@ impl Default for SolverSpec {
             max_iterations: defaults::max_iterations(),
             segments: defaults::segments(),
             symmetry: SymmetryMethod::default(),
+            time_budget: defaults::time_budget(),
         }
     }
 }
@@ -366,6 +371,10 @@ pub mod defaults {
     /// Shooting segments per step.
     pub fn segments() -> usize {
         4
+    }
+    /// Search budget: 10 s.
+    pub fn time_budget() -> f64 {
+        10.0
     }
     /// `true`.
     pub fn yes() -> bool {

@@ -232,6 +232,7 @@ impl Check<'_> {
         self.number("solver.rtol", s.rtol, Positive)?;
         self.number("solver.atol", s.atol, Positive)?;
         self.number("solver.tolerance", s.tolerance, Positive)?;
+        self.number("solver.time_budget", s.time_budget, Positive)?;
         if s.max_iterations == 0 {
             return Err(self.bad("solver.max_iterations", "0".into(), "must be >= 1"));
         }
