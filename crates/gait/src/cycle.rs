@@ -169,7 +169,7 @@ impl SearchError {
                 format!("continuation reached lambda {reached:.4}")
             }
             SearchError::OutOfTime { budget, .. } => format!("out of the {budget} s budget"),
-            SearchError::InfeasibleSeed(e) => format!("the seed cannot be evaluated: {e}"),
+            SearchError::InfeasibleSeed(_) => "the LIP seed cannot be evaluated".into(),
             SearchError::NoConvergence { residual, iterations, .. } => {
                 format!("residual {residual:.3e} after {iterations} iterations")
             }
