@@ -55,7 +55,7 @@ fn add_frame(robot: &mut UrdfRobot, name: &str, link: &str, xyz: (f64, f64, f64)
         name: link.to_owned(),
         available: robot.links.iter().map(|l| l.name.clone()).collect(),
     })?;
-    robot.links.push(UrdfLink { name: name.to_owned(), inertia: Inertia::ZERO });
+    robot.links.push(UrdfLink { name: name.to_owned(), inertia: Inertia::ZERO, collisions: Vec::new() });
     robot.joints.push(UrdfJoint {
         name: format!("{name}_joint"),
         kind: JointType::Fixed,

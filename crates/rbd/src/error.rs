@@ -77,6 +77,16 @@ pub enum RbdError {
         /// The mass as written.
         mass: f64,
     },
+    /// A collision shape of a link has a negative size or radius.
+    #[error(
+        "link `{link}` has a collision shape with dimension {value} m; sizes and radii must be zero or positive"
+    )]
+    NegativeDimension {
+        /// The link.
+        link: String,
+        /// The negative dimension as written.
+        value: f64,
+    },
     /// A link's rotational inertia is not positive definite.
     #[error(
         "link `{link}` has an inertia matrix that is not positive definite (eigenvalues {eigenvalues:?}); a body with mass needs a positive-definite inertia"

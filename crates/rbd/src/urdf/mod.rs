@@ -7,6 +7,10 @@ use crate::error::RbdError;
 use crate::spatial::{Inertia, Mat3, Se3, Vec3, rotation};
 use std::collections::HashMap;
 
+mod collision;
+
+pub use collision::{Collision, Geometry};
+
 /// Kind of a URDF joint that egait models.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum JointType {
@@ -33,13 +37,16 @@ pub struct JointLimits {
     pub velocity: f64,
 }
 
-/// A URDF link: name and inertia in the link frame.
+/// A URDF link: name, inertia and collision geometry in the link frame.
 #[derive(Clone, Debug)]
 pub struct UrdfLink {
     /// Link name.
     pub name: String,
     /// Spatial inertia in the link frame.
     pub inertia: Inertia,
+    /// The link's `<collision>` shapes in URDF order (empty when it has none), each placed
+    /// in the link frame: what a tool needs to find, e.g., the lowest point of a foot.
+    pub collisions: Vec<Collision>,
 }
 
 /// A URDF joint between two links.
@@ -317,7 +324,11 @@ fn read_link(l: &urdf_rs::Link, warnings: &mut Vec<ModelWarning>) -> Result<Urdf
     }
     let origin = pose_to_se3(&inertial.origin);
     let rot_at_com = Mat3::congruence(&origin.rot, &at_com_local);
-    Ok(UrdfLink { name: l.name.clone(), inertia: Inertia::from_com(mass, origin.trans, rot_at_com) })
+    Ok(UrdfLink {
+        name: l.name.clone(),
+        inertia: Inertia::from_com(mass, origin.trans, rot_at_com),
+        collisions: collision::read_collisions(&l.name, &l.collision)?,
+    })
 }
 
 #[cfg(test)]
