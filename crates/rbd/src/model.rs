@@ -135,13 +135,19 @@ impl Model {
         Model::new(&UrdfRobot::from_str(urdf)?, rooting)
     }
 
-    /// Roots a parsed URDF at `rooting.frame`.
+    /// Roots a parsed URDF at `rooting.frame`; refuses a robot without mass. Linear in the
+    /// size of the robot (plus one sort of the bodies by depth).
     pub fn new(robot: &UrdfRobot, rooting: &Rooting) -> Result<Model, RbdError> {
         let root_link = robot.link_index(&rooting.frame).ok_or_else(|| RbdError::UnknownFrame {
             name: rooting.frame.clone(),
             available: robot.links.iter().map(|l| l.name.clone()).collect(),
         })?;
         let t = tree::root_at(robot, root_link);
+        // Without mass the CoM (and with it the ZMP and every gait quantity) is 0/0.
+        let mass: f64 = t.inertia.iter().map(|i| i.mass).sum();
+        if !(mass > 0.0) {
+            return Err(RbdError::ZeroTotalMass { robot: robot.name.clone(), mass });
+        }
         let nb = t.parent.len();
         let mut q_index = vec![usize::MAX; nb];
         let mut joints = Vec::new();

@@ -38,6 +38,7 @@ pub(crate) fn root_at(robot: &UrdfRobot, root_link: usize) -> Tree {
         robot,
         incident,
         visited_joint: vec![false; robot.joints.len()],
+        cluster: Vec::new(),
         tree: Tree {
             parent: Vec::new(),
             joint: Vec::new(),
@@ -50,43 +51,103 @@ pub(crate) fn root_at(robot: &UrdfRobot, root_link: usize) -> Tree {
         },
     };
     let root_joint = JointModel { kind: JointKind::Revolute, axis: crate::spatial::Vec3::ZERO };
-    builder.add_body(usize::MAX, root_joint, Se3::IDENTITY, usize::MAX, false, root_link, Se3::IDENTITY);
+    builder.build(Entry {
+        parent: usize::MAX,
+        joint: root_joint,
+        x_tree: Se3::IDENTITY,
+        urdf_joint: usize::MAX,
+        reversed: false,
+        start: root_link,
+        start_offset: Se3::IDENTITY,
+    });
     builder.tree
+}
+
+/// A body still to add: entered through a joint, its frame holding URDF link `start` at pose
+/// `start_offset`.
+struct Entry {
+    parent: usize,
+    joint: JointModel,
+    x_tree: Se3,
+    urdf_joint: usize,
+    reversed: bool,
+    start: usize,
+    start_offset: Se3,
 }
 
 struct Builder<'a> {
     robot: &'a UrdfRobot,
     incident: Vec<Vec<usize>>,
     visited_joint: Vec<bool>,
+    /// Scratch list of the links of the body being added, kept to reuse its memory.
+    cluster: Vec<(usize, Se3)>,
     tree: Tree,
 }
 
 impl Builder<'_> {
-    /// Adds a body entered through a joint, whose frame holds URDF link `start` at pose
-    /// `start_offset`, then its subtree (depth first, URDF joint order).
-    #[allow(clippy::too_many_arguments)]
-    fn add_body(
-        &mut self,
-        parent: usize,
-        joint: JointModel,
-        x_tree: Se3,
-        urdf_joint: usize,
-        reversed: bool,
-        start: usize,
-        start_offset: Se3,
-    ) {
+    /// Adds the body of `root` and every body below it, depth first, the children of each
+    /// body in URDF joint order. The pending bodies live on an explicit stack (children
+    /// pushed in reverse order, so the first is popped first): the preorder of a recursive
+    /// walk, with no recursion whose depth grows with the robot.
+    fn build(&mut self, root: Entry) {
+        let mut pending = vec![root];
+        let mut moving = Vec::new();
+        while let Some(entry) = pending.pop() {
+            let body = self.add_body(&entry, &mut moving);
+            let first_child = pending.len();
+            for &(ji, link, offset) in &moving {
+                let j = &self.robot.joints[ji];
+                let kind =
+                    if j.kind == JointType::Prismatic { JointKind::Prismatic } else { JointKind::Revolute };
+                pending.push(if j.parent == link {
+                    // Forward: child frame = joint frame after the motion.
+                    Entry {
+                        parent: body,
+                        joint: JointModel { kind, axis: j.axis },
+                        x_tree: offset * j.origin,
+                        urdf_joint: ji,
+                        reversed: false,
+                        start: j.child,
+                        start_offset: Se3::IDENTITY,
+                    }
+                } else {
+                    // Backward: (origin * X(a, q))^-1 = X(-a, q) * origin^-1, so the new body
+                    // frame sits at the URDF child frame and the URDF parent link is at
+                    // origin^-1 in it.
+                    Entry {
+                        parent: body,
+                        joint: JointModel { kind, axis: -j.axis },
+                        x_tree: offset,
+                        urdf_joint: ji,
+                        reversed: true,
+                        start: j.parent,
+                        start_offset: j.origin.inverse(),
+                    }
+                });
+            }
+            pending[first_child..].reverse();
+        }
+    }
+
+    /// Adds the body of `entry` with the cluster of links welded to its start link by fixed
+    /// joints (their inertias merged), and leaves in `moving` the moving joints leaving the
+    /// cluster, in URDF joint order: (URDF joint, cluster link it leaves from, that link's
+    /// pose in the body frame). Returns the new body's index.
+    fn add_body(&mut self, entry: &Entry, moving: &mut Vec<(usize, usize, Se3)>) -> usize {
         let body = self.tree.parent.len();
-        self.tree.parent.push(parent);
-        self.tree.joint.push(joint);
-        self.tree.x_tree.push(x_tree);
-        self.tree.urdf_joint.push(urdf_joint);
-        self.tree.reversed.push(reversed);
-        self.tree.body_name.push(self.robot.links[start].name.clone());
+        self.tree.parent.push(entry.parent);
+        self.tree.joint.push(entry.joint);
+        self.tree.x_tree.push(entry.x_tree);
+        self.tree.urdf_joint.push(entry.urdf_joint);
+        self.tree.reversed.push(entry.reversed);
+        self.tree.body_name.push(self.robot.links[entry.start].name.clone());
         self.tree.inertia.push(Inertia::ZERO);
 
         // The cluster of links welded to `start` by fixed joints, with their offsets.
-        let mut cluster = vec![(start, start_offset)];
-        let mut moving = Vec::new();
+        let cluster = &mut self.cluster;
+        cluster.clear();
+        cluster.push((entry.start, entry.start_offset));
+        moving.clear();
         let mut k = 0;
         while k < cluster.len() {
             let (link, offset) = cluster[k];
@@ -111,20 +172,6 @@ impl Builder<'_> {
             }
         }
         moving.sort_by_key(|&(ji, _, _)| ji);
-        for (ji, link, offset) in moving {
-            let j = &self.robot.joints[ji];
-            let kind =
-                if j.kind == JointType::Prismatic { JointKind::Prismatic } else { JointKind::Revolute };
-            if j.parent == link {
-                // Forward: child frame = joint frame after the motion.
-                let jm = JointModel { kind, axis: j.axis };
-                self.add_body(body, jm, offset * j.origin, ji, false, j.child, Se3::IDENTITY);
-            } else {
-                // Backward: (origin * X(a, q))^-1 = X(-a, q) * origin^-1, so the new body frame
-                // sits at the URDF child frame and the URDF parent link is at origin^-1 in it.
-                let jm = JointModel { kind, axis: -j.axis };
-                self.add_body(body, jm, offset, ji, true, j.parent, j.origin.inverse());
-            }
-        }
+        body
     }
 }

@@ -42,22 +42,28 @@ fn the_base_arm_is_valid() {
 fn missing_file_is_an_io_error_naming_the_path() {
     let path = "/nonexistent/dir/robot.urdf";
     match Model::from_urdf_file(path, &Rooting::fixed("base")) {
-        Err(e @ RbdError::Io { .. }) => {
+        Err(e @ RbdError::File(_)) => {
             let msg = e.to_string();
             assert!(msg.contains(path), "{msg}");
         }
-        other => panic!("expected Io, got {other:?}"),
+        other => panic!("expected File, got {other:?}"),
     }
 }
 
 #[test]
 fn bad_xml_is_an_xml_error() {
-    for text in ["<robot name=\"t\"><link name=\"a\">", "not xml at all", "<robot name=\"t\"><link/></robot>"]
-    {
+    for text in ["<robot name=\"t\"><link name=\"a\">", "not xml at all"] {
         match parse_err(text) {
-            RbdError::Xml { message } => assert!(!message.is_empty()),
+            RbdError::Xml { message, line: 1 } => assert!(!message.is_empty()),
             other => panic!("expected Xml for {text:?}, got {other:?}"),
         }
+    }
+    // Well-formed XML that misses a required attribute names the element and the attribute.
+    match parse_err("<robot name=\"t\"><link/></robot>") {
+        e @ RbdError::MissingAttribute { attribute: "name", line: 1, .. } => {
+            assert!(e.to_string().contains("<link>"), "{e}")
+        }
+        other => panic!("expected MissingAttribute, got {other:?}"),
     }
 }
 
@@ -69,7 +75,7 @@ fn several_roots_are_listed() {
         e @ RbdError::MultipleRoots { .. } => {
             let msg = e.to_string();
             assert!(msg.contains("base") && msg.contains("loose"), "{msg}");
-            let RbdError::MultipleRoots { roots } = e else { unreachable!() };
+            let RbdError::MultipleRoots { roots, .. } = e else { unreachable!() };
             assert_eq!(roots, ["base", "loose"]);
         }
         other => panic!("expected MultipleRoots, got {other:?}"),
@@ -159,10 +165,12 @@ fn a_non_positive_definite_inertia_is_rejected() {
         }
         other => panic!("expected InertiaNotPositiveDefinite, got {other:?}"),
     }
-    // A zero inertia with a mass is a point mass (valid); a zero eigenvalue is not.
-    let point =
+    // Zero principal moments are the positive semi-definite limit (a point mass, a thin rod):
+    // accepted; (0, 0, 0.01) breaks the triangle inequality, which is a warning, not an error.
+    let flat =
         robot(&arm()).replacen(r#"ixx="0.01""#, r#"ixx="0""#, 1).replacen(r#"iyy="0.01""#, r#"iyy="0""#, 1);
-    assert!(matches!(parse_err(&point), RbdError::InertiaNotPositiveDefinite { .. }));
+    let loaded = UrdfRobot::from_str(&flat).unwrap();
+    assert!(matches!(&loaded.warnings[..], [ModelWarning::ImpossibleInertia { link, .. }] if link == "base"));
 }
 
 #[test]
@@ -212,9 +220,13 @@ fn transmissions_are_not_joints() {
     );
     let model = Model::from_urdf_str(&robot(&body), &Rooting::fixed("base")).unwrap();
     assert_eq!(model.nq(), 1);
-    // A joint definition without a type is still an error (urdf-rs's: the type is required).
+    // A joint definition without a type is still an error: the type is required.
     let text = robot(&arm()).replace(r#" type="revolute""#, "");
-    assert!(matches!(parse_err(&text), RbdError::Xml { .. }), "{:?}", UrdfRobot::from_str(&text).err());
+    assert!(
+        matches!(parse_err(&text), RbdError::MissingAttribute { attribute: "type", .. }),
+        "{:?}",
+        UrdfRobot::from_str(&text).err()
+    );
 }
 
 /// A commented-out joint is not a joint, whatever its type; a real one after the comment is

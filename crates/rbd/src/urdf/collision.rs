@@ -1,6 +1,8 @@
 //! Collision geometry of a URDF link, kept for the tools that look at a robot's shape (e.g.
 //! suggesting a sole frame under the lowest point of each foot); the dynamics never use it.
 
+use super::document::{Document, Element};
+use super::values::{self, Owner};
 use crate::error::RbdError;
 use crate::spatial::{Se3, Vec3};
 
@@ -52,31 +54,63 @@ pub enum Geometry {
     },
 }
 
-/// Converts urdf-rs's collision elements of link `link`, refusing non-finite numbers and
+/// Reads the `<collision>` children of link element `link`, refusing non-finite numbers and
 /// negative sizes or radii, which no shape has.
 pub(crate) fn read_collisions(
-    link: &str,
-    elements: &[urdf_rs::Collision],
+    doc: &Document,
+    link: &Element,
+    owner: Owner<'_>,
 ) -> Result<Vec<Collision>, RbdError> {
-    elements.iter().map(|c| read_collision(link, c)).collect()
+    doc.children_named(link, "collision").map(|c| read_collision(doc, c, owner)).collect()
 }
 
-fn read_collision(link: &str, c: &urdf_rs::Collision) -> Result<Collision, RbdError> {
-    let numbers: Vec<f64> = c.origin.xyz.0.iter().chain(&c.origin.rpy.0).copied().collect();
-    super::check_finite("collision origin", link, &numbers)?;
-    let geometry = match &c.geometry {
-        urdf_rs::Geometry::Box { size } => Geometry::Box { size: Vec3(size.0) },
-        urdf_rs::Geometry::Cylinder { radius, length } => {
-            Geometry::Cylinder { radius: *radius, length: *length }
+fn read_collision(doc: &Document, c: &Element, owner: Owner<'_>) -> Result<Collision, RbdError> {
+    let origin = values::origin(doc, c, "collision origin", owner)?;
+    let missing = || RbdError::MissingElement {
+        element: "geometry",
+        parent: owner.describe("collision"),
+        line: c.line,
+    };
+    let g = values::single_child(doc, c, "geometry", owner)?.ok_or_else(missing)?;
+    let mut shapes = g.children.iter().map(|&i| &doc.elements[i]);
+    let shape = shapes.next().ok_or_else(|| RbdError::UnknownGeometry {
+        link: owner.name.to_owned(),
+        found: String::new(),
+        line: g.line,
+    })?;
+    if let Some(extra) = shapes.next() {
+        return Err(RbdError::RepeatedElement {
+            element: owner.describe("geometry"),
+            line: extra.line,
+            first_line: shape.line,
+        });
+    }
+    let radius = || values::required_number(shape, "radius", owner);
+    let length = || values::required_number(shape, "length", owner);
+    let geometry = match shape.name.as_str() {
+        "box" => {
+            let size = values::vec3(shape, "size", owner)?;
+            let size = size.ok_or(RbdError::MissingAttribute {
+                element: owner.describe("box"),
+                attribute: "size",
+                line: shape.line,
+            })?;
+            Geometry::Box { size: Vec3(size) }
         }
-        urdf_rs::Geometry::Capsule { radius, length } => {
-            Geometry::Capsule { radius: *radius, length: *length }
-        }
-        urdf_rs::Geometry::Sphere { radius } => Geometry::Sphere { radius: *radius },
-        urdf_rs::Geometry::Mesh { filename, scale } => Geometry::Mesh {
-            filename: filename.clone(),
-            scale: scale.map_or(Vec3::new(1.0, 1.0, 1.0), |s| Vec3(s.0)),
+        "cylinder" => Geometry::Cylinder { radius: radius()?, length: length()? },
+        "capsule" => Geometry::Capsule { radius: radius()?, length: length()? },
+        "sphere" => Geometry::Sphere { radius: radius()? },
+        "mesh" => Geometry::Mesh {
+            filename: values::required(shape, "filename", owner)?.to_owned(),
+            scale: Vec3(values::vec3(shape, "scale", owner)?.unwrap_or([1.0; 3])),
         },
+        other => {
+            return Err(RbdError::UnknownGeometry {
+                link: owner.name.to_owned(),
+                found: other.to_owned(),
+                line: shape.line,
+            });
+        }
     };
     let dimensions: Vec<f64> = match &geometry {
         Geometry::Box { size } => size.0.to_vec(),
@@ -86,12 +120,12 @@ fn read_collision(link: &str, c: &urdf_rs::Collision) -> Result<Collision, RbdEr
         Geometry::Sphere { radius } => vec![*radius],
         Geometry::Mesh { scale, .. } => scale.0.to_vec(),
     };
-    super::check_finite("collision geometry", link, &dimensions)?;
+    values::check_finite("collision geometry", owner, shape.line, &dimensions)?;
     // A negative mesh scale mirrors the mesh (some exporters write "-1 1 1"); a negative
     // size or radius means nothing.
     let is_mesh = matches!(geometry, Geometry::Mesh { .. });
     if let Some(&value) = dimensions.iter().find(|&&d| d < 0.0 && !is_mesh) {
-        return Err(RbdError::NegativeDimension { link: link.to_owned(), value });
+        return Err(RbdError::NegativeDimension { link: owner.name.to_owned(), value, line: shape.line });
     }
-    Ok(Collision { name: c.name.clone(), origin: super::pose_to_se3(&c.origin), geometry })
+    Ok(Collision { name: c.attribute("name").map(str::to_owned), origin, geometry })
 }

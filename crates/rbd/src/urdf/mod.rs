@@ -2,14 +2,26 @@
 //!
 //! The graph keeps links and joints exactly as the URDF writes them; rooting the tree at a
 //! chosen link or frame is the private `tree` module's job.
+//!
+//! The reader is egait's own, on quick-xml's streaming parser (`document`), so that it is
+//! linear in the file size, never recursive, and every error names the element, its link or
+//! joint and its line. Only what the dynamics and the shape tools use is read: `<visual>`,
+//! `<material>`, `<transmission>`, `<gazebo>` and other extensions are skipped unread, so a
+//! visual-only quirk (iCub's bare `<texture/>`) cannot stop a dynamics load.
 
 use crate::error::RbdError;
-use crate::spatial::{Inertia, Mat3, Se3, Vec3, rotation};
+use crate::spatial::{Inertia, Se3, Vec3};
 use std::collections::HashMap;
 
 mod collision;
+mod document;
+mod joint;
+mod link;
+mod values;
 
 pub use collision::{Collision, Geometry};
+pub use document::MAX_XML_DEPTH;
+pub use link::{INERTIA_TOLERANCE, inertia_scale};
 
 /// Kind of a URDF joint that egait models.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -108,237 +120,134 @@ pub struct UrdfRobot {
 }
 
 impl UrdfRobot {
-    /// Reads a URDF file.
+    /// Reads a URDF file: only a regular file of at most
+    /// [`MAX_INPUT_BYTES`](crate::text_file::MAX_INPUT_BYTES), so that a FIFO, a device or a
+    /// huge file is a clear error instead of a read that never ends.
     pub fn from_file(path: impl AsRef<std::path::Path>) -> Result<UrdfRobot, RbdError> {
-        let path = path.as_ref();
-        let text =
-            std::fs::read_to_string(path).map_err(|source| RbdError::Io { path: path.to_owned(), source })?;
+        let text = crate::text_file::read_text_file(path.as_ref(), crate::text_file::MAX_INPUT_BYTES)?;
         UrdfRobot::from_str(&text)
     }
 
     /// Parses URDF text.
     #[allow(clippy::should_implement_trait)]
     pub fn from_str(text: &str) -> Result<UrdfRobot, RbdError> {
-        check_joint_types(text)?;
-        let robot = urdf_rs::read_from_string(text).map_err(|e| RbdError::Xml { message: e.to_string() })?;
-        build(robot)
+        build(&document::parse(text)?)
     }
 
-    /// Index of the link with this name.
+    /// Index of the link with this name (a linear search: for one-off look-ups).
     pub fn link_index(&self, name: &str) -> Option<usize> {
         self.links.iter().position(|l| l.name == name)
     }
 }
 
-/// Finds joint `type` attributes that urdf-rs would reject or egait does not model, so the
-/// error can name the joint and its line instead of a generic deserialisation failure.
-/// Comments are skipped, and so are `<joint>` tags without a `type` attribute: those are
-/// references to a joint (e.g. inside a ROS `<transmission>`), not joint definitions.
-fn check_joint_types(text: &str) -> Result<(), RbdError> {
-    let mut rest = text;
-    let mut offset = 0;
-    while let Some(pos) = rest.find("<joint") {
-        let start = offset + pos;
-        if let Some(c) = rest[..pos].find("<!--") {
-            // A comment opens before this tag: resume after its end.
-            let c = offset + c;
-            offset = text[c..].find("-->").map_or(text.len(), |e| c + e + 3);
-            rest = &text[offset..];
-            continue;
-        }
-        let tag_end = text[start..].find('>').map_or(text.len(), |e| start + e);
-        let tag = &text[start..tag_end];
-        let next = tag.as_bytes().get(6).copied();
-        if matches!(next, Some(b' ' | b'\t' | b'\n' | b'\r'))
-            && let Some(kind) = attribute(tag, "type")
-            && !matches!(kind, "revolute" | "continuous" | "prismatic" | "fixed")
-        {
-            let line = text[..start].matches('\n').count() + 1;
-            return Err(RbdError::UnknownJointType {
-                joint: attribute(tag, "name").unwrap_or("?").to_owned(),
-                kind: kind.to_owned(),
-                line,
+/// Interprets a parsed document: the links, then the joints (which refer to links by name),
+/// then the graph check. Linear in the number of elements.
+fn build(doc: &document::Document) -> Result<UrdfRobot, RbdError> {
+    let root = &doc.elements[0];
+    if root.name != "robot" {
+        return Err(RbdError::NotARobot { found: root.name.clone(), line: root.line });
+    }
+    let name = root.attribute("name").unwrap_or_default().to_owned();
+    let mut link_index: HashMap<&str, usize> = HashMap::new();
+    let mut link_lines = Vec::new();
+    let mut links = Vec::new();
+    let mut warnings = Vec::new();
+    for e in doc.children_named(root, "link") {
+        let link_name = values::required(e, "name", values::Owner { kind: "link", name: "" })?;
+        if let Some(&first) = link_index.get(link_name) {
+            return Err(RbdError::DuplicateName {
+                what: "link",
+                name: link_name.to_owned(),
+                line: e.line,
+                first_line: link_lines[first],
             });
         }
-        offset = tag_end.max(start + 1);
-        rest = &text[offset..];
+        link_index.insert(link_name, links.len());
+        link_lines.push(e.line);
+        links.push(link::read_link(doc, e, link_name, &mut warnings)?);
     }
-    Ok(())
-}
-
-/// The value of `name="..."` (or `name='...'`) inside an XML start tag.
-fn attribute<'a>(tag: &'a str, name: &str) -> Option<&'a str> {
-    let mut search = tag;
-    while let Some(pos) = search.find(name) {
-        let before_ok = pos == 0 || search.as_bytes()[pos - 1].is_ascii_whitespace();
-        let after = search[pos + name.len()..].trim_start();
-        if before_ok && let Some(after_eq) = after.strip_prefix('=') {
-            let after_eq = after_eq.trim_start();
-            let quote = after_eq.chars().next()?;
-            if quote == '"' || quote == '\'' {
-                let body = &after_eq[1..];
-                return body.find(quote).map(|end| &body[..end]);
-            }
-        }
-        search = &search[pos + name.len()..];
-    }
-    None
-}
-
-fn pose_to_se3(p: &urdf_rs::Pose) -> Se3 {
-    let [r, pi, y] = p.rpy.0;
-    Se3::new(rotation::from_rpy(r, pi, y), Vec3(p.xyz.0))
-}
-
-fn check_finite(what: &'static str, name: &str, values: &[f64]) -> Result<(), RbdError> {
-    match values.iter().find(|v| !v.is_finite()) {
-        Some(&value) => Err(RbdError::NonFinite { what, name: name.to_owned(), value }),
-        None => Ok(()),
-    }
-}
-
-fn build(robot: urdf_rs::Robot) -> Result<UrdfRobot, RbdError> {
-    if robot.links.is_empty() {
+    if links.is_empty() {
         return Err(RbdError::Empty);
     }
-    let mut link_index = HashMap::new();
-    let mut links = Vec::with_capacity(robot.links.len());
-    let mut warnings = Vec::new();
-    for (i, l) in robot.links.iter().enumerate() {
-        if link_index.insert(l.name.clone(), i).is_some() {
-            return Err(RbdError::DuplicateName { what: "link", name: l.name.clone() });
+
+    let mut joint_index: HashMap<&str, usize> = HashMap::new();
+    let mut joint_lines = Vec::new();
+    let mut joints = Vec::new();
+    // The joint whose child each link is.
+    let mut parent_joint: Vec<Option<usize>> = vec![None; links.len()];
+    for e in doc.children_named(root, "joint") {
+        let joint_name = values::required(e, "name", values::Owner { kind: "joint", name: "" })?;
+        if let Some(&first) = joint_index.get(joint_name) {
+            return Err(RbdError::DuplicateName {
+                what: "joint",
+                name: joint_name.to_owned(),
+                line: e.line,
+                first_line: joint_lines[first],
+            });
         }
-        links.push(read_link(l, &mut warnings)?);
+        let j = joint::read_joint(doc, e, joint_name, &link_index)?;
+        if parent_joint[j.child].is_some() || j.parent == j.child {
+            return Err(RbdError::Cycle { link: links[j.child].name.clone(), joint: j.name, line: e.line });
+        }
+        parent_joint[j.child] = Some(joints.len());
+        joint_index.insert(joint_name, joints.len());
+        joint_lines.push(e.line);
+        joints.push(j);
     }
 
-    let mut joint_names = HashMap::new();
-    let mut joints = Vec::with_capacity(robot.joints.len());
-    let mut has_parent: Vec<Option<usize>> = vec![None; links.len()];
-    for (ji, j) in robot.joints.iter().enumerate() {
-        if joint_names.insert(j.name.clone(), ji).is_some() {
-            return Err(RbdError::DuplicateName { what: "joint", name: j.name.clone() });
-        }
-        let find = |role: &'static str, link: &str| {
-            link_index.get(link).copied().ok_or_else(|| RbdError::UnknownLink {
-                joint: j.name.clone(),
-                role,
-                link: link.to_owned(),
-            })
-        };
-        let parent = find("parent", &j.parent.link)?;
-        let child = find("child", &j.child.link)?;
-        if has_parent[child].is_some() || parent == child {
-            return Err(RbdError::Cycle { link: links[child].name.clone() });
-        }
-        has_parent[child] = Some(ji);
-        check_finite("joint origin", &j.name, &[j.origin.xyz.0, j.origin.rpy.0].concat())?;
-        let kind = match &j.joint_type {
-            urdf_rs::JointType::Revolute => JointType::Revolute,
-            urdf_rs::JointType::Continuous => JointType::Continuous,
-            urdf_rs::JointType::Prismatic => JointType::Prismatic,
-            urdf_rs::JointType::Fixed => JointType::Fixed,
-            other => {
-                return Err(RbdError::UnknownJointType {
-                    joint: j.name.clone(),
-                    kind: format!("{other:?}").to_lowercase(),
-                    line: 0,
-                });
-            }
-        };
-        let axis = if kind == JointType::Fixed {
-            Vec3::ZERO
-        } else {
-            let a = Vec3(j.axis.xyz.0);
-            check_finite("joint axis", &j.name, &a.0)?;
-            let n = a.norm();
-            if n < 1e-12 {
-                return Err(RbdError::ZeroAxis { joint: j.name.clone(), axis: a.0 });
-            }
-            a * (1.0 / n)
-        };
-        let limits = matches!(kind, JointType::Revolute | JointType::Prismatic).then(|| JointLimits {
-            lower: j.limit.lower,
-            upper: j.limit.upper,
-            effort: j.limit.effort,
-            velocity: j.limit.velocity,
-        });
-        joints.push(UrdfJoint {
-            name: j.name.clone(),
-            kind,
-            parent,
-            child,
-            origin: pose_to_se3(&j.origin),
-            axis,
-            limits,
-        });
-    }
+    let root_link = find_root(&links, &joints, &parent_joint, &link_lines, &joint_lines)?;
+    Ok(UrdfRobot { name, links, joints, root_link, warnings })
+}
 
-    let roots: Vec<usize> = (0..links.len()).filter(|&i| has_parent[i].is_none()).collect();
+/// The single link without a parent joint, after checking that every link hangs from it.
+/// With one parent per link and a single root, a link not reachable from the root sits on a
+/// cycle of parent joints. One pass over the joints (child lists as linked lists), one
+/// depth-first walk.
+fn find_root(
+    links: &[UrdfLink],
+    joints: &[UrdfJoint],
+    parent_joint: &[Option<usize>],
+    link_lines: &[usize],
+    joint_lines: &[usize],
+) -> Result<usize, RbdError> {
+    let roots: Vec<usize> = (0..links.len()).filter(|&i| parent_joint[i].is_none()).collect();
+    let cycle_at = |l: usize| {
+        let j = parent_joint[l].expect("a link on a cycle has a parent joint");
+        RbdError::Cycle { link: links[l].name.clone(), joint: joints[j].name.clone(), line: joint_lines[j] }
+    };
     let root_link = match roots.as_slice() {
         [r] => *r,
-        [] => return Err(RbdError::Cycle { link: links[0].name.clone() }),
+        [] => return Err(cycle_at(0)),
         many => {
             return Err(RbdError::MultipleRoots {
                 roots: many.iter().map(|&i| links[i].name.clone()).collect(),
+                lines: many.iter().map(|&i| link_lines[i]).collect(),
             });
         }
     };
-    // With one parent per link and a single root, a link not reachable from the root sits on
-    // a cycle of parent joints.
+    const NONE: usize = usize::MAX;
+    let mut first_child_joint = vec![NONE; links.len()];
+    let mut next_sibling_joint = vec![NONE; joints.len()];
+    for (ji, j) in joints.iter().enumerate().rev() {
+        next_sibling_joint[ji] = first_child_joint[j.parent];
+        first_child_joint[j.parent] = ji;
+    }
     let mut reached = vec![false; links.len()];
     let mut stack = vec![root_link];
     reached[root_link] = true;
     while let Some(l) = stack.pop() {
-        for j in joints.iter().filter(|j| j.parent == l) {
-            if !reached[j.child] {
-                reached[j.child] = true;
-                stack.push(j.child);
+        let mut ji = first_child_joint[l];
+        while ji != NONE {
+            let child = joints[ji].child;
+            if !reached[child] {
+                reached[child] = true;
+                stack.push(child);
             }
+            ji = next_sibling_joint[ji];
         }
     }
-    if let Some(l) = reached.iter().position(|r| !r) {
-        return Err(RbdError::Cycle { link: links[l].name.clone() });
-    }
-    Ok(UrdfRobot { name: robot.name, links, joints, root_link, warnings })
-}
-
-fn read_link(l: &urdf_rs::Link, warnings: &mut Vec<ModelWarning>) -> Result<UrdfLink, RbdError> {
-    let inertial = &l.inertial;
-    let mass = inertial.mass.value;
-    let i = &inertial.inertia;
-    check_finite("mass", &l.name, &[mass])?;
-    check_finite("inertia", &l.name, &[i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz])?;
-    check_finite("inertial origin", &l.name, &[inertial.origin.xyz.0, inertial.origin.rpy.0].concat())?;
-    if mass < 0.0 {
-        return Err(RbdError::NegativeMass { link: l.name.clone(), mass });
-    }
-    let at_com_local = Mat3::symmetric(i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz);
-    let eig = at_com_local.symmetric_eigenvalues();
-    // A point mass (all-zero inertia) is a valid body; anything else must be positive definite.
-    let point_mass = [i.ixx, i.ixy, i.ixz, i.iyy, i.iyz, i.izz].iter().all(|&e| e == 0.0);
-    if !point_mass && eig[0] <= 0.0 {
-        return Err(RbdError::InertiaNotPositiveDefinite { link: l.name.clone(), eigenvalues: eig });
-    }
-    if !point_mass && eig[0] + eig[1] < eig[2] * (1.0 - 1e-9) {
-        warnings.push(ModelWarning::ImpossibleInertia { link: l.name.clone(), principal_moments: eig });
-    }
-    let origin = pose_to_se3(&inertial.origin);
-    let rot_at_com = Mat3::congruence(&origin.rot, &at_com_local);
-    Ok(UrdfLink {
-        name: l.name.clone(),
-        inertia: Inertia::from_com(mass, origin.trans, rot_at_com),
-        collisions: collision::read_collisions(&l.name, &l.collision)?,
-    })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn attribute_reader_handles_both_quotes_and_prefixed_names() {
-        let tag = "<joint name=\"a\" xtype='no' type='revolute'";
-        assert_eq!(attribute(tag, "type"), Some("revolute"));
-        assert_eq!(attribute(tag, "name"), Some("a"));
+    match reached.iter().position(|r| !r) {
+        Some(l) => Err(cycle_at(l)),
+        None => Ok(root_link),
     }
 }
