@@ -87,7 +87,7 @@ fn read_collision(doc: &Document, c: &Element, owner: Owner<'_>) -> Result<Colli
     }
     let radius = || values::required_number(shape, "radius", owner);
     let length = || values::required_number(shape, "length", owner);
-    let geometry = match shape.name.as_str() {
+    let geometry = match &*shape.name {
         "box" => {
             let size = values::vec3(shape, "size", owner)?;
             let size = size.ok_or(RbdError::MissingAttribute {

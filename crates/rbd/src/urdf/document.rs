@@ -5,11 +5,14 @@
 //! Refused here, before anything is interpreted: malformed XML (with the line of the
 //! fault), nesting deeper than [`MAX_XML_DEPTH`], and xacro leftovers (`${...}`, `$(...)`,
 //! `<xacro:...>` elements), which mean the file is a template that xacro has not expanded.
-//! Element content is not kept: URDF puts every number in attributes.
+//! Element content is not kept: URDF puts every number in attributes. Names and attribute
+//! values borrow from the text (only values with entities such as `&amp;` are copied), so a
+//! 100,000-link file costs about one allocation per element.
 
 use crate::error::RbdError;
 use quick_xml::Reader;
 use quick_xml::events::{BytesStart, Event};
+use std::borrow::Cow;
 
 /// The deepest element nesting accepted. A URDF is at most 5 or 6 levels deep
 /// (`robot/link/collision/geometry/mesh`) and its extensions (Gazebo plugins, ROS
@@ -18,37 +21,37 @@ pub const MAX_XML_DEPTH: usize = 64;
 
 /// One XML element.
 #[derive(Debug)]
-pub(crate) struct Element {
+pub(crate) struct Element<'t> {
     /// Tag name as written (with any namespace prefix).
-    pub name: String,
+    pub name: Cow<'t, str>,
     /// Attributes in document order, values unescaped.
-    pub attributes: Vec<(String, String)>,
+    pub attributes: Vec<(Cow<'t, str>, Cow<'t, str>)>,
     /// Line of the element's start tag (1-based).
     pub line: usize,
     /// Child elements, in document order (indices into [`Document::elements`]).
     pub children: Vec<usize>,
 }
 
-impl Element {
+impl Element<'_> {
     /// The value of attribute `name`.
     pub fn attribute(&self, name: &str) -> Option<&str> {
-        self.attributes.iter().find(|(k, _)| k == name).map(|(_, v)| v.as_str())
+        self.attributes.iter().find(|(k, _)| k == name).map(|(_, v)| &**v)
     }
 }
 
 /// A parsed XML document: element 0 is the root.
 #[derive(Debug)]
-pub(crate) struct Document {
-    pub elements: Vec<Element>,
+pub(crate) struct Document<'t> {
+    pub elements: Vec<Element<'t>>,
 }
 
-impl Document {
+impl<'t> Document<'t> {
     /// The children of element `parent` named `name`.
     pub fn children_named<'d>(
         &'d self,
-        parent: &'d Element,
+        parent: &'d Element<'t>,
         name: &'d str,
-    ) -> impl Iterator<Item = &'d Element> {
+    ) -> impl Iterator<Item = &'d Element<'t>> {
         parent.children.iter().map(|&c| &self.elements[c]).filter(move |e| e.name == name)
     }
 }
@@ -76,10 +79,11 @@ impl LineCounter<'_> {
 
 /// Parses `text` into a [`Document`], refusing malformed XML, nesting deeper than
 /// [`MAX_XML_DEPTH`], xacro leftovers and a document without a root element.
-pub(crate) fn parse(text: &str) -> Result<Document, RbdError> {
+pub(crate) fn parse(text: &str) -> Result<Document<'_>, RbdError> {
     let mut reader = Reader::from_str(text);
     let mut lines = LineCounter { text: text.as_bytes(), offset: 0, line: 1 };
-    let mut elements: Vec<Element> = Vec::new();
+    // One element per `<` at most: reserving avoids copying the arena as it grows.
+    let mut elements: Vec<Element> = Vec::with_capacity(text.bytes().filter(|&b| b == b'<').count());
     // Open elements, innermost last.
     let mut open: Vec<usize> = Vec::new();
     loop {
@@ -108,7 +112,7 @@ pub(crate) fn parse(text: &str) -> Result<Document, RbdError> {
                 if depth > MAX_XML_DEPTH {
                     return Err(RbdError::NestingTooDeep { depth, limit: MAX_XML_DEPTH, line });
                 }
-                let element = read_start_tag(tag, line)?;
+                let element = read_start_tag(text, tag, line)?;
                 let index = elements.len();
                 if let Some(&parent) = open.last() {
                     elements[parent].children.push(index);
@@ -145,26 +149,43 @@ pub(crate) fn parse(text: &str) -> Result<Document, RbdError> {
     Ok(Document { elements })
 }
 
-fn read_start_tag(tag: &BytesStart<'_>, line: usize) -> Result<Element, RbdError> {
+fn read_start_tag<'t>(text: &'t str, tag: &BytesStart<'_>, line: usize) -> Result<Element<'t>, RbdError> {
     let xml_err = |message: String| RbdError::Xml { line, message };
-    let name = std::str::from_utf8(tag.name().as_ref()).map_err(|e| xml_err(e.to_string()))?.to_owned();
+    let name = borrow_text(text, tag.name().as_ref());
     if name.starts_with("xacro:") {
         return Err(RbdError::XacroLeftover { line, text: format!("<{name}>") });
     }
-    let mut attributes = Vec::new();
+    // Sized once: one `=` per attribute (at least).
+    let mut attributes = Vec::with_capacity(tag.attributes_raw().iter().filter(|&&b| b == b'=').count());
     for attribute in tag.attributes() {
         let attribute = attribute.map_err(|e| xml_err(format!("in <{name}>: {e}")))?;
-        let key = std::str::from_utf8(attribute.key.as_ref()).map_err(|e| xml_err(e.to_string()))?.to_owned();
-        let value = attribute
-            .unescape_value()
-            .map_err(|e| xml_err(format!("in <{name}>, attribute `{key}`: {e}")))?
-            .into_owned();
-        if let Some(text) = xacro_expression(&value) {
-            return Err(RbdError::XacroLeftover { line, text: text.to_owned() });
+        let key = borrow_text(text, attribute.key.as_ref());
+        let value = if attribute.value.contains(&b'&') {
+            let unescaped = attribute
+                .unescape_value()
+                .map_err(|e| xml_err(format!("in <{name}>, attribute `{key}`: {e}")))?;
+            Cow::Owned(unescaped.into_owned())
+        } else {
+            borrow_text(text, &attribute.value)
+        };
+        if let Some(found) = xacro_expression(&value) {
+            return Err(RbdError::XacroLeftover { line, text: found.to_owned() });
         }
         attributes.push((key, value));
     }
     Ok(Element { name, attributes, line, children: Vec::new() })
+}
+
+/// `bytes` as a slice of `text` when they are part of it (the parser hands out slices of
+/// its input), else a copy: names and values then cost no allocation.
+fn borrow_text<'t>(text: &'t str, bytes: &[u8]) -> Cow<'t, str> {
+    let start = (bytes.as_ptr() as usize).wrapping_sub(text.as_ptr() as usize);
+    match start.checked_add(bytes.len()) {
+        Some(end) if end <= text.len() && text.is_char_boundary(start) && text.is_char_boundary(end) => {
+            Cow::Borrowed(&text[start..end])
+        }
+        _ => Cow::Owned(String::from_utf8_lossy(bytes).into_owned()),
+    }
 }
 
 fn check_no_xacro(text: &str, lines: &mut LineCounter<'_>, start: usize) -> Result<(), RbdError> {
@@ -180,8 +201,12 @@ fn check_no_xacro(text: &str, lines: &mut LineCounter<'_>, start: usize) -> Resu
 /// The first `${...}` or `$(...)` in `text` (up to its closing bracket, or the end of the
 /// text), the two forms of xacro substitution.
 fn xacro_expression(text: &str) -> Option<&str> {
-    let begin = [text.find("${"), text.find("$(")].into_iter().flatten().min()?;
-    let close = if text[begin + 1..].starts_with('{') { '}' } else { ')' };
+    // A byte scan for `$` (rare in URDF text) rather than two substring searches: this runs
+    // on every attribute value.
+    let bytes = text.as_bytes();
+    let begin = (0..bytes.len().saturating_sub(1))
+        .find(|&i| bytes[i] == b'$' && matches!(bytes[i + 1], b'{' | b'('))?;
+    let close = if bytes[begin + 1] == b'{' { '}' } else { ')' };
     let end = text[begin..].find(close).map_or(text.len(), |e| begin + e + 1);
     // Keep the message short when the expression is long or not closed.
     let end = (begin..=end.min(begin + 80)).rev().find(|&i| text.is_char_boundary(i)).unwrap_or(begin);
@@ -197,7 +222,8 @@ mod tests {
     fn elements_carry_their_lines() {
         let doc =
             parse("<robot name=\"r\">\n<!-- a\ncomment -->\n  <link name=\"a\"/>\n<joint/></robot>").unwrap();
-        let lines: Vec<(&str, usize)> = doc.elements.iter().map(|e| (e.name.as_str(), e.line)).collect();
+        let lines: Vec<(&str, usize)> = doc.elements.iter().map(|e| (&*e.name, e.line)).collect();
+        assert!(doc.elements.iter().all(|e| matches!(e.name, Cow::Borrowed(_))), "names borrow the text");
         assert_eq!(lines, [("robot", 1), ("link", 4), ("joint", 5)]);
         assert_eq!(doc.elements[1].attribute("name"), Some("a"));
         assert_eq!(doc.elements[0].children, [1, 2]);

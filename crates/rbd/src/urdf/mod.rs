@@ -142,10 +142,10 @@ impl UrdfRobot {
 
 /// Interprets a parsed document: the links, then the joints (which refer to links by name),
 /// then the graph check. Linear in the number of elements.
-fn build(doc: &document::Document) -> Result<UrdfRobot, RbdError> {
+fn build(doc: &document::Document<'_>) -> Result<UrdfRobot, RbdError> {
     let root = &doc.elements[0];
     if root.name != "robot" {
-        return Err(RbdError::NotARobot { found: root.name.clone(), line: root.line });
+        return Err(RbdError::NotARobot { found: root.name.to_string(), line: root.line });
     }
     let name = root.attribute("name").unwrap_or_default().to_owned();
     let mut link_index: HashMap<&str, usize> = HashMap::new();

@@ -98,12 +98,12 @@ pub(crate) fn vec3(
 
 /// The only child of `parent` named `tag`, if any; a second one is an error (URDF allows
 /// one, and silently taking either would hide a mistake).
-pub(crate) fn single_child<'d>(
-    doc: &'d Document,
-    parent: &'d Element,
+pub(crate) fn single_child<'d, 't>(
+    doc: &'d Document<'t>,
+    parent: &'d Element<'t>,
     tag: &'static str,
     owner: Owner<'_>,
-) -> Result<Option<&'d Element>, RbdError> {
+) -> Result<Option<&'d Element<'t>>, RbdError> {
     let mut found = doc.children_named(parent, tag);
     let first = found.next();
     if let (Some(first), Some(second)) = (first, found.next()) {
@@ -140,6 +140,6 @@ pub(crate) fn origin(
     let Some(o) = single_child(doc, parent, "origin", owner)? else { return Ok(Se3::IDENTITY) };
     let xyz = vec3(o, "xyz", owner)?.unwrap_or([0.0; 3]);
     let rpy = vec3(o, "rpy", owner)?.unwrap_or([0.0; 3]);
-    check_finite(what, owner, o.line, &[xyz, rpy].concat())?;
+    check_finite(what, owner, o.line, &[xyz[0], xyz[1], xyz[2], rpy[0], rpy[1], rpy[2]])?;
     Ok(Se3::new(rotation::from_rpy(rpy[0], rpy[1], rpy[2]), Vec3(xyz)))
 }
