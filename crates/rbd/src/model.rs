@@ -145,7 +145,7 @@ impl Model {
         let t = tree::root_at(robot, root_link);
         // Without mass the CoM (and with it the ZMP and every gait quantity) is 0/0.
         let mass: f64 = t.inertia.iter().map(|i| i.mass).sum();
-        if !(mass > 0.0) {
+        if mass.is_nan() || mass <= 0.0 {
             return Err(RbdError::ZeroTotalMass { robot: robot.name.clone(), mass });
         }
         let nb = t.parent.len();

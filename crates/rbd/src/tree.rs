@@ -29,11 +29,7 @@ pub(crate) struct Tree {
 /// Builds the tree rooted at URDF link `root_link`, whose frame becomes the root body frame.
 pub(crate) fn root_at(robot: &UrdfRobot, root_link: usize) -> Tree {
     let n_links = robot.links.len();
-    let mut incident = vec![Vec::new(); n_links];
-    for (ji, j) in robot.joints.iter().enumerate() {
-        incident[j.parent].push(ji);
-        incident[j.child].push(ji);
-    }
+    let incident = Incidence::new(robot);
     let mut builder = Builder {
         robot,
         incident,
@@ -63,6 +59,40 @@ pub(crate) fn root_at(robot: &UrdfRobot, root_link: usize) -> Tree {
     builder.tree
 }
 
+/// The joints touching each link, in URDF joint order, in one flat array (compressed rows:
+/// two allocations for the whole robot instead of one per link).
+struct Incidence {
+    /// Joints of link `l`: `joints[start[l]..start[l + 1]]`.
+    start: Vec<usize>,
+    joints: Vec<usize>,
+}
+
+impl Incidence {
+    fn new(robot: &UrdfRobot) -> Incidence {
+        let mut start = vec![0; robot.links.len() + 1];
+        for j in &robot.joints {
+            start[j.parent + 1] += 1;
+            start[j.child + 1] += 1;
+        }
+        for l in 0..robot.links.len() {
+            start[l + 1] += start[l];
+        }
+        let mut fill = start.clone();
+        let mut joints = vec![0; start[robot.links.len()]];
+        for (ji, j) in robot.joints.iter().enumerate() {
+            for link in [j.parent, j.child] {
+                joints[fill[link]] = ji;
+                fill[link] += 1;
+            }
+        }
+        Incidence { start, joints }
+    }
+
+    fn of(&self, link: usize) -> &[usize] {
+        &self.joints[self.start[link]..self.start[link + 1]]
+    }
+}
+
 /// A body still to add: entered through a joint, its frame holding URDF link `start` at pose
 /// `start_offset`.
 struct Entry {
@@ -77,7 +107,7 @@ struct Entry {
 
 struct Builder<'a> {
     robot: &'a UrdfRobot,
-    incident: Vec<Vec<usize>>,
+    incident: Incidence,
     visited_joint: Vec<bool>,
     /// Scratch list of the links of the body being added, kept to reuse its memory.
     cluster: Vec<(usize, Se3)>,
@@ -154,7 +184,7 @@ impl Builder<'_> {
             k += 1;
             self.tree.link_frame[link] = (body, offset);
             self.tree.inertia[body] += self.robot.links[link].inertia.transformed(&offset);
-            for &ji in &self.incident[link] {
+            for &ji in self.incident.of(link) {
                 if self.visited_joint[ji] {
                     continue;
                 }

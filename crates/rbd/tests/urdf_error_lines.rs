@@ -77,10 +77,13 @@ fn check(case: &str, text: &str, variant: &str, line: Option<usize>, names: &[&s
     }
 }
 
+/// Name, URDF text, expected variant, expected line, texts the message must contain.
+type Case<'a> = (&'a str, String, &'a str, Option<usize>, Vec<&'a str>);
+
 #[test]
 fn every_error_names_its_line_and_element() {
     let inertia = r#"<inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/>"#;
-    let cases: Vec<(&str, String, &str, Option<usize>, Vec<&str>)> = vec![
+    let cases: Vec<Case> = vec![
         ("unclosed", arm_with("</joint>", ""), "Xml", Some(12), vec!["</robot>"]),
         (
             "deep",
