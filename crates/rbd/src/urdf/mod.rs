@@ -5,7 +5,11 @@
 //!
 //! The reader is egait's own, on quick-xml's streaming parser (`document`), so that it is
 //! linear in the file size, never recursive, and every error names the element, its link or
-//! joint and its line. Only what the dynamics and the shape tools use is read: `<visual>`,
+//! joint and its line. urdf-rs 0.10, used before, could not give that: its errors carry no
+//! line (`custom: invalid float literal`), its XML layers recurse (12,300 nested elements
+//! overflowed the stack), it silently drops unparsable vector entries (`xyz="1 x 0 0"` read
+//! as `1 0 0`), it deserialises visuals (a bare `<texture/>` was fatal), and it parses at
+//! about 0.1 ms per link (a 100,000-link file: over 10 s). Only what the dynamics and the shape tools use is read: `<visual>`,
 //! `<material>`, `<transmission>`, `<gazebo>` and other extensions are skipped unread, so a
 //! visual-only quirk (iCub's bare `<texture/>`) cannot stop a dynamics load.
 
