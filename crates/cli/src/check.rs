@@ -1,7 +1,10 @@
 //! `egait check`: parse and validate a spec, and say what would run.
 
 use crate::exit::CliError;
-use egait_gait::spec::{JointTarget, ModelKind, Phase, RobotSource, SwingShape, ZmpSpec, load_spec};
+use egait_gait::spec::{
+    JointTarget, ModelKind, Phase, RobotSource, SwingShape, ZmpSpec, human_bytes, load_spec, output_estimate,
+    robot_facts,
+};
 use std::fmt::Write;
 use std::path::Path;
 
@@ -65,21 +68,32 @@ pub fn check(path: &Path) -> Result<String, CliError> {
             let _ = writeln!(s, "  upper body: {}", targets.join(", "));
         }
     }
-    let samples_per_step = spec
-        .steps
-        .iter()
-        .map(|st| (st.duration / spec.sample_period).round() as usize + 1)
-        .max()
-        .unwrap_or(0);
+    // The spec passed validation, which built this robot already: this cannot fail.
+    let (_, facts) = robot_facts(&spec, &robot).map_err(|e| CliError::Gait {
+        spec: name.clone(),
+        source: Box::new(egait_gait::run::GaitError::Robot(e)),
+    })?;
+    let [lx, ly, _] = facts.left_sole_in_right;
     let _ = writeln!(
         s,
-        "output: {} steps, about {} samples at {} s; periodicity by {:?}, tolerance {:e}",
-        spec.output_steps,
-        samples_per_step * spec.output_steps,
-        spec.sample_period,
-        spec.solver.symmetry,
-        spec.solver.tolerance
+        "robot: CoM {:.3} m above the stance sole with straight legs (zero pose); left sole at ({lx:.3}, {ly:.3}) m from the right one; legs from the pelvis: left {}, right {}",
+        facts.straight_leg_com_height,
+        facts.legs[0].join(" "),
+        facts.legs[1].join(" ")
     );
+    let e = output_estimate(&spec, facts.joints, facts.bodies);
+    let _ = writeln!(
+        s,
+        "output: {} steps, {} samples at {} s (at most {} on this robot): about {} of memory, trajectory.csv up to about {} ({} columns)",
+        spec.output_steps,
+        e.samples,
+        spec.sample_period,
+        e.max_samples,
+        human_bytes(e.memory_bytes),
+        human_bytes(e.csv_bytes),
+        e.csv_columns
+    );
+    let _ = writeln!(s, "periodicity by {:?}, tolerance {:e}", spec.solver.symmetry, spec.solver.tolerance);
     for w in &warnings {
         let _ = writeln!(s, "warning: {w}");
     }

@@ -49,13 +49,7 @@ fn assert_contains(message: &str, parts: &[&str]) {
 
 #[test]
 fn every_shipped_spec_loads_against_romeo_without_warnings() {
-    for name in [
-        "romeo_case1.ron",
-        "romeo_case1_lip.ron",
-        "romeo_case2.ron",
-        "romeo_case3.ron",
-        "romeo_case3_printed.ron",
-    ] {
+    for name in ["romeo_case1.ron", "romeo_case1_lip.ron", "romeo_case2.ron", "romeo_case3.ron"] {
         let (spec, robot, warnings) =
             load_spec(&specs_dir().join(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(spec.name.as_deref(), name.strip_suffix(".ron"));
@@ -66,6 +60,10 @@ fn every_shipped_spec_loads_against_romeo_without_warnings() {
             assert_eq!((step.duration, step.com_height, step.swing_height), (0.5, 0.65, 0.05));
         }
     }
+    // The printed Case III parses, but its ZMP path leaves the sole: refused before any
+    // solve (spec_robot_checks.rs has the message).
+    let e = load_spec(&specs_dir().join("romeo_case3_printed.ron")).unwrap_err();
+    assert_eq!(e.field(), Some("steps[0].zmp"), "{e}");
     assert_eq!(DEFAULT_SPEC, shipped("romeo_case1.ron"));
     let (spec, _, _) = load_spec_str(DEFAULT_SPEC, DEFAULT_SPEC_NAME).unwrap();
     assert_eq!(spec.name.as_deref(), Some("romeo_case1"));
@@ -111,7 +109,7 @@ fn shipped_specs_are_the_papers_cases() {
     assert!((s2.foot_yaw_start.unwrap() + ten).abs() < 1e-15 && (s2.foot_yaw_end - ten).abs() < 1e-15);
     // The shipped Case III negates the printed ZMP path and bumps the CoM by 0.03 m (the spec's
     // header says why); `romeo_case3_printed.ron` keeps the printed values.
-    let printed = load("romeo_case3_printed.ron");
+    let printed = parse_spec(&shipped("romeo_case3_printed.ron"), Path::new("printed.ron")).unwrap();
     for (s, p) in [s1, s2].into_iter().zip(&printed.steps) {
         assert_eq!(s.zmp, ZmpSpec::Path { x: (0.02, 0.10), y: (-0.01, 0.0, -0.01) });
         assert_eq!(p.zmp, ZmpSpec::Path { x: (-0.02, -0.10), y: (0.01, 0.0, 0.01) });
@@ -440,7 +438,7 @@ fn io_and_robot_failures_name_the_files() {
     assert_eq!(e.exit_code(), 2);
     assert_contains(
         &e.to_string(),
-        &["cannot read spec file ", "no_such_spec.ron", "accepted: a readable UTF-8 RON file"],
+        &["cannot read the spec file: ", "no_such_spec.ron", "accepted: a readable regular UTF-8 RON file"],
     );
 
     let (m, e) = case1_error("robot: Romeo", "robot: Urdf(\"robots/missing.urdf\")");

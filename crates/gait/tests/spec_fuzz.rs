@@ -1,5 +1,7 @@
 //! Mutated shipped specs and random text never make parsing or validation panic: the
-//! answer is a spec or a [`SpecError`] with a message.
+//! answer is a spec or a [`SpecError`] with a message. Validation builds the robot (the
+//! structural checks, the cost and reach checks), so the robot-level mutations below run
+//! those too.
 
 use egait_gait::spec::{SpecError, parse_spec, validate};
 use egait_rbd::urdf::UrdfRobot;
@@ -237,5 +239,94 @@ proptest! {
     fn random_ron_tokens_never_panic(tokens in prop::collection::vec(0..TOKENS.len(), 0..60)) {
         let text: String = tokens.iter().map(|&t| TOKENS[t]).collect::<Vec<_>>().join(" ");
         check(&format!("({text})"));
+    }
+}
+
+/// ROMEO's link and joint names, and a few that are not.
+fn names() -> &'static (Vec<String>, Vec<String>) {
+    static NAMES: OnceLock<(Vec<String>, Vec<String>)> = OnceLock::new();
+    NAMES.get_or_init(|| {
+        let r = romeo();
+        let mut links: Vec<String> = r.links.iter().map(|l| l.name.clone()).collect();
+        let mut joints: Vec<String> = r.joints.iter().map(|j| j.name.clone()).collect();
+        for odd in ["", "nope", "l_sole ", "\u{e9}"] {
+            links.push(odd.to_owned());
+            joints.push(odd.to_owned());
+        }
+        (links, joints)
+    })
+}
+
+/// Case I with its robot-level fields replaced: pelvis, soles, mirror pairs, ZMP, CoM
+/// height and bump, step length, output size.
+#[derive(Clone, Debug)]
+struct RobotEdit {
+    pelvis: usize,
+    soles: (usize, usize, Option<(f64, f64, f64)>),
+    pairs: Vec<(usize, usize)>,
+    zmp: (f64, f64),
+    com: (f64, f64),
+    length: f64,
+    output: (usize, f64),
+}
+
+fn robot_edit() -> impl Strategy<Value = RobotEdit> {
+    let n_links = names().0.len();
+    let n_joints = names().1.len();
+    let small = -0.3..0.3f64;
+    (
+        0..n_links,
+        (0..n_links, 0..n_links, prop::option::of((small.clone(), small.clone(), small.clone()))),
+        prop::collection::vec((0..n_joints, 0..n_joints), 0..3),
+        (small.clone(), small),
+        (0.05..1.2f64, -0.2..0.2f64),
+        0.0..3.0f64,
+        (1..20_000usize, prop::sample::select(vec![1e-6, 1e-4, 1e-3, 0.01, 0.5])),
+    )
+        .prop_map(|(pelvis, soles, pairs, zmp, com, length, output)| RobotEdit {
+            pelvis,
+            soles,
+            pairs,
+            zmp,
+            com,
+            length,
+            output,
+        })
+}
+
+fn robot_text(e: &RobotEdit) -> String {
+    let (links, joints) = names();
+    let sole = |i: usize| match e.soles.2 {
+        Some((x, y, z)) => format!("Offset(link: {:?}, xyz: ({x}, {y}, {z}))", links[i]),
+        None => format!("Frame({:?})", links[i]),
+    };
+    let pairs: Vec<String> =
+        e.pairs.iter().map(|&(a, b)| format!("({:?}, {:?})", joints[a], joints[b])).collect();
+    shipped()[0]
+        .replacen("pelvis: \"body\"", &format!("pelvis: {:?}", links[e.pelvis]), 1)
+        .replacen(
+            "soles: (left: Frame(\"l_sole\"), right: Frame(\"r_sole\"))",
+            &format!("soles: (left: {}, right: {})", sole(e.soles.0), sole(e.soles.1)),
+            1,
+        )
+        .replacen(
+            "output_steps: 4,",
+            &format!("output_steps: {},\n    mirror_pairs: [{}],", e.output.0, pairs.join(", ")),
+            1,
+        )
+        .replacen("sample_period: 0.001", &format!("sample_period: {}", e.output.1), 1)
+        .replacen("zmp: Fixed(0.0, 0.0)", &format!("zmp: Fixed({}, {})", e.zmp.0, e.zmp.1), 1)
+        .replacen("com_height: 0.65", &format!("com_height: {}, com_bump: {}", e.com.0, e.com.1), 1)
+        .replacen("swing: Cycloid", "swing: Polynomial", 1)
+        .replacen("length: 0.3", &format!("length: {}", e.length), 1)
+}
+
+proptest! {
+    // Each case that passes the early checks builds the robot (about a millisecond).
+    #![proptest_config(ProptestConfig { cases: 96, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn robot_level_mutations_never_panic(e in robot_edit()) {
+        check(&robot_text(&e));
     }
 }

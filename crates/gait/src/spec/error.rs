@@ -89,12 +89,12 @@ pub enum SpecError {
         available: Box<[String]>,
     },
     /// The spec file cannot be read.
-    #[error("cannot read spec file {}: {source}; accepted: a readable UTF-8 RON file", .path.display())]
+    #[error("cannot read the spec file: {source}; accepted: a readable regular UTF-8 RON file of at most {} KiB", super::load::MAX_SPEC_BYTES >> 10)]
     Io {
         /// The file.
         path: Box<Path>,
-        /// The operating-system error.
-        source: std::io::Error,
+        /// Why it cannot be read (missing, not a regular file, too large, not UTF-8).
+        source: egait_rbd::text_file::TextFileError,
     },
     /// The robot the spec names cannot be loaded.
     #[error("{}:{line}:{column}: `robot` = {value}: cannot load the robot from {}: {source}; accepted: `Romeo` or `Urdf(\"path\")` naming a readable, valid URDF (relative to the spec's folder)", .file.display(), .urdf.display())]

@@ -5,8 +5,13 @@ use super::parse::parse_spec;
 use super::source::{SourceMap, strip_bom};
 use super::types::{GaitSpec, RobotSource};
 use super::validate::validate;
+use egait_rbd::text_file::{MAX_INPUT_BYTES, TextFileError, read_text_file};
 use egait_rbd::urdf::UrdfRobot;
 use std::path::{Path, PathBuf};
+
+/// The largest spec file read: 1 MiB (the shipped specs are 2-6 KiB). A bigger file, a
+/// device (`/dev/urandom`), a FIFO or a folder is refused before any read.
+pub const MAX_SPEC_BYTES: u64 = 1 << 20;
 
 /// The shipped default gait (`specs/romeo_case1.ron`: the paper's Case I on ROMEO), run by
 /// `egait run` without a spec.
@@ -31,7 +36,8 @@ pub type LoadedSpec = (GaitSpec, UrdfRobot, Vec<SpecWarning>);
 /// # Ok::<(), egait_gait::spec::SpecError>(())
 /// ```
 pub fn load_spec(path: &Path) -> Result<LoadedSpec, SpecError> {
-    let text = std::fs::read_to_string(path).map_err(|source| SpecError::Io { path: path.into(), source })?;
+    let text =
+        read_text_file(path, MAX_SPEC_BYTES).map_err(|source| SpecError::Io { path: path.into(), source })?;
     load(&text, path, path.parent().unwrap_or(Path::new("")))
 }
 
@@ -76,7 +82,12 @@ pub fn load_robot(spec: &GaitSpec, file: &Path, text: &str, folder: &Path) -> Re
         ),
         RobotSource::Urdf(p) => {
             let path = folder.join(p);
-            (UrdfRobot::from_file(&path), path, format!("Urdf({p:?})"))
+            // Read here with the size cap and the regular-file check: a URDF path may name
+            // a device or a FIFO too.
+            let robot = read_text_file(&path, MAX_INPUT_BYTES)
+                .map_err(|e| egait_rbd::RbdError::Io { path: path.clone(), source: without_path(e) })
+                .and_then(|text| UrdfRobot::from_str(&text));
+            (robot, path, format!("Urdf({p:?})"))
         }
     };
     result.map_err(|source| {
@@ -92,4 +103,20 @@ pub fn load_robot(spec: &GaitSpec, file: &Path, text: &str, folder: &Path) -> Re
             source: Box::new(source),
         }
     })
+}
+
+/// The reason of a [`TextFileError`] without its path (which the URDF error already names).
+fn without_path(e: TextFileError) -> std::io::Error {
+    match e {
+        TextFileError::Io { source, .. } => source,
+        TextFileError::NotARegularFile { kind, .. } => {
+            std::io::Error::other(format!("it is {kind}, not a regular file"))
+        }
+        TextFileError::TooLarge { size, cap, .. } => {
+            std::io::Error::other(format!("it is {size} bytes, more than the {cap} bytes accepted"))
+        }
+        TextFileError::NotText { offset, .. } => {
+            std::io::Error::other(format!("it is not UTF-8 text (invalid byte at offset {offset})"))
+        }
+    }
 }

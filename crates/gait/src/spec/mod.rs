@@ -19,16 +19,23 @@
 //! );
 //! ```
 
+mod cost;
 mod error;
 mod fields;
 mod load;
 mod parse;
+mod reach;
 mod source;
+mod structure;
+mod tree_path;
 pub mod types;
 mod validate;
 
+pub use cost::{MAX_SAMPLE_MEMORY, MAX_SAMPLES, OutputEstimate, human_bytes, output_estimate};
 pub use error::{NameKind, SpecError, SpecWarning};
+pub use load::MAX_SPEC_BYTES;
 pub use load::{DEFAULT_SPEC, DEFAULT_SPEC_NAME, LoadedSpec, load_robot, load_spec, load_spec_str};
 pub use parse::parse_spec;
+pub use structure::{LEG_JOINTS, RobotFacts, robot_facts};
 pub use types::*;
-pub use validate::{MAX_OUTPUT_STEPS, MAX_SAMPLES, MAX_SEGMENTS, validate};
+pub use validate::{MAX_OUTPUT_STEPS, MAX_SEGMENTS, validate};

@@ -4,14 +4,13 @@
 use super::error::{NameKind, SpecError, SpecWarning, closest};
 use super::fields::accepted;
 use super::source::{LineCol, SourceMap, strip_bom};
+use super::tree_path::{parent_joints, path};
 use super::types::{
     GaitSpec, JointTarget, ModelKind, Phase, SoleFrame, StepSpec, SwingShape, SymmetryMethod, ZmpSpec,
 };
 use egait_rbd::urdf::{JointType, UrdfRobot};
 use std::path::Path;
 
-/// Most samples a run may write (all output steps together).
-pub const MAX_SAMPLES: f64 = 1e7;
 /// Most output steps.
 pub const MAX_OUTPUT_STEPS: usize = 10_000;
 /// Most shooting segments per step.
@@ -47,8 +46,13 @@ pub fn validate(
     check.numbers(spec)?;
     check.polygon(spec)?;
     check.options(spec)?;
+    check.robot_defaults(spec, robot)?;
     check.robot_names(spec, robot)?;
     check.foot_yaw(spec)?;
+    let joints = robot.joints.iter().filter(|j| j.kind != JointType::Fixed).count();
+    check.cost(spec, joints, joints + 1)?;
+    let facts = check.structure(spec, robot)?;
+    check.reach(spec, &facts)?;
     check.limit_warnings(spec, robot);
     check.sampling_warnings(spec);
     Ok(check.warnings)
@@ -64,27 +68,27 @@ enum Range {
 }
 
 /// `{:?}` of a float: `0.5`, `-1e-12`, `NaN`, `inf`, never 300 digits.
-fn num(v: f64) -> String {
+pub(super) fn num(v: f64) -> String {
     format!("{v:?}")
 }
 
-struct Check<'a> {
-    file: &'a Path,
-    text: &'a str,
-    map: SourceMap,
-    warnings: Vec<SpecWarning>,
+pub(super) struct Check<'a> {
+    pub(super) file: &'a Path,
+    pub(super) text: &'a str,
+    pub(super) map: SourceMap,
+    pub(super) warnings: Vec<SpecWarning>,
 }
 
 impl Check<'_> {
     /// Where `path` is written (its key), and whether it is written at all.
-    fn locate(&self, path: &str) -> (LineCol, bool) {
+    pub(super) fn locate(&self, path: &str) -> (LineCol, bool) {
         match self.map.find(self.text, path) {
             Some(found) => (found.at, found.exact),
             None => (LineCol { line: 1, column: 1 }, false),
         }
     }
 
-    fn error(
+    pub(super) fn error(
         &self,
         path: &str,
         value: String,
@@ -104,11 +108,11 @@ impl Check<'_> {
     }
 
     /// An error whose accepted text is the field's own description.
-    fn bad(&self, path: &str, value: String, message: impl Into<String>) -> SpecError {
+    pub(super) fn bad(&self, path: &str, value: String, message: impl Into<String>) -> SpecError {
         self.error(path, value, message, accepted(path))
     }
 
-    fn unknown(
+    pub(super) fn unknown(
         &self,
         path: &str,
         kind: NameKind,
@@ -130,7 +134,7 @@ impl Check<'_> {
         }
     }
 
-    fn warn(&mut self, path: &str, message: String) {
+    pub(super) fn warn(&mut self, path: &str, message: String) {
         let (at, _) = self.locate(path);
         self.warnings.push(SpecWarning {
             file: self.file.to_owned(),
@@ -213,19 +217,6 @@ impl Check<'_> {
                 spec.output_steps.to_string(),
                 "out of range",
                 format!("a whole number from 1 to {MAX_OUTPUT_STEPS}"),
-            ));
-        }
-        let longest = spec.steps.iter().map(|s| s.duration).fold(0.0, f64::max);
-        let samples = spec.output_steps as f64 * (longest / spec.sample_period + 1.0);
-        if samples > MAX_SAMPLES {
-            return Err(self.error(
-                "sample_period",
-                num(spec.sample_period),
-                format!("{} output steps would make about {samples:.3e} samples", spec.output_steps),
-                format!(
-                    "a period of at least {} s here (at most {MAX_SAMPLES:.0e} samples), or fewer output_steps",
-                    num(spec.output_steps as f64 * longest / MAX_SAMPLES)
-                ),
             ));
         }
         let s = &spec.solver;
@@ -451,12 +442,19 @@ impl Check<'_> {
                 ));
             }
         }
-        let left_chain = chain(robot, pelvis, left);
-        let right_chain = chain(robot, pelvis, right);
+        let parent = parent_joints(robot);
+        let mut side = vec![0u8; robot.joints.len()];
+        for (mark, sole) in [(1u8, left), (2u8, right)] {
+            for j in path(robot, &parent, pelvis, sole).1 {
+                if let Some(slot) = side.get_mut(j) {
+                    *slot = mark;
+                }
+            }
+        }
         let leg = |j: usize| {
-            if left_chain.contains(&j) {
+            if side.get(j) == Some(&1) {
                 Some(("left", &left_name))
-            } else if right_chain.contains(&j) {
+            } else if side.get(j) == Some(&2) {
                 Some(("right", &right_name))
             } else {
                 None
@@ -603,41 +601,4 @@ impl Check<'_> {
             }
         }
     }
-}
-
-/// The joints on the URDF tree path between links `a` and `b` (through their lowest common
-/// ancestor), by index.
-fn chain(robot: &UrdfRobot, a: usize, b: usize) -> Vec<usize> {
-    // parent[link] = the joint whose child is `link`.
-    let mut parent = vec![None; robot.links.len()];
-    for (j, joint) in robot.joints.iter().enumerate() {
-        if let Some(slot) = parent.get_mut(joint.child) {
-            *slot = Some(j);
-        }
-    }
-    // The links and joints from `link` up to the root; bounded against malformed trees.
-    let up = |mut link: usize| {
-        let mut path = vec![(link, None)];
-        for _ in 0..robot.links.len() {
-            let Some(j) = parent.get(link).copied().flatten() else { break };
-            let Some(joint) = robot.joints.get(j) else { break };
-            path.push((joint.parent, Some(j)));
-            link = joint.parent;
-        }
-        path
-    };
-    let from_a = up(a);
-    let from_b = up(b);
-    let mut joints = Vec::new();
-    // Climb from `a` to the first link on `b`'s way up, then down `b`'s side.
-    for (link, joint) in &from_a {
-        if let Some(j) = joint {
-            joints.push(*j);
-        }
-        if let Some(pos) = from_b.iter().position(|(l, _)| l == link) {
-            joints.extend(from_b.iter().take(pos + 1).filter_map(|(_, j)| *j));
-            return joints;
-        }
-    }
-    joints
 }

@@ -1,0 +1,176 @@
+//! What can be known impossible before any solve: a desired ZMP outside the sole polygon
+//! (the essential model puts the ZMP exactly there, so the foot would tip), a CoM height the
+//! legs cannot reach even straight, and a step longer than the legs can span.
+
+use super::error::SpecError;
+use super::structure::RobotFacts;
+use super::types::{GaitSpec, SwingShape, ZmpSpec};
+use super::validate::{Check, num};
+use egait_essential::trajectory::Polynomial;
+
+/// Points along a ZMP path at which it is checked (the path is a cubic and a quartic: smooth
+/// and slow, so 201 points find its farthest excursion to about 1e-5 of its span).
+const PATH_POINTS: usize = 201;
+
+/// The signed distance of `p` inside the convex counter-clockwise polygon (negative outside):
+/// the smallest distance to an edge's line.
+fn depth(polygon: &[(f64, f64)], p: (f64, f64)) -> f64 {
+    let n = polygon.len();
+    (0..n)
+        .map(|k| {
+            let a = polygon[k];
+            let b = polygon[(k + 1) % n];
+            let (ex, ey) = (b.0 - a.0, b.1 - a.1);
+            let len = ex.hypot(ey);
+            (ex * (p.1 - a.1) - ey * (p.0 - a.0)) / len
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The desired ZMP of a step as written (right stance) at `PATH_POINTS` points, with the
+/// fraction of the step at each.
+fn zmp_points(zmp: &ZmpSpec) -> Vec<(f64, (f64, f64))> {
+    match *zmp {
+        ZmpSpec::Fixed(x, y) => vec![(0.0, (x, y))],
+        ZmpSpec::Path { x, y } => {
+            let px = Polynomial::cubic_hermite(0.0, x.0, 0.0, 1.0, x.1, 0.0);
+            let py = Polynomial::quartic_through_midpoint(0.0, y.0, 0.0, 0.5, y.1, 1.0, y.2, 0.0);
+            let (Ok(px), Ok(py)) = (px, py) else { return vec![(0.0, (x.0, y.0)), (1.0, (x.1, y.2))] };
+            (0..PATH_POINTS)
+                .map(|k| {
+                    let s = k as f64 / (PATH_POINTS - 1) as f64;
+                    (s, (px.eval(s).value, py.eval(s).value))
+                })
+                .collect()
+        }
+    }
+}
+
+impl Check<'_> {
+    /// Every pre-solve impossibility, step by step.
+    pub(super) fn reach(&self, spec: &GaitSpec, facts: &RobotFacts) -> Result<(), SpecError> {
+        for (i, _) in spec.steps.iter().enumerate() {
+            self.zmp_in_sole(spec, i)?;
+            self.com_height(spec, facts, i)?;
+            self.step_span(spec, facts, i)?;
+        }
+        Ok(())
+    }
+
+    fn zmp_in_sole(&self, spec: &GaitSpec, i: usize) -> Result<(), SpecError> {
+        let step = &spec.steps[i];
+        // A step is written standing on the right foot, whose polygon is the left one mirrored.
+        let right: Vec<(f64, f64)> = spec.sole_polygon.iter().rev().map(|&(x, y)| (x, -y)).collect();
+        let margin = spec.zmp_margin;
+        let worst = zmp_points(&step.zmp)
+            .into_iter()
+            .map(|(s, p)| (s, p, depth(&right, p)))
+            .min_by(|a, b| a.2.total_cmp(&b.2));
+        let Some((s, (x, y), d)) = worst else { return Ok(()) };
+        if d >= margin {
+            return Ok(());
+        }
+        let polygon: Vec<String> = right.iter().map(|(x, y)| format!("({}, {})", num(*x), num(*y))).collect();
+        let (xs, ys): (Vec<f64>, Vec<f64>) = right.iter().copied().unzip();
+        let span = |v: &[f64]| {
+            (
+                v.iter().copied().fold(f64::INFINITY, f64::min) + margin,
+                v.iter().copied().fold(f64::NEG_INFINITY, f64::max) - margin,
+            )
+        };
+        let ((x0, x1), (y0, y1)) = (span(&xs), span(&ys));
+        let (field, value, at) = match &step.zmp {
+            ZmpSpec::Fixed(..) => {
+                (format!("steps[{i}].zmp"), format!("Fixed({}, {})", num(x), num(y)), String::new())
+            }
+            ZmpSpec::Path { x: px, y: py } => (
+                format!("steps[{i}].zmp"),
+                format!(
+                    "Path(x: ({}, {}), y: ({}, {}, {}))",
+                    num(px.0),
+                    num(px.1),
+                    num(py.0),
+                    num(py.1),
+                    num(py.2)
+                ),
+                format!(" at {:.0}% of the step", 100.0 * s),
+            ),
+        };
+        let how = if d >= 0.0 {
+            format!("only {d:.4} m inside the stance sole's polygon, closer to its edge than zmp_margin")
+        } else {
+            format!("{:.4} m outside the stance sole's polygon", -d)
+        };
+        Err(self.error(
+            &field,
+            value,
+            format!(
+                "the desired ZMP{at} is at ({:.4}, {:.4}) m, {how} (the right sole's, the left one mirrored: [{}], zmp_margin {} m); the essential model puts the ZMP exactly there, so the foot would tip",
+                x,
+                y,
+                polygon.join(", "),
+                num(margin)
+            ),
+            if x0 <= x1 && y0 <= y1 {
+                format!(
+                    "a ZMP inside that polygon at least zmp_margin from its edges (within x in [{:.4}, {:.4}], y in [{:.4}, {:.4}] m for a rectangle), or a larger `sole_polygon`",
+                    x0, x1, y0, y1
+                )
+            } else {
+                format!("a zmp_margin smaller than half the polygon's width ({} m is more)", num(margin))
+            },
+        ))
+    }
+
+    fn com_height(&self, spec: &GaitSpec, facts: &RobotFacts, i: usize) -> Result<(), SpecError> {
+        let step = &spec.steps[i];
+        let limit = facts.straight_leg_com_height;
+        let bump = if step.swing == SwingShape::Polynomial { step.com_bump.max(0.0) } else { 0.0 };
+        let why = "the CoM height with straight legs (the CoM above the stance sole at the zero pose): the legs cannot reach it";
+        if step.com_height >= limit {
+            return Err(self.error(
+                &format!("steps[{i}].com_height"),
+                num(step.com_height),
+                format!("com_height {} m is at or above {limit:.3} m, {why}", num(step.com_height)),
+                format!("a com_height below {limit:.3} m (a few cm below leaves the knees bent)"),
+            ));
+        }
+        if step.com_height + bump >= limit {
+            return Err(self.error(
+                &format!("steps[{i}].com_bump"),
+                num(step.com_bump),
+                format!(
+                    "com_height + com_bump = {:.3} m at mid-step is at or above {limit:.3} m, {why}",
+                    step.com_height + bump
+                ),
+                format!(
+                    "a com_bump below {:.3} m with com_height {}",
+                    limit - step.com_height,
+                    num(step.com_height)
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    fn step_span(&self, spec: &GaitSpec, facts: &RobotFacts, i: usize) -> Result<(), SpecError> {
+        let step = &spec.steps[i];
+        let span = step.length.hypot(step.width);
+        let reach = facts.sole_reach;
+        if !(reach.is_finite() && span > reach) {
+            return Ok(());
+        }
+        let field = if step.length >= step.width { "length" } else { "width" };
+        let value = if field == "length" { step.length } else { step.width };
+        Err(self.error(
+            &format!("steps[{i}].{field}"),
+            num(value),
+            format!(
+                "the swing sole would land {span:.3} m from the stance sole (length {}, width {}); the legs span at most {reach:.3} m from sole to sole, straight",
+                num(step.length),
+                num(step.width)
+            ),
+            format!("length and width with sqrt(length^2 + width^2) < {reach:.3} m"),
+        ))
+    }
+}
