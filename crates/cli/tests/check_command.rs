@@ -66,12 +66,16 @@ fn run_refuses_what_check_refuses_before_solving() {
     );
     std::fs::write(dir.join("swapped.ron"), swapped).unwrap();
     let printed = specs().join("romeo_case3_printed.ron");
+    let printed_text = std::fs::read_to_string(&printed).unwrap();
+    let before = &printed_text[..printed_text.find("zmp: Path(x: (-0.02").unwrap()];
+    let zmp_at = format!(
+        "romeo_case3_printed.ron:{}:{}: `steps[0].zmp`",
+        before.matches('\n').count() + 1,
+        before.rsplit('\n').next().unwrap().len() + 1
+    );
     for (spec, parts) in [
         ("swapped.ron".to_owned(), vec!["swapped.ron:16:5: `soles`", "the soles are swapped"]),
-        (
-            printed.to_str().unwrap().to_owned(),
-            vec!["romeo_case3_printed.ron:45:13: `steps[0].zmp`", "outside the stance sole's polygon"],
-        ),
+        (printed.to_str().unwrap().to_owned(), vec![zmp_at.as_str(), "outside the stance sole's polygon"]),
     ] {
         let check = egait(&["check", &spec], &dir);
         let started = Instant::now();

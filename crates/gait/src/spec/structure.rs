@@ -220,9 +220,17 @@ impl Check<'_> {
             return Ok(());
         }
         // The common ancestor: the one link of the path whose parent joint is off it.
+        let mut on_path = vec![false; urdf.joints.len()];
+        for &j in &joints {
+            if let Some(slot) = on_path.get_mut(j) {
+                *slot = true;
+            }
+        }
         let meet = links
             .iter()
-            .find(|&&l| parent.get(l).copied().flatten().is_none_or(|j| !joints.contains(&j)))
+            .find(|&&l| {
+                parent.get(l).copied().flatten().is_none_or(|j| !on_path.get(j).copied().unwrap_or(false))
+            })
             .map_or("?", |&l| urdf.links[l].name.as_str());
         let names: Vec<String> = links.iter().map(|&l| urdf.links[l].name.clone()).collect();
         Err(self.error(
