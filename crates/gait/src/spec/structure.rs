@@ -435,7 +435,7 @@ impl Check<'_> {
     fn sides(&self, spec: &GaitSpec, robot: &WalkingRobot, facts: &RobotFacts) -> Result<(), SpecError> {
         let [x, y, z] = facts.left_sole_in_right;
         let value = format!("({:?}, {:?})", sole_link(&spec.soles.left), sole_link(&spec.soles.right));
-        if !(y > 0.0) {
+        if y.is_nan() || y <= 0.0 {
             return Err(self.error(
                 "soles",
                 value,
@@ -447,7 +447,7 @@ impl Check<'_> {
             ));
         }
         let h = facts.straight_leg_com_height;
-        if !(h > 0.0) {
+        if h.is_nan() || h <= 0.0 {
             return Err(self.error(
                 "soles",
                 value,
