@@ -5,7 +5,7 @@ use super::parse::parse_spec;
 use super::source::{SourceMap, strip_bom};
 use super::types::{GaitSpec, RobotSource};
 use super::validate::validate;
-use egait_rbd::text_file::{MAX_INPUT_BYTES, TextFileError, read_text_file};
+use egait_rbd::text_file::read_text_file;
 use egait_rbd::urdf::UrdfRobot;
 use std::path::{Path, PathBuf};
 
@@ -82,11 +82,9 @@ pub fn load_robot(spec: &GaitSpec, file: &Path, text: &str, folder: &Path) -> Re
         ),
         RobotSource::Urdf(p) => {
             let path = folder.join(p);
-            // Read here with the size cap and the regular-file check: a URDF path may name
-            // a device or a FIFO too.
-            let robot = read_text_file(&path, MAX_INPUT_BYTES)
-                .map_err(|e| egait_rbd::RbdError::Io { path: path.clone(), source: without_path(e) })
-                .and_then(|text| UrdfRobot::from_str(&text));
+            // `from_file` reads with the size cap and the regular-file check: a URDF path
+            // may name a device or a FIFO too.
+            let robot = UrdfRobot::from_file(&path);
             (robot, path, format!("Urdf({p:?})"))
         }
     };
@@ -103,20 +101,4 @@ pub fn load_robot(spec: &GaitSpec, file: &Path, text: &str, folder: &Path) -> Re
             source: Box::new(source),
         }
     })
-}
-
-/// The reason of a [`TextFileError`] without its path (which the URDF error already names).
-fn without_path(e: TextFileError) -> std::io::Error {
-    match e {
-        TextFileError::Io { source, .. } => source,
-        TextFileError::NotARegularFile { kind, .. } => {
-            std::io::Error::other(format!("it is {kind}, not a regular file"))
-        }
-        TextFileError::TooLarge { size, cap, .. } => {
-            std::io::Error::other(format!("it is {size} bytes, more than the {cap} bytes accepted"))
-        }
-        TextFileError::NotText { offset, .. } => {
-            std::io::Error::other(format!("it is not UTF-8 text (invalid byte at offset {offset})"))
-        }
-    }
 }
