@@ -30,6 +30,9 @@ pub enum CliError {
     /// The outputs could not be written.
     #[error(transparent)]
     Output(#[from] OutputError),
+    /// `egait init` failed.
+    #[error(transparent)]
+    Init(#[from] crate::init::InitError),
 }
 
 impl CliError {
@@ -40,6 +43,7 @@ impl CliError {
             // A robot that does not suit the spec (legs, frames) is bad input too.
             CliError::Gait { source, .. } if matches!(**source, GaitError::Robot(_)) => 2,
             CliError::Gait { .. } | CliError::Output(_) => 1,
+            CliError::Init(e) => e.exit_code(),
         }
     }
 }

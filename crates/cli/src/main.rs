@@ -2,6 +2,7 @@
 
 mod check;
 mod exit;
+mod init;
 mod model_summary;
 mod output;
 mod progress;
@@ -47,6 +48,23 @@ enum Command {
         /// The gait spec (RON).
         spec: PathBuf,
     },
+    /// Write a commented starter gait spec for a robot, derived from its URDF.
+    ///
+    /// The soles, pelvis, sole polygon, CoM height, step width and joint targets come from
+    /// the robot at its zero pose (`egait model URDF` prints that analysis); `egait run` on
+    /// the result should converge as written. Exit codes: 0 written, 2 bad input (the URDF,
+    /// an existing output without --force), 1 a failure to write.
+    Init {
+        /// The robot's URDF.
+        urdf: PathBuf,
+        /// Write the spec here (its `Urdf(...)` path relative to this file's folder) instead
+        /// of printing it; refuses to replace an existing file unless --force.
+        #[arg(long, short)]
+        out: Option<PathBuf>,
+        /// Replace the output file if it exists.
+        #[arg(long)]
+        force: bool,
+    },
     /// Print a robot model summary: DoF, mass, CoM at the zero pose, soles, joints and limits.
     ///
     /// Without URDF, the embedded ROMEO model (31 DoF) is used.
@@ -62,6 +80,7 @@ fn main() -> ExitCode {
         Command::Run { spec, out, quiet } => run::run(spec.as_deref(), out.as_deref(), quiet),
         Command::Check { spec } => check::check(&spec),
         Command::Model { urdf } => model_summary::run(urdf.as_deref()),
+        Command::Init { urdf, out, force } => init::run(&urdf, out.as_deref(), force).map_err(Into::into),
     };
     match result {
         Ok(text) => {

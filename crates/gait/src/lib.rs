@@ -29,6 +29,7 @@ pub mod result;
 pub mod robot;
 pub mod run;
 pub mod search;
+pub mod setup;
 pub mod spec;
 pub mod symmetry;
 pub mod walk;
