@@ -11,7 +11,11 @@ fn egait(args: &[&str], cwd: &Path) -> Output {
 }
 
 fn robot(path: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/robots").join(path).canonicalize().expect("robot exists")
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../tests/robots")
+        .join(path)
+        .canonicalize()
+        .expect("robot exists")
 }
 
 fn scratch(name: &str) -> PathBuf {
@@ -46,7 +50,8 @@ fn init_and_run(name: &str, urdf: &str) -> (String, Value) {
     (spec, summary)
 }
 
-const CHEAPER: [(&str, &str); 2] = [("output_steps: 4,", "output_steps: 2,"), ("sample_period: 0.001,", "sample_period: 0.01,")];
+const CHEAPER: [(&str, &str); 2] =
+    [("output_steps: 4,", "output_steps: 2,"), ("sample_period: 0.001,", "sample_period: 0.01,")];
 
 /// What every starter gait must give: a converged periodic orbit, the ZMP exactly where the
 /// spec asks on the complete model, inside the sole, the feet on the ground.
@@ -80,7 +85,10 @@ fn g1_starter_gait_converges_on_soles_under_its_contact_spheres() {
     let (spec, s) = init_and_run("g1", "g1/g1_29dof_rev_1_0.urdf");
     check_converged("g1", &s);
     assert!(spec.contains("left: Offset(link: \"left_ankle_roll_link\", xyz: (0.0, 0.0, -0.035))"), "{spec}");
-    assert!(spec.contains("sole_polygon: [(-0.05, -0.025), (0.12, -0.03), (0.12, 0.03), (-0.05, 0.025)]"), "{spec}");
+    assert!(
+        spec.contains("sole_polygon: [(-0.05, -0.025), (0.12, -0.03), (0.12, 0.03), (-0.05, 0.025)]"),
+        "{spec}"
+    );
     assert!(spec.contains("pelvis: \"pelvis\""), "{spec}");
 }
 
@@ -100,7 +108,10 @@ fn model_prints_the_soles_the_straight_leg_com_height_and_the_mirror() {
     let out = egait(&["model", robot("g1/g1_29dof_rev_1_0.urdf").to_str().unwrap()], &std::env::temp_dir());
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.contains("left:  Offset(link: \"left_ankle_roll_link\", xyz: (0.0000, 0.0000, -0.0350))"), "{text}");
+    assert!(
+        text.contains("left:  Offset(link: \"left_ankle_roll_link\", xyz: (0.0000, 0.0000, -0.0350))"),
+        "{text}"
+    );
     assert!(text.contains("CoM height with straight legs: 0.7032 m"), "{text}");
     assert!(text.contains("foot separation: 0.2370 m"), "{text}");
     assert!(text.contains("pelvis -> left_hip_pitch_joint -> left_hip_roll_joint"), "{text}");
@@ -119,7 +130,10 @@ fn init_prints_to_stdout_and_never_overwrites_without_force() {
     let out = egait(&["init", urdf], &dir);
     assert!(out.status.success());
     let printed = String::from_utf8(out.stdout).unwrap();
-    assert!(printed.starts_with("// Starter gait for `talos`") && printed.contains("robot: Urdf("), "{printed}");
+    assert!(
+        printed.starts_with("// Starter gait for `talos`") && printed.contains("robot: Urdf("),
+        "{printed}"
+    );
     assert!(std::fs::read_dir(&dir).unwrap().next().is_none(), "nothing written without -o");
 
     // An existing file is refused (exit 2) and left as it was ...

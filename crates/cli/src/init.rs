@@ -78,8 +78,11 @@ impl InitError {
 
 /// `path` made absolute against the current folder, `.` and `..` resolved lexically.
 fn absolute(path: &Path) -> Result<PathBuf, InitError> {
-    let abs = std::path::absolute(path)
-        .map_err(|source| InitError::Io { path: path.to_owned(), action: "resolve the path", source })?;
+    let abs = std::path::absolute(path).map_err(|source| InitError::Io {
+        path: path.to_owned(),
+        action: "resolve the path",
+        source,
+    })?;
     let mut out = PathBuf::new();
     for c in abs.components() {
         match c {
@@ -120,7 +123,8 @@ fn canonical_or_absolute(path: &Path) -> Result<PathBuf, InitError> {
 
 /// Runs `egait init`: the spec text (without `out`) or a line saying what was written.
 pub fn run(urdf: &Path, out: Option<&Path>, force: bool) -> Result<String, InitError> {
-    let robot = UrdfRobot::from_file(urdf).map_err(|source| InitError::Robot { path: urdf.to_owned(), source })?;
+    let robot =
+        UrdfRobot::from_file(urdf).map_err(|source| InitError::Robot { path: urdf.to_owned(), source })?;
     let setup = analyse(&robot).map_err(|source| InitError::Setup { path: urdf.to_owned(), source })?;
     let gait = starter_gait(&setup, spec_text::GRAVITY);
     let dof = setup.mirror.twin.len();
@@ -132,7 +136,10 @@ pub fn run(urdf: &Path, out: Option<&Path>, force: bool) -> Result<String, InitE
                 return Err(InitError::BadOutput { path: path.to_owned(), reason: "not a file name" });
             }
             if path.is_dir() {
-                return Err(InitError::BadOutput { path: path.to_owned(), reason: "is a folder; give a file name, e.g. spec.ron" });
+                return Err(InitError::BadOutput {
+                    path: path.to_owned(),
+                    reason: "is a folder; give a file name, e.g. spec.ron",
+                });
             }
             if !force && path.symlink_metadata().is_ok() {
                 return Err(InitError::Exists { path: path.to_owned() });
@@ -174,12 +181,19 @@ fn write_atomically(path: &Path, folder: &Path, bytes: &[u8]) -> Result<(), Init
     let tmp = folder.join(format!(".{name}.egait-init-{}.tmp", std::process::id()));
     let io = |action, source| InitError::Io { path: tmp.clone(), action, source };
     let result = (|| {
-        let mut f = std::fs::OpenOptions::new().write(true).create_new(true).open(&tmp).map_err(|e| io("create", e))?;
+        let mut f = std::fs::OpenOptions::new()
+            .write(true)
+            .create_new(true)
+            .open(&tmp)
+            .map_err(|e| io("create", e))?;
         f.write_all(bytes).map_err(|e| io("write", e))?;
         f.sync_all().map_err(|e| io("sync", e))?;
         drop(f);
-        std::fs::rename(&tmp, path)
-            .map_err(|source| InitError::Io { path: path.to_owned(), action: "rename the temporary file onto", source })
+        std::fs::rename(&tmp, path).map_err(|source| InitError::Io {
+            path: path.to_owned(),
+            action: "rename the temporary file onto",
+            source,
+        })
     })();
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);

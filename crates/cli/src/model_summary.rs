@@ -32,7 +32,9 @@ fn sole_line(sole: &Sole) -> String {
     let how = match sole.source {
         SoleSource::Named => "a link named *sole*",
         SoleSource::CollisionGeometry => "under the ankle, lowest point of the foot's collision shapes",
-        SoleSource::Guess => "A GUESS: the ankle origin projected down to the lowest of the foot's link origins, CoM and inertia box (no collision primitive)",
+        SoleSource::Guess => {
+            "A GUESS: the ankle origin projected down to the lowest of the foot's link origins, CoM and inertia box (no collision primitive)"
+        }
     };
     let p = sole.pose.trans;
     let at = format!("at [{}, {}, {}] m in the root frame", num(p.x()), num(p.y()), num(p.z()));
@@ -66,20 +68,30 @@ fn walking_setup(robot: &UrdfRobot) -> String {
     let _ = writeln!(w, "    right: {}", sole_line(&s.soles.right));
     let how = match s.polygon.source {
         PolygonSource::CollisionGeometry => "hull of the foot's lowest collision points",
-        PolygonSource::InertiaBox => "A GUESS: footprint of the foot's inertia box (collision meshes are not read)",
-        PolygonSource::Proportions => "A GUESS: a foot of the robot's proportions (no collision primitive, placeholder inertia)",
+        PolygonSource::InertiaBox => {
+            "A GUESS: footprint of the foot's inertia box (collision meshes are not read)"
+        }
+        PolygonSource::Proportions => {
+            "A GUESS: a foot of the robot's proportions (no collision primitive, placeholder inertia)"
+        }
     };
-    let v: Vec<String> = s.polygon.vertices.iter().map(|(x, y)| format!("({}, {})", num(*x), num(*y))).collect();
+    let v: Vec<String> =
+        s.polygon.vertices.iter().map(|(x, y)| format!("({}, {})", num(*x), num(*y))).collect();
     let _ = writeln!(w, "  sole polygon (left sole frame, m; {how}): [{}]", v.join(", "));
     let _ = writeln!(
         w,
         "  CoM height with straight legs: {} m above the left sole (a gait's com_height must stay below it)",
         num(s.straight_leg_com_height)
     );
-    let _ = writeln!(w, "  foot separation: {} m (the left sole's y in the right sole frame)", num(s.foot_separation));
+    let _ = writeln!(
+        w,
+        "  foot separation: {} m (the left sole's y in the right sole frame)",
+        num(s.foot_separation)
+    );
     let _ = writeln!(w, "  hip height above the sole: {} m", num(s.leg_length));
     let _ = writeln!(w, "  leg chains (pelvis -> sole):");
-    for (side, leg, sole) in [("left", &s.legs.left, &s.soles.left), ("right", &s.legs.right, &s.soles.right)] {
+    for (side, leg, sole) in [("left", &s.legs.left, &s.soles.left), ("right", &s.legs.right, &s.soles.right)]
+    {
         let _ = writeln!(w, "    {side:<5}  {} -> {} -> {}", s.pelvis, leg.joints.join(" -> "), sole.link);
     }
     let _ = writeln!(w, "  mirror E (left <-> right, sign: -1 where roll and yaw joints change sign):");
@@ -87,7 +99,8 @@ fn walking_setup(robot: &UrdfRobot) -> String {
     for p in &s.mirror_pairs {
         let twin = if p.twin == p.joint { "(central)".to_owned() } else { p.twin.clone() };
         // Each pair once (from its left or first-listed joint), central joints alone.
-        let first = s.mirror_pairs.iter().position(|q| q.joint == p.twin) >= s.mirror_pairs.iter().position(|q| q.joint == p.joint);
+        let first = s.mirror_pairs.iter().position(|q| q.joint == p.twin)
+            >= s.mirror_pairs.iter().position(|q| q.joint == p.joint);
         if !first {
             continue;
         }
@@ -95,9 +108,13 @@ fn walking_setup(robot: &UrdfRobot) -> String {
         let _ = writeln!(w, "    {:<width$} <-> {twin:<width$}  {:+}{by}", p.joint, p.sign as i32);
     }
     if !s.held_joints.is_empty() {
-        let _ = writeln!(w, "  joints off the legs whose 0 is outside their limits (egait init holds them inside):");
+        let _ = writeln!(
+            w,
+            "  joints off the legs whose 0 is outside their limits (egait init holds them inside):"
+        );
         for h in &s.held_joints {
-            let _ = writeln!(w, "    {} [{}, {}] -> {}", h.name, num(h.limits.0), num(h.limits.1), num(h.target));
+            let _ =
+                writeln!(w, "    {} [{}, {}] -> {}", h.name, num(h.limits.0), num(h.limits.1), num(h.target));
         }
     }
     for note in &s.notes {
@@ -106,13 +123,17 @@ fn walking_setup(robot: &UrdfRobot) -> String {
                 "`{left}` is at +y of `{right}` in its sole axes, so it is taken as the left sole, though its name says right"
             ),
             SetupNote::SolesNotLevel { height } => {
-                format!("the soles are not level at the zero pose: the right one is {} m above the left", num(*height))
+                format!(
+                    "the soles are not level at the zero pose: the right one is {} m above the left",
+                    num(*height)
+                )
             }
             SetupNote::LegJointCount { leg, joints } => {
                 format!("the {leg} leg has {joints} joints; the gait's task coordinates need 6 per leg")
             }
             SetupNote::PolygonGrown => {
-                "the collision footprint did not hold the sole origin: the polygon was grown around it".to_owned()
+                "the collision footprint did not hold the sole origin: the polygon was grown around it"
+                    .to_owned()
             }
         };
         let _ = writeln!(w, "  note: {text}");

@@ -306,7 +306,8 @@ impl<'a> ZeroPose<'a> {
     /// plausible: every side under 30% of the robot's height (placeholder inertias give
     /// boxes of metres).
     fn plausible_inertia_box(&self, body: usize, body_m_frame: &Se3) -> Option<(Vec3, Vec3)> {
-        inertia_box(&self.model.inertia[body], body_m_frame).filter(|(_, sides)| sides.max_abs() < 0.3 * self.height)
+        inertia_box(&self.model.inertia[body], body_m_frame)
+            .filter(|(_, sides)| sides.max_abs() < 0.3 * self.height)
     }
 
     /// A guess of the lowest point of a foot without collision primitives: the lowest of its
@@ -371,10 +372,14 @@ fn lowest_feet(zp: &ZeroPose) -> Result<(usize, usize), SetupError> {
     let order = |cands: &mut Vec<usize>| cands.sort_by(|&a, &b| low[a].total_cmp(&low[b]));
     let mut all: Vec<usize> = (1..nb).collect();
     order(&mut all);
-    let first = *all.first().ok_or_else(|| SetupError::NoFeet { reason: "the robot has no moving joint".into() })?;
+    let first =
+        *all.first().ok_or_else(|| SetupError::NoFeet { reason: "the robot has no moving joint".into() })?;
     if y(first).abs() < 1e-6 {
         return Err(SetupError::NoFeet {
-            reason: format!("the lowest body `{}` is on the sagittal plane (y = 0)", zp.model.body_names[first]),
+            reason: format!(
+                "the lowest body `{}` is on the sagittal plane (y = 0)",
+                zp.model.body_names[first]
+            ),
         });
     }
     let second = all
@@ -468,7 +473,8 @@ fn sole_polygon(zp: &ZeroPose, sole: &Sole, body: usize, notes: &mut Vec<SetupNo
     // a placeholder inertia, a foot of the robot's proportions (length 15% of its height,
     // width 6%, a third of it behind the ankle).
     let body_m_sole = zp.data.o_m_i[body].inverse() * sole.pose;
-    let proportional = (Vec3::new(0.025 * zp.height, 0.0, 0.0), Vec3::new(0.15 * zp.height, 0.06 * zp.height, 0.0));
+    let proportional =
+        (Vec3::new(0.025 * zp.height, 0.0, 0.0), Vec3::new(0.15 * zp.height, 0.06 * zp.height, 0.0));
     let (source, (c, sides)) = match zp.plausible_inertia_box(body, &body_m_sole) {
         Some(b) => (PolygonSource::InertiaBox, b),
         None => (PolygonSource::Proportions, proportional),
@@ -511,7 +517,8 @@ fn leg_chain(model: &Model, pelvis: usize, foot: usize) -> LegChain {
 fn geometric_pairs(zp: &ZeroPose) -> Vec<(String, String)> {
     let m = &zp.model;
     let names: Vec<&str> = m.joint_names().collect();
-    let lonely: Vec<usize> = (0..names.len()).filter(|&j| mirror_name(names[j], names.iter().copied()).is_none()).collect();
+    let lonely: Vec<usize> =
+        (0..names.len()).filter(|&j| mirror_name(names[j], names.iter().copied()).is_none()).collect();
     let place = |j: usize| {
         let b = m.joints[j].body;
         (zp.data.o_m_i[b].trans, zp.data.o_m_i[b].rot * m.joint[b].axis)
@@ -529,13 +536,20 @@ fn geometric_pairs(zp: &ZeroPose) -> Vec<(String, String)> {
             .copied()
             .filter(|&k| k != j && !taken[k])
             .map(|k| (k, (place(k).0 - mirrored).norm()))
-            .filter(|&(k, d)| d < 1e-3 + 0.01 * p.norm() && (Vec3::new(a.x(), -a.y(), a.z()).dot(place(k).1).abs() - 1.0).abs() < 1e-3)
+            .filter(|&(k, d)| {
+                d < 1e-3 + 0.01 * p.norm()
+                    && (Vec3::new(a.x(), -a.y(), a.z()).dot(place(k).1).abs() - 1.0).abs() < 1e-3
+            })
             .min_by(|a, b| a.1.total_cmp(&b.1));
         if let Some((k, _)) = best {
             taken[j] = true;
             taken[k] = true;
             // Left first: the joint at +y of the root frame.
-            if p.y() > 0.0 { pairs.push((names[j].to_owned(), names[k].to_owned())) } else { pairs.push((names[k].to_owned(), names[j].to_owned())) }
+            if p.y() > 0.0 {
+                pairs.push((names[j].to_owned(), names[k].to_owned()))
+            } else {
+                pairs.push((names[k].to_owned(), names[j].to_owned()))
+            }
         }
     }
     pairs
@@ -581,7 +595,12 @@ fn held_joints(model: &Model, mirror: &Mirror, legs: &Sides<LegChain>) -> Vec<He
         out.push(HeldJoint { name: name.clone(), limits: (lo, hi), target, alternates });
         if t != j {
             let (a, b) = limits(t).unwrap_or((f64::NEG_INFINITY, f64::INFINITY));
-            out.push(HeldJoint { name: model.joints[t].name.clone(), limits: (a, b), target: s * target, alternates: false });
+            out.push(HeldJoint {
+                name: model.joints[t].name.clone(),
+                limits: (a, b),
+                target: s * target,
+                alternates: false,
+            });
         }
     }
     out
@@ -631,7 +650,8 @@ pub fn analyse(robot: &UrdfRobot) -> Result<RobotSetup, SetupError> {
         .links_of(pelvis_body)
         .max_by(|&x, &y| robot.links[x].inertia.mass.total_cmp(&robot.links[y].inertia.mass))
         .map_or_else(|| m.body_names[pelvis_body].clone(), |l| robot.links[l].name.clone());
-    let legs = Sides { left: leg_chain(m, pelvis_body, left_body), right: leg_chain(m, pelvis_body, right_body) };
+    let legs =
+        Sides { left: leg_chain(m, pelvis_body, left_body), right: leg_chain(m, pelvis_body, right_body) };
     for (leg, chain) in [("left", &legs.left), ("right", &legs.right)] {
         if chain.joints.len() != 6 {
             notes.push(SetupNote::LegJointCount { leg, joints: chain.joints.len() });
@@ -647,7 +667,11 @@ pub fn analyse(robot: &UrdfRobot) -> Result<RobotSetup, SetupError> {
     if level.abs() > 1e-3 {
         notes.push(SetupNote::SolesNotLevel { height: level });
     }
-    let hip = m.joints.iter().find(|j| Some(&j.name) == legs.left.joints.first()).map(|j| zp.data.o_m_i[j.body].trans);
+    let hip = m
+        .joints
+        .iter()
+        .find(|j| Some(&j.name) == legs.left.joints.first())
+        .map(|j| zp.data.o_m_i[j.body].trans);
     let leg_length = hip.map_or(straight_leg_com_height, |h| left.pose.act_inv_point(h).z());
 
     let polygon = sole_polygon(&zp, &left, left_body, &mut notes);
@@ -703,7 +727,10 @@ mod tests {
         let s = analyse(&UrdfRobot::from_str(ROMEO_URDF).unwrap()).unwrap();
         assert_eq!((s.soles.left.link.as_str(), s.soles.right.link.as_str()), ("l_sole", "r_sole"));
         assert_eq!(s.pelvis, "body");
-        assert_eq!(s.legs.left.joints, ["LHipYaw", "LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll"]);
+        assert_eq!(
+            s.legs.left.joints,
+            ["LHipYaw", "LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll"]
+        );
         assert_eq!(s.legs.right.joints.len(), 6);
         assert!((s.straight_leg_com_height - 0.704).abs() < 1e-3, "{}", s.straight_leg_com_height);
         assert!(s.foot_separation > 0.05 && s.foot_separation < 0.3, "{}", s.foot_separation);

@@ -58,7 +58,14 @@ fn sole_reason(source: SoleSource) -> &'static str {
 
 /// Renders the starter spec for `setup`, its robot at `urdf` (a path relative to the spec's
 /// folder), `origin` saying where the URDF was read from.
-pub fn render(setup: &RobotSetup, gait: &StarterGait, robot_name: &str, dof: usize, urdf: &str, origin: &str) -> String {
+pub fn render(
+    setup: &RobotSetup,
+    gait: &StarterGait,
+    robot_name: &str,
+    dof: usize,
+    urdf: &str,
+    origin: &str,
+) -> String {
     let mut s = String::new();
     let w = &mut s;
     let _ = writeln!(
@@ -69,7 +76,8 @@ pub fn render(setup: &RobotSetup, gait: &StarterGait, robot_name: &str, dof: usi
     );
     let origin = origin.replace(char::is_control, "?");
     let _ = writeln!(w, "//   {origin}");
-    let _ = writeln!(w, "// read at its zero pose. Every value is derived from the robot; its comment says how.");
+    let _ =
+        writeln!(w, "// read at its zero pose. Every value is derived from the robot; its comment says how.");
     let _ = writeln!(w, "// `egait model URDF` prints the analysis; specs/README.md documents every field.");
     let _ = writeln!(w, "// Units: SI, every angle in radians.");
     let _ = writeln!(w, "GaitSpec(");
@@ -106,10 +114,14 @@ pub fn render(setup: &RobotSetup, gait: &StarterGait, robot_name: &str, dof: usi
         setup.polygon.vertices.iter().map(|&(x, y)| format!("({}, {})", num(x), num(y))).collect();
     let _ = writeln!(w, "    sole_polygon: [{}],", vertices.join(", "));
     let _ = writeln!(w, "    zmp_margin: 0.0,          // [m] the ZMP may reach the polygon's edges");
-    let _ = writeln!(w, "    model: Essential,         // the essential model: the ZMP exactly in place on the complete model");
+    let _ = writeln!(
+        w,
+        "    model: Essential,         // the essential model: the ZMP exactly in place on the complete model"
+    );
     let _ = writeln!(w, "    phase: Time,              // desired trajectories as functions of time");
     let _ = writeln!(w, "    first_stance: right,      // the first step stands on the right foot");
-    let _ = writeln!(w, "    impact: false,            // cycloids land with zero velocity: nothing to impact");
+    let _ =
+        writeln!(w, "    impact: false,            // cycloids land with zero velocity: nothing to impact");
     let _ = writeln!(w, "    friction: 0.7,            // mu between sole and ground");
     let _ = writeln!(w, "    gravity: {},            // [m/s^2]", num(GRAVITY));
     let _ = writeln!(w, "    sample_period: 0.001,     // [s] of the output trajectory");
@@ -125,7 +137,10 @@ pub fn render(setup: &RobotSetup, gait: &StarterGait, robot_name: &str, dof: usi
         let _ = writeln!(w, "    mirror_pairs: [\n{}\n    ],", pairs.join("\n"));
     }
     let ratio = (COM_HEIGHT_RATIO * 100.0).round();
-    let _ = writeln!(w, "    // One step, written standing on the right foot (the left foot lands at +y); the next");
+    let _ = writeln!(
+        w,
+        "    // One step, written standing on the right foot (the left foot lands at +y); the next"
+    );
     let _ = writeln!(w, "    // step is its mirror image.");
     let _ = writeln!(w, "    steps: [");
     let _ = writeln!(w, "        (");
@@ -153,18 +168,21 @@ pub fn render(setup: &RobotSetup, gait: &StarterGait, robot_name: &str, dof: usi
         short(setup.straight_leg_com_height)
     );
     let _ = writeln!(w, "            com_height: {},", num(gait.com_height));
-    let _ = writeln!(
-        w,
-        "            // hz [m]: {} x the hip height: clear of the ground.",
-        num(SWING_PER_LEG)
-    );
+    let _ =
+        writeln!(w, "            // hz [m]: {} x the hip height: clear of the ground.", num(SWING_PER_LEG));
     let _ = writeln!(w, "            swing_height: {},", num(gait.swing_height));
     let _ = writeln!(w, "            foot_yaw_end: 0.0,        // [rad] walking straight");
     let _ = writeln!(w, "            swing: Cycloid,           // zero velocity at lift-off and landing");
     let _ = writeln!(w, "            zmp: Fixed(0.0, 0.0),     // [m] the ZMP stays at the sole origin");
-    let _ = writeln!(w, "            pelvis_end: (0.0, 0.0, 0.0), // [rad] the pelvis as it stands at the zero pose");
+    let _ = writeln!(
+        w,
+        "            pelvis_end: (0.0, 0.0, 0.0), // [rad] the pelvis as it stands at the zero pose"
+    );
     if setup.held_joints.is_empty() {
-        let _ = writeln!(w, "            // Joints off the legs stay at 0 (inside their limits); list targets here.");
+        let _ = writeln!(
+            w,
+            "            // Joints off the legs stay at 0 (inside their limits); list targets here."
+        );
         let _ = writeln!(w, "            upper_body: [],");
     } else {
         let _ = writeln!(

@@ -68,7 +68,8 @@ pub fn convex_hull(points: &[(f64, f64)]) -> Vec<(f64, f64)> {
     if p.len() < 3 {
         return p;
     }
-    let cross = |o: (f64, f64), a: (f64, f64), b: (f64, f64)| (a.0 - o.0) * (b.1 - o.1) - (a.1 - o.1) * (b.0 - o.0);
+    let cross =
+        |o: (f64, f64), a: (f64, f64), b: (f64, f64)| (a.0 - o.0) * (b.1 - o.1) - (a.1 - o.1) * (b.0 - o.0);
     let mut hull: Vec<(f64, f64)> = Vec::with_capacity(2 * p.len());
     for pass in 0..2 {
         let start = hull.len();
@@ -167,9 +168,7 @@ mod tests {
             origin: Se3::from_translation(Vec3::new(0.2, 0.0, -0.1)),
             geometry,
         };
-        let low = |g| {
-            shape_points(&up, &at(g)).unwrap().iter().map(|p| p.z()).fold(f64::INFINITY, f64::min)
-        };
+        let low = |g| shape_points(&up, &at(g)).unwrap().iter().map(|p| p.z()).fold(f64::INFINITY, f64::min);
         assert!((low(Geometry::Box { size: Vec3::new(0.2, 0.1, 0.04) }) - 0.88).abs() < 1e-12);
         assert!((low(Geometry::Sphere { radius: 0.01 }) - 0.89).abs() < 1e-12);
         assert!((low(Geometry::Cylinder { radius: 0.03, length: 0.02 }) - 0.89).abs() < 1e-12);
@@ -182,10 +181,19 @@ mod tests {
     fn the_inertia_box_of_a_uniform_box_gives_back_its_sides() {
         // Proves the inverse of the box inertia formula: a 2 kg box of 0.2 x 0.1 x 0.05 m.
         let (m, a, b, c) = (2.0, 0.2, 0.1, 0.05);
-        let i = Mat3::symmetric(m * (b * b + c * c) / 12.0, 0.0, 0.0, m * (a * a + c * c) / 12.0, 0.0, m * (a * a + b * b) / 12.0);
+        let i = Mat3::symmetric(
+            m * (b * b + c * c) / 12.0,
+            0.0,
+            0.0,
+            m * (a * a + c * c) / 12.0,
+            0.0,
+            m * (a * a + b * b) / 12.0,
+        );
         let inertia = Inertia::from_com(m, Vec3::new(0.01, 0.0, -0.03), i);
         let (centre, sides) = inertia_box(&inertia, &Se3::IDENTITY).unwrap();
-        assert!((sides.x() - a).abs() < 1e-12 && (sides.y() - b).abs() < 1e-12 && (sides.z() - c).abs() < 1e-12);
+        assert!(
+            (sides.x() - a).abs() < 1e-12 && (sides.y() - b).abs() < 1e-12 && (sides.z() - c).abs() < 1e-12
+        );
         assert!((centre.x() - 0.01).abs() < 1e-12 && (centre.z() + 0.03).abs() < 1e-12);
         assert!(inertia_box(&Inertia::ZERO, &Se3::IDENTITY).is_none());
     }
