@@ -31,8 +31,8 @@ fn num(v: &Value, key: &str) -> f64 {
 
 /// `egait init` into a fresh folder, then `egait run` on a cheaper copy of what it wrote
 /// (2 output steps sampled at 10 ms instead of 4 at 1 ms: the same gait, the same solve);
-/// returns the spec text and the summary.
-fn init_and_run(name: &str, urdf: &str) -> (String, Value) {
+/// returns the spec text, the summary and the trajectory CSV.
+fn init_and_run(name: &str, urdf: &str) -> (String, Value, String) {
     let dir = scratch(name);
     let out = egait(&["init", robot(urdf).to_str().unwrap(), "-o", "spec.ron"], &dir);
     assert!(out.status.success(), "{name}: init: {}", String::from_utf8_lossy(&out.stderr));
@@ -46,8 +46,16 @@ fn init_and_run(name: &str, urdf: &str) -> (String, Value) {
     assert!(out.status.success(), "{name}: run: {}\n{spec}", String::from_utf8_lossy(&out.stderr));
     let summary: Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("out/summary.json")).unwrap()).unwrap();
+    let csv = std::fs::read_to_string(dir.join("out/trajectory.csv")).unwrap();
     std::fs::remove_dir_all(&dir).ok();
-    (spec, summary)
+    (spec, summary, csv)
+}
+
+/// The largest |value| of a CSV column.
+fn column_max_abs(csv: &str, column: &str) -> f64 {
+    let mut lines = csv.lines();
+    let k = lines.next().unwrap().split(',').position(|c| c == column).unwrap_or_else(|| panic!("{column}"));
+    lines.map(|l| l.split(',').nth(k).unwrap().parse::<f64>().unwrap().abs()).fold(0.0, f64::max)
 }
 
 const CHEAPER: [(&str, &str); 2] =
@@ -68,7 +76,7 @@ fn check_converged(name: &str, s: &Value) {
 #[test]
 fn talos_starter_gait_converges_on_its_sole_links() {
     // Talos names its soles; its feet are meshes, so the polygon is a stated guess.
-    let (spec, s) = init_and_run("talos", "talos/talos_reduced.urdf");
+    let (spec, s, _) = init_and_run("talos", "talos/talos_reduced.urdf");
     check_converged("talos", &s);
     assert!(spec.contains("pelvis: \"base_link\""), "{spec}");
     assert!(spec.contains("left: Frame(\"left_sole_link\")"), "{spec}");
@@ -82,7 +90,7 @@ fn talos_starter_gait_converges_on_its_sole_links() {
 fn g1_starter_gait_converges_on_soles_under_its_contact_spheres() {
     // G1 has no sole frame: the soles are the ankle roll links 35 mm down (the bottom of
     // their contact spheres), the polygon the hull of those spheres.
-    let (spec, s) = init_and_run("g1", "g1/g1_29dof_rev_1_0.urdf");
+    let (spec, s, _) = init_and_run("g1", "g1/g1_29dof_rev_1_0.urdf");
     check_converged("g1", &s);
     assert!(spec.contains("left: Offset(link: \"left_ankle_roll_link\", xyz: (0.0, 0.0, -0.035))"), "{spec}");
     assert!(
@@ -93,10 +101,29 @@ fn g1_starter_gait_converges_on_soles_under_its_contact_spheres() {
 }
 
 #[test]
+fn icub_starter_gait_converges_with_its_elbows_held_inside_their_limits() {
+    // iCub's root link has x backward (its left sole is at -y of the root frame) and its
+    // elbows' range [0.096, 1.85] excludes 0: the left sole is still `l_sole` (at +y of the
+    // right one in the sole axes), and the elbows are held at a value inside.
+    let (spec, s, csv) = init_and_run("icub", "icub/icub_reduced.urdf");
+    check_converged("icub", &s);
+    // The pelvis walks as it stands at the zero pose, not turned round (hip yaws near 0,
+    // not +-pi).
+    for yaw in ["q_l_hip_yaw", "q_r_hip_yaw"] {
+        assert!(column_max_abs(&csv, yaw) < 0.5, "{yaw}: {}", column_max_abs(&csv, yaw));
+    }
+    assert!(spec.contains("left: Frame(\"l_sole\")") && spec.contains("right: Frame(\"r_sole\")"), "{spec}");
+    assert!(
+        spec.contains("(\"l_elbow\", Constant(0.146))") && spec.contains("(\"r_elbow\", Constant(0.146))"),
+        "{spec}"
+    );
+}
+
+#[test]
 fn simple_humanoid_starter_gait_converges_on_guessed_soles() {
     // A fourth humanoid, with placeholder inertias and no collision primitive on its feet:
     // every sole figure is a guess, said so in the spec, and the gait still converges.
-    let (spec, s) = init_and_run("simple_humanoid", "simple_humanoid/simple_humanoid.urdf");
+    let (spec, s, _) = init_and_run("simple_humanoid", "simple_humanoid/simple_humanoid.urdf");
     check_converged("simple_humanoid", &s);
     assert!(spec.contains("left: Offset(link: \"l_ankle\""), "{spec}");
     assert!(spec.matches("A GUESS, CHECK IT").count() == 2, "sole and polygon guesses are said: {spec}");

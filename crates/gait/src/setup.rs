@@ -782,6 +782,20 @@ mod tests {
     }
 
     #[test]
+    fn icub_sides_come_from_the_sole_axes_though_its_root_x_points_backward() {
+        // Proves left is read in the sole axes, not the root's: iCub's root link has x
+        // backward, so `l_sole` is at -y of the root frame, yet +y of `r_sole` in its axes;
+        // and the elbows, whose range [0.096, 1.85] excludes 0, are held inside it.
+        let s = analyse(&robot("icub/icub_reduced.urdf")).unwrap();
+        assert_eq!((s.soles.left.link.as_str(), s.soles.right.link.as_str()), ("l_sole", "r_sole"));
+        assert!(s.soles.left.pose.trans.y() < 0.0, "root x backward");
+        assert!(s.foot_separation > 0.1, "{}", s.foot_separation);
+        assert!(s.notes.is_empty(), "{:?}", s.notes);
+        let elbows: Vec<_> = s.held_joints.iter().map(|h| (h.name.as_str(), h.target)).collect();
+        assert_eq!(elbows, [("l_elbow", 0.146), ("r_elbow", 0.146)]);
+    }
+
+    #[test]
     fn a_robot_with_side_names_erased_pairs_its_joints_by_geometry() {
         // Proves the mirror needs no names: ROMEO with every `L`/`R` joint prefix renamed
         // to `A`/`B` gets its pairs (and signs) from positions and axes, the same as by name.

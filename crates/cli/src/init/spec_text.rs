@@ -207,9 +207,9 @@ pub fn render(
     let _ = writeln!(w, "    ],");
     let _ = writeln!(
         w,
-        "    // One step and its mirror image, then the exact two-step gait on the real left and right\n    // models (a URDF is rarely exactly symmetric)."
+        "    // One step and its mirror image, then the exact two-step gait on the real left and right\n    // models (a URDF is rarely exactly symmetric). The search takes a few seconds on one core;\n    // its budget leaves room for a busy or slow machine (the default is 10 s)."
     );
-    let _ = writeln!(w, "    solver: (symmetry: MirrorThenTwoStep),");
+    let _ = writeln!(w, "    solver: (symmetry: MirrorThenTwoStep, time_budget: 60.0),");
     let _ = writeln!(w, ")");
     s
 }
