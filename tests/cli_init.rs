@@ -130,6 +130,41 @@ fn simple_humanoid_starter_gait_converges_on_guessed_soles() {
 }
 
 #[test]
+fn a_humanoid_whose_names_tell_nothing_gets_its_mirror_from_geometry() {
+    // ROMEO with every side letter and sole name erased (`LHipYaw` -> `AHipYaw`,
+    // `RHipYaw` -> `BHipYaw`, `l_sole` -> `foot_a_frame`): no name pairs a joint or says a
+    // sole, so the feet are found as the lowest bodies, the soles guessed under the ankles,
+    // and the mirror pairs found by geometry are written into the spec; the gait converges.
+    let dir = scratch("anonymous");
+    let romeo = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/romeo/romeo_small.urdf"),
+    )
+    .unwrap()
+    .replace("\"L", "\"A")
+    .replace("\"R", "\"B")
+    .replace("l_sole", "foot_a_frame")
+    .replace("r_sole", "foot_b_frame");
+    std::fs::write(dir.join("anonymous.urdf"), romeo).unwrap();
+    let out = egait(&["init", "anonymous.urdf", "-o", "spec.ron"], &dir);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let spec = std::fs::read_to_string(dir.join("spec.ron")).unwrap();
+    assert!(
+        spec.contains("(\"AHipRoll\", \"BHipRoll\"),")
+            && spec.contains("(\"AShoulderPitch\", \"BShoulderPitch\"),"),
+        "{spec}"
+    );
+    assert!(spec.contains("left: Offset(link: \"l_ankle\""), "{spec}");
+    let cheap = CHEAPER.iter().fold(spec.clone(), |s, (from, to)| s.replace(from, to));
+    std::fs::write(dir.join("cheap.ron"), cheap).unwrap();
+    let out = egait(&["run", "cheap.ron", "--out", "out", "--quiet"], &dir);
+    assert!(out.status.success(), "{}\n{spec}", String::from_utf8_lossy(&out.stderr));
+    let s: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("out/summary.json")).unwrap()).unwrap();
+    check_converged("anonymous ROMEO", &s);
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
 fn model_prints_the_soles_the_straight_leg_com_height_and_the_mirror() {
     // What a user needs to write a spec by hand, on G1 (no sole frame).
     let out = egait(&["model", robot("g1/g1_29dof_rev_1_0.urdf").to_str().unwrap()], &std::env::temp_dir());
