@@ -157,8 +157,9 @@ pub struct HeldJoint {
     pub limits: (f64, f64),
     /// The held value \[rad or m\].
     pub target: f64,
-    /// True when the mirror maps the joint onto itself with a sign change, so no value is
-    /// its own mirror image: the held value alternates between `target` and `-target`.
+    /// True when no value is mirror-consistent (a central joint whose sign changes, or twin
+    /// limits that are not mirror images of each other): the mirrored step takes the
+    /// mirrored value, which leaves the limits.
     pub alternates: bool,
 }
 
@@ -586,21 +587,35 @@ fn held_joints(model: &Model, mirror: &Mirror, legs: &Sides<LegChain>) -> Vec<He
             continue;
         }
         let (tlo, thi) = limits(t).unwrap_or((f64::NEG_INFINITY, f64::INFINITY));
-        let (target, alternates) = match held_value(lo, hi, tlo, thi, s) {
-            Some(v) if !(t == j && s < 0.0) => (v, false),
-            // No value is its own mirror image (or the twin's limits exclude it): hold a
-            // value inside the joint's own limits; the mirrored step takes its mirror.
-            _ => (held_value(lo, hi, lo, hi, 1.0).unwrap_or(0.5 * (lo + hi)), t == j && s < 0.0),
-        };
-        out.push(HeldJoint { name: name.clone(), limits: (lo, hi), target, alternates });
-        if t != j {
-            let (a, b) = limits(t).unwrap_or((f64::NEG_INFINITY, f64::INFINITY));
-            out.push(HeldJoint {
-                name: model.joints[t].name.clone(),
-                limits: (a, b),
-                target: s * target,
-                alternates: false,
-            });
+        let own = |lo: f64, hi: f64| held_value(lo, hi, lo, hi, 1.0).unwrap_or(0.5 * (lo + hi));
+        match held_value(lo, hi, tlo, thi, s) {
+            Some(v) if !(t == j && s < 0.0) => {
+                out.push(HeldJoint { name: name.clone(), limits: (lo, hi), target: v, alternates: false });
+                if t != j {
+                    let twin = model.joints[t].name.clone();
+                    out.push(HeldJoint { name: twin, limits: (tlo, thi), target: s * v, alternates: false });
+                }
+            }
+            // No value is its own mirror image (a central roll or yaw joint), or the twin's
+            // limits are not the mirror image of the joint's: each is held inside its own
+            // limits, and the mirrored step takes the mirrored values.
+            _ => {
+                out.push(HeldJoint {
+                    name: name.clone(),
+                    limits: (lo, hi),
+                    target: own(lo, hi),
+                    alternates: true,
+                });
+                if t != j {
+                    let twin = model.joints[t].name.clone();
+                    out.push(HeldJoint {
+                        name: twin,
+                        limits: (tlo, thi),
+                        target: own(tlo, thi),
+                        alternates: true,
+                    });
+                }
+            }
         }
     }
     out
@@ -793,6 +808,18 @@ mod tests {
         assert!(s.notes.is_empty(), "{:?}", s.notes);
         let elbows: Vec<_> = s.held_joints.iter().map(|h| (h.name.as_str(), h.target)).collect();
         assert_eq!(elbows, [("l_elbow", 0.146), ("r_elbow", 0.146)]);
+    }
+
+    #[test]
+    fn joints_whose_twin_limits_are_not_mirror_images_are_each_held_inside_their_own() {
+        // Proves the fallback: simple_humanoid's shoulder roll joints both have limits
+        // [0.0087, 2.87] though the mirror changes their sign, so no pair of values is its own
+        // mirror image; each is held inside its own limits, and flagged.
+        let s = analyse(&robot("simple_humanoid/simple_humanoid.urdf")).unwrap();
+        for name in ["RARM_SHOULDER_R", "LARM_SHOULDER_R"] {
+            let h = s.held_joints.iter().find(|h| h.name == name).unwrap_or_else(|| panic!("{name}"));
+            assert!(h.target > h.limits.0 && h.target < h.limits.1 && h.alternates, "{h:?}");
+        }
     }
 
     #[test]

@@ -191,7 +191,11 @@ pub fn render(
         );
         let _ = writeln!(w, "            upper_body: [");
         for h in &setup.held_joints {
-            let note = if h.alternates { "; its mirror image flips the sign on the next step" } else { "" };
+            let note = if h.alternates {
+                "; no mirror-consistent value (the twin's limits are not its mirror image): the mirrored step leaves them"
+            } else {
+                ""
+            };
             let _ = writeln!(
                 w,
                 "                ({}, Constant({})), // limits [{}, {}]{note}",
