@@ -32,6 +32,19 @@ pub enum RbdError {
         /// Line of the first element too deep.
         line: usize,
     },
+    /// An element carries more attributes than any URDF element has (see
+    /// [`MAX_ATTRIBUTES`](crate::urdf::MAX_ATTRIBUTES)).
+    #[error(
+        "line {line}: element <{element}> has more than {limit} attributes; URDF elements have a handful, this is not a robot description"
+    )]
+    TooManyAttributes {
+        /// The element's tag name.
+        element: String,
+        /// The limit.
+        limit: usize,
+        /// Line of the element's start tag.
+        line: usize,
+    },
     /// A xacro expression or element is left in the file.
     #[error(
         "line {line}: `{text}` is xacro, not URDF; run xacro first (e.g. `xacro robot.urdf.xacro > robot.urdf`)"
@@ -242,6 +255,23 @@ pub enum RbdError {
         /// Line of the `<inertia>` element.
         line: usize,
     },
+    /// A link's inertia, though written with finite numbers, overflows double precision
+    /// once computed with (its principal moments, its trace, or its inertia moved to the link
+    /// frame).
+    #[error(
+        "link `{link}` (line {line}): the inertial numbers overflow double precision ({quantity}: {value}); give the mass in kg, the inertia in kg m^2 and the origin in m"
+    )]
+    InertiaOverflow {
+        /// The link.
+        link: String,
+        /// What overflowed (`"principal moments"`, `"inertia trace"`, `"inertia about the link
+        /// frame"`).
+        quantity: &'static str,
+        /// The first non-finite value found.
+        value: f64,
+        /// Line of the `<inertia>` element (of `<inertial>` for the moved inertia).
+        line: usize,
+    },
     /// A number in the URDF is NaN or infinite.
     #[error("{what} of `{name}` (line {line}) is not finite ({value}); give a finite number")]
     NonFinite {
@@ -275,6 +305,16 @@ pub enum RbdError {
         "robot `{robot}` has a total mass of {mass} kg; its CoM is undefined: give its links their masses in <inertial>"
     )]
     ZeroTotalMass {
+        /// The robot name.
+        robot: String,
+        /// The total mass found.
+        mass: f64,
+    },
+    /// The links' masses, each finite, add up to more than double precision holds.
+    #[error(
+        "robot `{robot}` has a total mass of {mass} kg (the link masses overflow double precision); give the masses in kg"
+    )]
+    TotalMassNotFinite {
         /// The robot name.
         robot: String,
         /// The total mass found.

@@ -135,7 +135,8 @@ impl Model {
         Model::new(&UrdfRobot::from_str(urdf)?, rooting)
     }
 
-    /// Roots a parsed URDF at `rooting.frame`; refuses a robot without mass. Linear in the
+    /// Roots a parsed URDF at `rooting.frame`; refuses a robot without mass or
+    /// whose total mass overflows. Linear in the
     /// size of the robot (plus one sort of the bodies by depth).
     pub fn new(robot: &UrdfRobot, rooting: &Rooting) -> Result<Model, RbdError> {
         let root_link = robot.link_index(&rooting.frame).ok_or_else(|| RbdError::UnknownFrame {
@@ -147,6 +148,10 @@ impl Model {
         let mass: f64 = t.inertia.iter().map(|i| i.mass).sum();
         if mass.is_nan() || mass <= 0.0 {
             return Err(RbdError::ZeroTotalMass { robot: robot.name.clone(), mass });
+        }
+        // Each link mass is finite, but their sum can still overflow (a CoM of inf/inf).
+        if !mass.is_finite() {
+            return Err(RbdError::TotalMassNotFinite { robot: robot.name.clone(), mass });
         }
         let nb = t.parent.len();
         let mut q_index = vec![usize::MAX; nb];

@@ -67,13 +67,10 @@ pub fn read_text_file(path: &Path, cap: u64) -> Result<String, TextFileError> {
     if meta.len() > cap {
         return Err(TextFileError::TooLarge { path: path.to_owned(), size: meta.len(), cap });
     }
-    let file = std::fs::File::open(path).map_err(io)?;
-    // The file may have changed between the check and the open: read at most one byte more
-    // than the cap, so a file that grew is still refused, and so is one swapped for a FIFO.
-    let opened = file.metadata().map_err(io)?;
-    if !opened.is_file() {
-        return Err(TextFileError::NotARegularFile { path: path.to_owned(), kind: kind_of(&opened) });
-    }
+    // The file may have changed between the check and the open: the opened file is checked
+    // again, and read to at most one byte more than the cap, so a file that grew is still
+    // refused, and so is one swapped for a FIFO or a device.
+    let (file, opened) = open_regular_file(path)?;
     let mut bytes = Vec::with_capacity(opened.len().min(cap) as usize);
     file.take(cap + 1).read_to_end(&mut bytes).map_err(io)?;
     if bytes.len() as u64 > cap {
@@ -81,6 +78,28 @@ pub fn read_text_file(path: &Path, cap: u64) -> Result<String, TextFileError> {
     }
     String::from_utf8(bytes)
         .map_err(|e| TextFileError::NotText { path: path.to_owned(), offset: e.utf8_error().valid_up_to() })
+}
+
+/// Opens `path` for reading without blocking and checks that the opened file is a regular
+/// file. A plain open of a FIFO waits for a writer (forever, if none comes), before any check
+/// could run; `O_NONBLOCK` makes it return at once, and has no effect on reading a regular
+/// file (POSIX: it only changes FIFOs, sockets and devices). Elsewhere than on unix, a plain
+/// open: there, such files are not met at ordinary paths.
+fn open_regular_file(path: &Path) -> Result<(std::fs::File, std::fs::Metadata), TextFileError> {
+    let io = |source| TextFileError::Io { path: path.to_owned(), source };
+    let mut options = std::fs::OpenOptions::new();
+    options.read(true);
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::OpenOptionsExt;
+        options.custom_flags(libc::O_NONBLOCK);
+    }
+    let file = options.open(path).map_err(io)?;
+    let opened = file.metadata().map_err(io)?;
+    if !opened.is_file() {
+        return Err(TextFileError::NotARegularFile { path: path.to_owned(), kind: kind_of(&opened) });
+    }
+    Ok((file, opened))
 }
 
 fn kind_of(meta: &std::fs::Metadata) -> &'static str {
@@ -114,6 +133,33 @@ mod tests {
     fn endless_devices_are_refused_without_reading() {
         let err = read_text_file(Path::new("/dev/zero"), MAX_INPUT_BYTES).unwrap_err();
         assert!(matches!(err, TextFileError::NotARegularFile { kind: "a device", .. }), "{err}");
+    }
+
+    /// A FIFO with no writer is refused at once by the open-and-check step (the one that
+    /// guards against a file swapped for a FIFO after the path check): a plain open would
+    /// block forever waiting for a writer. Run on a thread, so a regression fails the test
+    /// (after a generous 20 s) instead of hanging it.
+    #[cfg(unix)]
+    #[test]
+    fn a_fifo_without_writer_is_refused_without_blocking() {
+        let dir = std::env::temp_dir().join(format!("egait-text-file-fifo-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let fifo = dir.join("robot.urdf");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status().unwrap();
+        assert!(made.success(), "mkfifo failed");
+        let (send, receive) = std::sync::mpsc::channel();
+        let path = fifo.clone();
+        std::thread::spawn(move || {
+            let result = open_regular_file(&path).map(|_| ());
+            let _ = send.send(result);
+        });
+        let result = receive.recv_timeout(std::time::Duration::from_secs(20));
+        std::fs::remove_dir_all(&dir).unwrap();
+        match result {
+            Ok(Err(TextFileError::NotARegularFile { kind, .. })) => assert_eq!(kind, "a FIFO (named pipe)"),
+            Ok(other) => panic!("a FIFO was not refused: {other:?}"),
+            Err(_) => panic!("opening a FIFO without a writer blocked"),
+        }
     }
 
     /// A file over the cap is refused with its size; one at the cap is read whole.

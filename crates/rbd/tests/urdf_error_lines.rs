@@ -25,6 +25,7 @@ fn line_of(e: &RbdError) -> Option<usize> {
     match e {
         Xml { line, .. }
         | NestingTooDeep { line, .. }
+        | TooManyAttributes { line, .. }
         | XacroLeftover { line, .. }
         | NotARobot { line, .. }
         | MissingElement { line, .. }
@@ -43,11 +44,17 @@ fn line_of(e: &RbdError) -> Option<usize> {
         | NegativeMass { line, .. }
         | NegativeDimension { line, .. }
         | InertiaNotPositiveDefinite { line, .. }
+        | InertiaOverflow { line, .. }
         | NonFinite { line, .. } => Some(*line),
         MultipleRoots { lines, .. } => lines.first().copied(),
         // Not about a place in the file: a file that cannot be read, a name asked for by
         // the caller, a property of the whole robot.
-        File(_) | UnknownFrame { .. } | UnknownJoint { .. } | ZeroTotalMass { .. } | Empty => None,
+        File(_)
+        | UnknownFrame { .. }
+        | UnknownJoint { .. }
+        | ZeroTotalMass { .. }
+        | TotalMassNotFinite { .. }
+        | Empty => None,
     }
 }
 
@@ -268,6 +275,67 @@ fn every_error_names_its_line_and_element() {
             "ZeroTotalMass",
             None,
             vec!["`t`", "0 kg"],
+        ),
+        (
+            "many attributes",
+            arm_with(
+                r#"<axis xyz="0 0 1"/>"#,
+                &format!("<axis{}/>", (0..300).map(|i| format!(" a{i}=\"0\"")).collect::<String>()),
+            ),
+            "TooManyAttributes",
+            Some(9),
+            vec!["<axis>", "256"],
+        ),
+        (
+            "repeated attribute",
+            arm_with(r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="0 0 1" xyz="1 0 0"/>"#),
+            "Xml",
+            Some(9),
+            vec!["<axis>", "`xyz`", "twice"],
+        ),
+        (
+            // Finite entries whose largest principal moment (2e308) exceeds f64.
+            "eigenvalue overflow",
+            arm_with(inertia, r#"<inertia ixx="1e308" ixy="1e308" ixz="0" iyy="1e308" iyz="0" izz="0"/>"#),
+            "InertiaOverflow",
+            Some(4),
+            vec!["`base`", "principal moments: inf"],
+        ),
+        (
+            // Diagonal entries whose squares overflow once made the eigenvalue formula skip
+            // the (larger) off-diagonal entry: this clearly indefinite matrix passed.
+            "large indefinite inertia",
+            arm_with(
+                inertia,
+                r#"<inertia ixx="1e154" ixy="1e160" ixz="0" iyy="1e154" iyz="0" izz="1e154"/>"#,
+            ),
+            "InertiaNotPositiveDefinite",
+            Some(4),
+            vec!["`base`", "e160"],
+        ),
+        (
+            // A trace that overflows makes the noise tolerance infinite: the negative
+            // moment izz = -1 would pass the positive-definiteness check.
+            "trace overflow",
+            arm_with(inertia, r#"<inertia ixx="1e308" ixy="0" ixz="0" iyy="1e308" iyz="0" izz="-1"/>"#),
+            "InertiaOverflow",
+            Some(4),
+            vec!["`base`", "inertia trace: inf"],
+        ),
+        (
+            // A finite mass and origin whose parallel-axis term m |c|^2 overflows.
+            "moved inertia overflow",
+            arm_with("<inertial><mass", r#"<inertial><origin xyz="0 1e200 0"/><mass"#),
+            "InertiaOverflow",
+            Some(4),
+            vec!["`base`", "inertia about the link frame"],
+        ),
+        (
+            "infinite total mass",
+            ARM.replace(r#"<mass value="1"/>"#, r#"<mass value="1e308"/>"#),
+            "TotalMassNotFinite",
+            None,
+            vec!["`t`", "inf kg"],
         ),
         ("empty", "<robot name=\"t\"></robot>".into(), "Empty", None, vec!["no link"]),
     ];

@@ -129,7 +129,22 @@ impl Mat3 {
         Mat3::symmetric(e(0, 0) + zz, e(0, 1), e(0, 2), e(1, 1) + zz, e(1, 2), e(2, 2) + zz)
     }
     /// Eigenvalues of a symmetric matrix, ascending (closed form, trigonometric method).
+    ///
+    /// The matrix is first divided by a power of two near its largest entry (exact, so results
+    /// are unchanged where nothing overflows): the formula squares entries, and unscaled,
+    /// entries above ~1e154 overflowed the squares, which skipped the off-diagonal terms or
+    /// gave NaN eigenvalues. Eigenvalues too large for `f64` come out infinite, never NaN.
     pub fn symmetric_eigenvalues(&self) -> [f64; 3] {
+        let largest = self.0.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
+        if largest == 0.0 || !largest.is_finite() {
+            return self.symmetric_eigenvalues_unscaled();
+        }
+        let scale = 2f64.powi(largest.log2().floor() as i32);
+        let unit = Mat3(self.0.map(|row| row.map(|v| v / scale)));
+        unit.symmetric_eigenvalues_unscaled().map(|e| e * scale)
+    }
+
+    fn symmetric_eigenvalues_unscaled(&self) -> [f64; 3] {
         let a = &self.0;
         let p1 = a[0][1] * a[0][1] + a[0][2] * a[0][2] + a[1][2] * a[1][2];
         let q = self.trace() / 3.0;

@@ -19,6 +19,21 @@ use std::borrow::Cow;
 /// transmissions) a few more; deeper input is not a robot description.
 pub const MAX_XML_DEPTH: usize = 64;
 
+/// The most attributes accepted on one element. URDF elements carry a handful (`<inertia>`
+/// has six, the most); Gazebo and ROS extensions a few more. The limit also bounds the
+/// duplicate-attribute check and the attribute slots reserved per element.
+pub const MAX_ATTRIBUTES: usize = 256;
+
+/// The most elements reserved before parsing. The count of `<` in the text bounds the
+/// element count but is no estimate of it (a file of `<` is no XML at all): beyond this, the
+/// arena grows with the elements actually parsed. 65,536 elements (~5 MB) hold any robot
+/// ever published without growing.
+const MAX_RESERVED_ELEMENTS: usize = 1 << 16;
+
+/// Up to this many attributes, duplicates are found by comparing each key with the earlier
+/// ones (no allocation); beyond, through a hash set, so the check stays linear.
+const DUPLICATE_SCAN_LIMIT: usize = 16;
+
 /// One XML element.
 #[derive(Debug)]
 pub(crate) struct Element<'t> {
@@ -82,8 +97,10 @@ impl LineCounter<'_> {
 pub(crate) fn parse(text: &str) -> Result<Document<'_>, RbdError> {
     let mut reader = Reader::from_str(text);
     let mut lines = LineCounter { text: text.as_bytes(), offset: 0, line: 1 };
-    // One element per `<` at most: reserving avoids copying the arena as it grows.
-    let mut elements: Vec<Element> = Vec::with_capacity(text.bytes().filter(|&b| b == b'<').count());
+    // One element per `<` at most: reserving avoids copying the arena as it grows, within a
+    // cap so that memory follows what is parsed, not what the text could hold.
+    let lt_count = text.bytes().filter(|&b| b == b'<').count();
+    let mut elements: Vec<Element> = Vec::with_capacity(lt_count.min(MAX_RESERVED_ELEMENTS));
     // Open elements, innermost last.
     let mut open: Vec<usize> = Vec::new();
     loop {
@@ -155,10 +172,20 @@ fn read_start_tag<'t>(text: &'t str, tag: &BytesStart<'_>, line: usize) -> Resul
     if name.starts_with("xacro:") {
         return Err(RbdError::XacroLeftover { line, text: format!("<{name}>") });
     }
-    // Sized once: one `=` per attribute (at least).
-    let mut attributes = Vec::with_capacity(tag.attributes_raw().iter().filter(|&&b| b == b'=').count());
-    for attribute in tag.attributes() {
+    // Sized once: one `=` per attribute (at least; values may hold more), within the limit.
+    let equals = tag.attributes_raw().iter().filter(|&&b| b == b'=').count();
+    let mut attributes = Vec::with_capacity(equals.min(MAX_ATTRIBUTES));
+    // quick-xml's own duplicate check compares each key with every earlier one (quadratic
+    // in the attribute count): off, and done by `first_repeated_key` in linear time.
+    for attribute in tag.attributes().with_checks(false) {
         let attribute = attribute.map_err(|e| xml_err(format!("in <{name}>: {e}")))?;
+        if attributes.len() == MAX_ATTRIBUTES {
+            return Err(RbdError::TooManyAttributes {
+                element: name.into_owned(),
+                limit: MAX_ATTRIBUTES,
+                line,
+            });
+        }
         let key = borrow_text(text, attribute.key.as_ref());
         let value = if attribute.value.contains(&b'&') {
             let unescaped = attribute
@@ -173,7 +200,23 @@ fn read_start_tag<'t>(text: &'t str, tag: &BytesStart<'_>, line: usize) -> Resul
         }
         attributes.push((key, value));
     }
+    if let Some(key) = first_repeated_key(&attributes) {
+        return Err(xml_err(format!("in <{name}>: attribute `{key}` is given twice; give it once")));
+    }
     Ok(Element { name, attributes, line, children: Vec::new() })
+}
+
+/// The first key that repeats an earlier one, in time linear in the number of attributes.
+fn first_repeated_key<'a>(attributes: &'a [(Cow<'_, str>, Cow<'_, str>)]) -> Option<&'a str> {
+    if attributes.len() <= DUPLICATE_SCAN_LIMIT {
+        return attributes
+            .iter()
+            .enumerate()
+            .find(|(i, (key, _))| attributes[..*i].iter().any(|(earlier, _)| earlier == key))
+            .map(|(_, (key, _))| &**key);
+    }
+    let mut seen = std::collections::HashSet::with_capacity(attributes.len());
+    attributes.iter().map(|(key, _)| &**key).find(|&key| !seen.insert(key))
 }
 
 /// `bytes` as a slice of `text` when they are part of it (the parser hands out slices of
@@ -245,6 +288,50 @@ mod tests {
             }
         }
         assert_eq!(xacro_expression("a $(x ${y}"), Some("$(x ${y}"));
+    }
+
+    /// An element with 200,000 attributes is refused at the limit, with its name and line,
+    /// promptly: quick-xml's own duplicate check compared each key with every earlier one
+    /// (~2e10 comparisons here, minutes to hours). The 20 s bound is generous; the measured
+    /// time is milliseconds.
+    #[test]
+    fn an_element_with_200000_attributes_is_refused_quickly() {
+        let attributes: String = (0..200_000).map(|i| format!(" a{i}=\"0\"")).collect();
+        let text = format!("<robot>\n<link{attributes}/></robot>");
+        let started = std::time::Instant::now();
+        match parse(&text) {
+            Err(RbdError::TooManyAttributes { element, limit: MAX_ATTRIBUTES, line: 2 }) => {
+                assert_eq!(element, "link")
+            }
+            other => panic!("{other:?}"),
+        }
+        assert!(started.elapsed().as_secs() < 20, "took {:?}", started.elapsed());
+        // At the limit, the element is read whole.
+        let attributes: String = (0..MAX_ATTRIBUTES).map(|i| format!(" a{i}=\"{i}\"")).collect();
+        let text = format!("<robot{attributes}/>");
+        let doc = parse(&text).unwrap();
+        assert_eq!(doc.elements[0].attributes.len(), MAX_ATTRIBUTES);
+        assert_eq!(doc.elements[0].attribute("a255"), Some("255"));
+    }
+
+    /// A repeated attribute is still an XML error naming the key and the line, whether the
+    /// element has few attributes (pairwise scan) or many (hash set), and wherever it is.
+    #[test]
+    fn repeated_attributes_are_refused() {
+        let many: String = (0..100).map(|i| format!(" a{i}=\"0\"")).collect();
+        for (tag, key) in [
+            ("<link name=\"a\" name=\"b\"/>", "name"),
+            (&*format!("<link a0=\"1\"{many}/>"), "a0"),
+            (&*format!("<link{many} a99=\"1\"/>"), "a99"),
+        ] {
+            match parse(&format!("<robot>\n\n{tag}</robot>")) {
+                Err(RbdError::Xml { line: 3, message }) => {
+                    assert!(message.contains(&format!("`{key}`")) && message.contains("<link>"), "{message}")
+                }
+                other => panic!("{tag}: {other:?}"),
+            }
+        }
+        assert_eq!(first_repeated_key(&[]), None);
     }
 
     /// Unclosed elements, unmatched end tags and a second root are XML errors with a line.

@@ -24,8 +24,8 @@ pub fn inertia_scale(mass: f64, rotational: &Mat3) -> f64 {
 }
 
 /// Reads a link: its inertial (a massless, inertia-free link when absent) and collision
-/// shapes; refuses a negative mass, non-finite numbers and an inertia with a clearly negative
-/// eigenvalue; warns when the triangle inequality is clearly broken.
+/// shapes; refuses a negative mass, non-finite numbers (given or overflowing once computed with) and
+/// an inertia with a clearly negative eigenvalue; warns when the triangle inequality is clearly broken.
 pub(crate) fn read_link(
     doc: &Document,
     e: &Element,
@@ -58,7 +58,26 @@ pub(crate) fn read_link(
     let [ixx, ixy, ixz, iyy, iyz, izz] = entries;
     let at_com_local = Mat3::symmetric(ixx, ixy, ixz, iyy, iyz, izz);
     let eig = at_com_local.symmetric_eigenvalues();
-    let tolerance = INERTIA_TOLERANCE * inertia_scale(mass, &at_com_local);
+    // Large finite entries can overflow in the eigenvalue formula: a NaN eigenvalue passes
+    // every comparison below, so it is refused here.
+    let overflow = |quantity, values: &[f64], line| {
+        values.iter().find(|v| !v.is_finite()).map(|&value| RbdError::InertiaOverflow {
+            link: name.to_owned(),
+            quantity,
+            value,
+            line,
+        })
+    };
+    if let Some(e) = overflow("principal moments", &eig, i.line) {
+        return Err(e);
+    }
+    // An infinite scale (the trace overflowing) would make the tolerance infinite and let
+    // any negative eigenvalue through.
+    let scale = inertia_scale(mass, &at_com_local);
+    if let Some(e) = overflow("inertia trace", &[scale], i.line) {
+        return Err(e);
+    }
+    let tolerance = INERTIA_TOLERANCE * scale;
     if eig[0] < -tolerance {
         return Err(RbdError::InertiaNotPositiveDefinite {
             link: name.to_owned(),
@@ -70,9 +89,13 @@ pub(crate) fn read_link(
         warnings.push(ModelWarning::ImpossibleInertia { link: name.to_owned(), principal_moments: eig });
     }
     let rot_at_com = Mat3::congruence(&origin.rot, &at_com_local);
-    Ok(UrdfLink {
-        name: name.to_owned(),
-        inertia: Inertia::from_com(mass, origin.trans, rot_at_com),
-        collisions,
-    })
+    let inertia = Inertia::from_com(mass, origin.trans, rot_at_com);
+    // The products `m c`, `m |c|^2` can overflow for a finite mass and origin.
+    let (first, rot) = (inertia.first_moment.0, inertia.rot_at_origin.0);
+    let moved: [f64; 12] =
+        std::array::from_fn(|k| if k < 3 { first[k] } else { rot[(k - 3) / 3][(k - 3) % 3] });
+    if let Some(e) = overflow("inertia about the link frame", &moved, inertial.line) {
+        return Err(e);
+    }
+    Ok(UrdfLink { name: name.to_owned(), inertia, collisions })
 }

@@ -24,7 +24,7 @@ mod link;
 mod values;
 
 pub use collision::{Collision, Geometry};
-pub use document::MAX_XML_DEPTH;
+pub use document::{MAX_ATTRIBUTES, MAX_XML_DEPTH};
 pub use link::{INERTIA_TOLERANCE, inertia_scale};
 
 /// Kind of a URDF joint that egait models.
