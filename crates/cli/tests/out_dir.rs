@@ -11,7 +11,6 @@
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
-use std::sync::OnceLock;
 use std::time::{Duration, Instant};
 
 fn egait(args: &[&str], cwd: &Path) -> Output {
@@ -71,25 +70,26 @@ fn assert_complete(dir: &Path) {
     assert_eq!(csv.lines().count(), samples + 1, "every row of the CSV");
 }
 
-/// The time of a whole run of the slow spec into a fresh folder (measured once).
-fn slow_run_time() -> Duration {
-    static TIME: OnceLock<Duration> = OnceLock::new();
-    *TIME.get_or_init(|| {
-        let dir = scratch("slow-reference");
-        let start = Instant::now();
-        let out = egait(&["run", &spec("romeo_case1"), "--out", "result", "--quiet"], &dir);
-        let time = start.elapsed();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-        assert_complete(&dir.join("result"));
-        std::fs::remove_dir_all(&dir).unwrap();
-        time
-    })
+/// The modification times of `cwd` and of the folder `out` names its parent, when that is
+/// in a scratch folder of these tests (not the shared temporary folder itself, where other
+/// tests work): creating (and removing) a staging folder in either changes them.
+fn folder_times(cwd: &Path, out: &str) -> Vec<Option<std::time::SystemTime>> {
+    let tmp = std::env::temp_dir();
+    let parent = cwd.join(out).parent().map(Path::to_owned).filter(|p| p.starts_with(&tmp) && *p != tmp);
+    [Some(cwd.to_owned()), parent]
+        .into_iter()
+        .flatten()
+        .map(|d| std::fs::metadata(d).and_then(|m| m.modified()).ok())
+        .collect()
 }
 
-/// Runs the slow spec into `out` (from `cwd`), expects a refusal: exit 2, no report, a
-/// message with `expected` in it, in less than half the time of a whole run (so the solve
-/// did not run), and no staging folder left in `cwd`.
+/// Runs the slow spec into `out` (from `cwd`), expects a refusal before the solve: exit 2,
+/// no report, a message with `expected` in it, no staging folder ever made (the folders it
+/// would be made in keep their modification time: the checks come before the staging
+/// folder, which comes before the solve), and well under the solve's seconds (a generous
+/// bound, for a loaded machine).
 fn assert_refused(cwd: &Path, out: &str, expected: &str) -> String {
+    let times = folder_times(cwd, out);
     let start = Instant::now();
     let o = egait(&["run", &spec("romeo_case1"), "--out", out], cwd);
     let time = start.elapsed();
@@ -97,8 +97,8 @@ fn assert_refused(cwd: &Path, out: &str, expected: &str) -> String {
     assert_eq!(o.status.code(), Some(2), "--out {out:?}: {err}");
     assert!(o.stdout.is_empty(), "--out {out:?}: no report, the solve did not run");
     assert!(err.contains("cannot be the output folder") && err.contains(expected), "--out {out:?}: {err}");
-    let whole = slow_run_time();
-    assert!(time < whole / 2, "--out {out:?}: refused in {time:?}, a whole run takes {whole:?}");
+    assert_eq!(folder_times(cwd, out), times, "--out {out:?}: a staging folder was made and removed");
+    assert!(time < Duration::from_secs(20), "--out {out:?}: refused in {time:?}");
     assert!(leftovers(cwd).is_empty(), "{:?}", leftovers(cwd));
     err
 }
@@ -133,13 +133,17 @@ fn every_unusable_out_path_is_refused_before_the_solve() {
     std::fs::write(base.join("file.txt"), "x").unwrap();
     std::os::unix::fs::symlink(base.join("nowhere"), base.join("dangling")).unwrap();
     let long = "n".repeat(256);
-    let cases: [(&str, &str); 10] = [
+    std::fs::create_dir(base.join("real")).unwrap();
+    let cases: [(&str, &str); 13] = [
         ("file.txt", "it is a regular file, not a folder"),
         ("/", "no final folder name"),
         (".", "no final folder name"),
         ("..", "no final folder name"),
         ("./", "no final folder name"),
         ("sub/..", "no final folder name"),
+        ("real/.", "no final folder name"),
+        ("real/./", "no final folder name"),
+        ("new/.", "no final folder name"),
         (&long, "its name is 256 bytes long, more than the 255"),
         ("file.txt/out", "`file.txt` is a regular file, not a folder"),
         ("/proc/egait-no-such-folder/out", "cannot create the folder `/proc/egait-no-such-folder`"),
@@ -149,7 +153,8 @@ fn every_unusable_out_path_is_refused_before_the_solve() {
         assert_refused(&base, out, expected);
     }
     assert_eq!(std::fs::read_to_string(base.join("file.txt")).unwrap(), "x");
-    assert!(!base.join("sub").exists());
+    assert!(!base.join("sub").exists() && !base.join("new").exists());
+    assert!(names(&base.join("real")).is_empty());
     std::fs::remove_dir_all(&base).unwrap();
 }
 
@@ -175,7 +180,8 @@ fn a_folder_holding_the_current_folder_or_the_spec_is_refused() {
 
 /// A folder egait wrote (marked) is replaced whole by the next run, files added to it
 /// included; one written by an egait without the marker (only egait's file names) is
-/// replaced too; one of those plus a file of the user's is not.
+/// replaced too (egait's file names and egait's summary.json); one of those plus a file of
+/// the user's is not, nor a folder holding only a summary.json of the user's.
 #[test]
 fn egait_replaces_its_own_folders_only() {
     let base = scratch("own");
@@ -199,6 +205,14 @@ fn egait_replaces_its_own_folders_only() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("`mine.txt`"));
     assert_eq!(std::fs::read_to_string(res.join("mine.txt")).unwrap(), "keep me");
+    // A user's results: only a summary.json of their own (a name egait uses too).
+    std::fs::create_dir(base.join("results")).unwrap();
+    std::fs::write(base.join("results/summary.json"), r#"{"total": 3}"#).unwrap();
+    let o = run("results");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("no `summary.json` written by egait"), "{err}");
+    assert_eq!(std::fs::read_to_string(base.join("results/summary.json")).unwrap(), r#"{"total": 3}"#);
     // An empty folder and a missing one (with missing parents) are fine.
     std::fs::create_dir(base.join("empty")).unwrap();
     assert!(run("empty").status.success());
@@ -227,21 +241,23 @@ fn start_slow_run(base: &Path) -> std::process::Child {
     child
 }
 
-/// SIGTERM and Ctrl-C (SIGINT) during the solve: the run exits with 143 / 130, its staging
-/// folder is gone, the previous output is whole and unchanged.
+/// SIGTERM and Ctrl-C (SIGINT) during the solve: the run dies of that signal (a shell sees
+/// 143 / 130 and stops a loop), its staging folder is gone, the previous output is whole
+/// and unchanged.
 #[test]
 fn a_signal_during_a_run_leaves_the_previous_output_whole_and_no_staging() {
     use rustix::process::{Pid, Signal, kill_process};
+    use std::os::unix::process::ExitStatusExt;
     let base = scratch("signal");
     let out = egait(&["run", &spec("romeo_case1_lip"), "--out", "res", "--quiet"], &base);
     assert!(out.status.success());
     let before = std::fs::read(base.join("res/trajectory.csv")).unwrap();
-    for (signal, code) in [(Signal::TERM, 143), (Signal::INT, 130)] {
+    for (signal, number) in [(Signal::TERM, 15), (Signal::INT, 2)] {
         let child = start_slow_run(&base);
         kill_process(Pid::from_child(&child), signal).unwrap();
         let o = child.wait_with_output().unwrap();
         let err = String::from_utf8_lossy(&o.stderr);
-        assert_eq!(o.status.code(), Some(code), "{signal:?}: {err}");
+        assert_eq!(o.status.signal(), Some(number), "{signal:?}: died of it, {:?}: {err}", o.status);
         assert!(err.contains("its unfinished output was removed"), "{err}");
         assert!(leftovers(&base).is_empty(), "{signal:?}: {:?}", leftovers(&base));
         assert_complete(&base.join("res"));
@@ -250,9 +266,40 @@ fn a_signal_during_a_run_leaves_the_previous_output_whole_and_no_staging() {
     std::fs::remove_dir_all(&base).unwrap();
 }
 
+/// A run started with SIGINT ignored (a shell's background job, `trap '' INT`) keeps
+/// ignoring it: Ctrl-C in the terminal does not stop it; SIGTERM still does, cleanly.
+#[test]
+fn an_inherited_ignored_sigint_stays_ignored() {
+    use rustix::process::{Pid, Signal, kill_process};
+    use std::os::unix::process::ExitStatusExt;
+    let base = scratch("bg");
+    let mut child = Command::new("sh")
+        .args(["-c", "trap '' INT; exec \"$0\" run \"$1\" --out res --quiet"])
+        .args([env!("CARGO_BIN_EXE_egait"), &spec("romeo_case1")])
+        .current_dir(&base)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let deadline = Instant::now() + Duration::from_secs(60);
+    while !names(&base).iter().any(|n| n.starts_with(".egait-tmp-")) {
+        assert!(Instant::now() < deadline, "no staging folder appeared");
+        std::thread::sleep(Duration::from_millis(5));
+    }
+    kill_process(Pid::from_child(&child), Signal::INT).unwrap();
+    std::thread::sleep(Duration::from_millis(500));
+    assert!(child.try_wait().unwrap().is_none(), "SIGINT, inherited as ignored, stopped the run");
+    kill_process(Pid::from_child(&child), Signal::TERM).unwrap();
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.signal(), Some(15), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(leftovers(&base).is_empty(), "{:?}", leftovers(&base));
+    std::fs::remove_dir_all(&base).unwrap();
+}
+
 /// The staging and set-aside folders of killed runs (this version's names and egait
-/// 0.1.0's) are removed by the next run into the same parent when their process is gone;
-/// one of a live process stays.
+/// 0.1.0's) are removed by the next run into the same parent when their process is gone
+/// and their content is egait's; one of a live process stays, and so do a user's folders
+/// with names like theirs.
 #[test]
 fn leftovers_of_dead_runs_are_cleaned_by_the_next_run() {
     let base = scratch("stale");
@@ -260,40 +307,61 @@ fn leftovers_of_dead_runs_are_cleaned_by_the_next_run() {
     let dead = gone.id();
     gone.wait().unwrap();
     let live = std::process::id();
+    let summary = r#"{"spec": "res", "robot": {"name": "ROMEO", "dof": 31}, "zmp_max_error": 0.0}"#;
     let stale = [
-        format!(".egait-tmp-{dead}-0"),
-        format!(".egait-old-{dead}-3"),
-        format!(".res.tmp-{dead}-1765000000000000000-0"),
+        (format!(".egait-tmp-{dead}-0"), ".egait-output"),
+        (format!(".egait-old-{dead}-3"), ".egait-output"),
+        (format!(".res.tmp-{dead}-1765000000000000000-0"), "summary.json"),
     ];
-    for s in &stale {
+    for (s, egaits) in &stale {
         std::fs::create_dir(base.join(s)).unwrap();
         std::fs::write(base.join(s).join("trajectory.csv"), "partial").unwrap();
+        std::fs::write(base.join(s).join(egaits), summary).unwrap();
     }
     let alive = format!(".egait-tmp-{live}-0");
     std::fs::create_dir(base.join(&alive)).unwrap();
     std::fs::write(base.join("keep.egait-tmp-1-0"), "a user file").unwrap();
+    // A user's dated backup (egait 0.1.0's pattern, loosely read, took it for pid 2024) and
+    // a user's folder under a leftover's name: their content is not egait's, they stay.
+    std::fs::create_dir(base.join(".config.old-2024-05-17")).unwrap();
+    let mine = format!(".egait-tmp-{dead}-1");
+    std::fs::create_dir(base.join(&mine)).unwrap();
+    std::fs::write(base.join(&mine).join("notes.txt"), "mine").unwrap();
     let out = egait(&["run", &spec("romeo_case1_lip"), "--out", "res", "--quiet"], &base);
     assert!(out.status.success());
-    assert_eq!(names(&base), [alive.clone(), "keep.egait-tmp-1-0".to_owned(), "res".to_owned()]);
+    let mut expected =
+        vec![alive, mine, ".config.old-2024-05-17".to_owned(), "keep.egait-tmp-1-0".to_owned()];
+    expected.push("res".to_owned());
+    expected.sort();
+    assert_eq!(names(&base), expected);
     std::fs::remove_dir_all(&base).unwrap();
 }
 
 /// Runs racing on one `--out` (into a missing folder, then over an existing output) all
-/// succeed and leave one complete output and no other folder.
+/// succeed and leave one complete output and no other folder. The spec is the slow one and
+/// every run is started before any is waited on; that they overlap is checked: all their
+/// staging folders exist at one moment.
 #[test]
 fn concurrent_runs_on_one_folder_leave_one_complete_output() {
     let base = scratch("race");
+    let runs = 3;
     for round in 0..2 {
-        let children: Vec<_> = (0..3)
+        let children: Vec<_> = (0..runs)
             .map(|_| {
                 Command::new(env!("CARGO_BIN_EXE_egait"))
-                    .args(["run", &spec("romeo_case1_lip"), "--out", "res", "--quiet"])
+                    .args(["run", &spec("romeo_case1"), "--out", "res", "--quiet"])
                     .current_dir(&base)
+                    .stdout(Stdio::null())
                     .stderr(Stdio::piped())
                     .spawn()
                     .unwrap()
             })
             .collect();
+        let deadline = Instant::now() + Duration::from_secs(60);
+        while names(&base).iter().filter(|n| n.starts_with(".egait-tmp-")).count() < runs {
+            assert!(Instant::now() < deadline, "round {round}: the runs did not overlap");
+            std::thread::sleep(Duration::from_millis(2));
+        }
         for c in children {
             let o = c.wait_with_output().unwrap();
             assert!(o.status.success(), "round {round}: {}", String::from_utf8_lossy(&o.stderr));

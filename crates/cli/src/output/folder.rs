@@ -3,16 +3,17 @@
 //!
 //! `DIR` is accepted when it is missing, an empty folder, a folder holding the marker file
 //! [`MARKER`] (egait writes it into every output folder), or a folder whose every entry is a
-//! regular file with one of egait's output names ([`names::ALL`]: outputs of egait versions
-//! that wrote no marker). Anything else is refused ([`Refusal`]) before the solve: a
+//! regular file with one of egait's output names ([`names::ALL`]) and that holds a
+//! `summary.json` egait wrote (outputs of egait versions that wrote no marker; the names
+//! alone are too common). Anything else is refused ([`Refusal`]) before the solve: a
 //! non-empty folder of other files (named in the message), a regular file, a path with no
-//! final name (`/`, `.`, `..`), a name longer than the file system allows, a folder that
+//! final name (`/`, `.`, `..`, `foo/.`), a name longer than the file system allows, a folder that
 //! contains the current folder or the spec being run, a parent that cannot be created or
 //! written. Everything inside an accepted folder is replaced, files added to it included.
 //!
 //! [`OutputFolder::prepare`] checks all that and creates the run's staging folder
-//! `.egait-tmp-<pid>-<n>` beside `DIR` (which proves the parent writable); the writers fill
-//! it; [`OutputFolder::commit`] writes the marker and swaps it in:
+//! `.egait-tmp-<pid>-<n>` beside `DIR` (which proves the parent writable) and writes the
+//! marker into it; the writers fill it; [`OutputFolder::commit`] swaps it in:
 //! - on Linux, with `renameat2`: `RENAME_NOREPLACE` for a first output, `RENAME_EXCHANGE` to
 //!   swap a new output with the previous one in one step (a process that looks at `DIR`
 //!   always sees one complete output, old or new), then the previous one is removed. When
@@ -23,10 +24,15 @@
 //!   removed: `DIR` is missing for the moment between the two renames, and a failure of the
 //!   second puts the old folder back.
 //!
+//! Both check the previous folder again once it is moved (it may have been filled with the
+//! user's files since the check) and put it back if it is not egait's; if putting it back
+//! fails, it is never removed: the error says where it now is.
+//!
 //! A run that fails or is interrupted (Ctrl-C, SIGTERM: `interrupt.rs`) removes its staging
-//! folder. Staging and set-aside folders left by killed runs (their names carry the pid) are
-//! removed by the next run into the same parent once that process no longer runs (on Unix,
-//! `kill(pid, 0)`; elsewhere, when older than a day).
+//! folder. Staging and set-aside folders left by killed runs (their names carry the pid,
+//! [`leftover_pid`]) are removed by the next run into the same parent once that process no
+//! longer runs (on Unix, `kill(pid, 0)`; elsewhere, when older than a day), and only when
+//! their content is egait's ([`replaceable`]).
 
 use super::{OutputError, interrupt, names, write_text};
 use std::ffi::OsStr;
@@ -57,7 +63,7 @@ pub struct Refusal {
 /// The reasons of a [`Refusal`], each with what to do instead.
 #[derive(Debug, thiserror::Error)]
 pub enum RefusalReason {
-    /// `/`, `.`, `..`, an empty path, a path ending in `..`.
+    /// `/`, `.`, `..`, an empty path, a path ending in `.` or `..`.
     #[error("the path has no final folder name; name the folder itself, e.g. `--out out/my_gait`")]
     NoFolderName,
     /// It exists and is not a folder.
@@ -80,6 +86,14 @@ pub enum RefusalReason {
         /// Where the link points.
         target: PathBuf,
     },
+    /// A symbolic link that cannot be followed (a loop, a folder without permission).
+    #[error("it is a symbolic link to `{}`, which cannot be followed: {source}; fix the link or choose another --out path", .target.display())]
+    Unresolvable {
+        /// Where the link points.
+        target: PathBuf,
+        /// Why it cannot be followed (ELOOP, EACCES, ...).
+        source: std::io::Error,
+    },
     /// A folder egait did not write.
     #[error(
         "it holds {} that egait did not write ({}); egait replaces only a folder it wrote \
@@ -92,6 +106,25 @@ pub enum RefusalReason {
         examples: Vec<String>,
         /// How many entries are foreign.
         total: usize,
+    },
+    /// Only files with egait's output names, but no marker and no `summary.json` egait wrote.
+    #[error(
+        "it holds only files named like egait's outputs, but no `{MARKER}` file and no \
+         `summary.json` written by egait, so they may be yours: choose another --out folder, or empty this one"
+    )]
+    NoEgaitSummary,
+    /// A folder egait did not write was found at the swap and could not be put back.
+    #[error(
+        "it was filled with other files during the run ({foreign}); putting it back failed ({source}): \
+         your folder is now at `{}`, move it back by hand", .kept_at.display()
+    )]
+    NotPutBack {
+        /// Why the folder is not egait's.
+        foreign: Box<RefusalReason>,
+        /// Where the folder is now (egait leaves it there).
+        kept_at: PathBuf,
+        /// Why it could not be put back.
+        source: std::io::Error,
     },
     /// The current folder is the output folder or inside it.
     #[error("the current folder is inside it; run egait from another folder or choose another --out folder")]
@@ -166,7 +199,7 @@ impl OutputFolder {
     /// run).
     pub fn prepare(dir: &Path, spec_name: &str, protect: &[&Path]) -> Result<OutputFolder, Refusal> {
         let refuse = |reason| Refusal { path: dir.to_owned(), reason };
-        if dir.file_name().is_none() {
+        if dir.file_name().is_none() || ends_in_dot(dir) {
             return Err(refuse(RefusalReason::NoFolderName));
         }
         let target = resolve_link(dir).map_err(refuse)?;
@@ -184,19 +217,29 @@ impl OutputFolder {
             check_not_in_use(&target, protect).map_err(refuse)?;
         }
         let created = create_parents(&parent).map_err(refuse)?;
-        remove_leftovers(&parent);
+        remove_leftovers(&parent, &name.to_string_lossy());
         let staging = fresh_staging(&parent).map_err(|source| {
             remove_created(&created);
             refuse(RefusalReason::Parent { parent, action: "create a folder in", source })
         })?;
-        Ok(OutputFolder {
+        let folder = OutputFolder {
             shown: dir.to_owned(),
             target,
             staging,
             spec_name: spec_name.to_owned(),
             created,
             committed: false,
-        })
+        };
+        // Marked at once: a staging folder left by a killed run is then recognisably egait's.
+        if let Err(e) = write_text(&folder.staging.join(MARKER), &marker_text(spec_name)) {
+            let source = match e {
+                OutputError::Io { source, .. } => source,
+                other => std::io::Error::other(other.to_string()),
+            };
+            let parent = folder.staging.parent().map(Path::to_owned).unwrap_or_default();
+            return Err(refuse(RefusalReason::Parent { parent, action: "write a file in", source }));
+        }
+        Ok(folder)
     }
 
     /// The folder the files are written into until [`commit`](OutputFolder::commit).
@@ -214,31 +257,26 @@ impl OutputFolder {
         &self.spec_name
     }
 
-    /// Writes the marker into the staging folder and puts it in place of the output folder
-    /// (see the module doc); the previous output is removed. The folder is checked again
-    /// first: if it was filled with other files during the solve, it is refused and left
-    /// as it is.
-    pub fn commit(mut self) -> Result<(), OutputError> {
-        let marker = self.staging.join(MARKER);
-        let text = format!(
-            "egait output folder, written by egait {} for the spec `{}`.\n\
-             egait replaces this folder, with everything in it, when it is run again with this --out.\n\
-             A folder without this file is replaced only if it holds nothing but egait's output files.\n",
-            env!("CARGO_PKG_VERSION"),
-            self.spec_name
-        );
-        write_text(&marker, &text).map_err(|e| e.relocated(&self.staging, &self.shown))?;
+    /// Puts the staging folder (marked since `prepare`) in place of the output folder (see
+    /// the module doc) and removes the previous output. The folder is checked again first:
+    /// if it was filled with other files during the solve, it is refused and left as it is.
+    /// `Ok(Some(path))`: the new output is in place but the previous one could not be removed
+    /// entirely; what is left of it is at `path` (for a warning).
+    pub fn commit(mut self) -> Result<Option<PathBuf>, OutputError> {
         let mut pending = interrupt::hold();
-        let swapped = swap_into_place(&self.staging, &self.target, &self.shown);
-        if swapped.is_ok() {
-            self.committed = true;
-            interrupt::forget(&mut pending, &self.staging);
-        }
+        let swapped = swap_into_place(&self.staging, &self.target, &self.shown, &mut pending);
+        // The staging path is this run's to remove only while it is pending: a user's folder
+        // that could not be put back is taken off the list (and must survive the drop).
+        self.committed = swapped.is_ok() || !pending.contains(&self.staging);
         drop(pending);
         if let Some(parent) = self.target.parent() {
             sync_folder(parent);
         }
-        swapped
+        // The previous output is removed without the lock: a signal meanwhile removes it too.
+        let Some(old) = swapped? else { return Ok(None) };
+        let removed = interrupt::remove_folder(&old);
+        interrupt::forget(&mut interrupt::hold(), &old);
+        Ok((!removed).then_some(old))
     }
 }
 
@@ -251,6 +289,16 @@ impl Drop for OutputFolder {
         interrupt::forget(&mut interrupt::hold(), &self.staging);
         remove_created(&self.created);
     }
+}
+
+/// The text of the marker file.
+fn marker_text(spec_name: &str) -> String {
+    format!(
+        "egait output folder, written by egait {} for the spec `{spec_name}`.\n\
+         egait replaces this folder, with everything in it, when it is run again with this --out.\n\
+         A folder without this file is replaced only if it holds nothing but egait's output files.\n",
+        env!("CARGO_PKG_VERSION"),
+    )
 }
 
 /// Removes the parent folders `prepare` created (innermost first), as long as they are empty.
@@ -288,12 +336,28 @@ fn kind_of(t: std::fs::FileType) -> &'static str {
     }
 }
 
+/// Whether the path as written ends in a `.` or `..` component (`foo/.`, `foo/..`, `./`):
+/// `Path::file_name` reads `foo/.` as `foo`, but no folder can be renamed onto `foo/.`.
+fn ends_in_dot(dir: &Path) -> bool {
+    let raw = dir.as_os_str().as_encoded_bytes();
+    let trimmed =
+        raw.iter().rposition(|&b| !std::path::is_separator(b as char)).map_or(&raw[..0], |i| &raw[..=i]);
+    let last = trimmed.rsplit(|&b| std::path::is_separator(b as char)).next().unwrap_or(trimmed);
+    last == b"." || last == b".."
+}
+
 /// `dir`, or the folder it links to when it is a symbolic link (the link is kept; the
 /// folder it points to is replaced).
 fn resolve_link(dir: &Path) -> Result<PathBuf, RefusalReason> {
     match std::fs::symlink_metadata(dir) {
-        Ok(m) if m.file_type().is_symlink() => std::fs::canonicalize(dir)
-            .map_err(|_| RefusalReason::DanglingLink { target: std::fs::read_link(dir).unwrap_or_default() }),
+        Ok(m) if m.file_type().is_symlink() => std::fs::canonicalize(dir).map_err(|source| {
+            let target = std::fs::read_link(dir).unwrap_or_default();
+            if source.kind() == ErrorKind::NotFound {
+                RefusalReason::DanglingLink { target }
+            } else {
+                RefusalReason::Unresolvable { target, source }
+            }
+        }),
         _ => Ok(dir.to_owned()),
     }
 }
@@ -323,12 +387,16 @@ fn non_folder_ancestor(path: &Path) -> Option<(PathBuf, &'static str)> {
 }
 
 /// Ok if the existing folder `dir` is empty, holds the marker, or holds only egait's output
-/// files (regular files with their names).
+/// files (regular files with their names) including a `summary.json` that egait wrote (see
+/// [`is_egaits_summary`]): `summary.json` and `trajectory.csv` are common names, so the
+/// names alone do not make a folder egait's.
 pub fn replaceable(dir: &Path) -> Result<(), RefusalReason> {
     let entries = std::fs::read_dir(dir).map_err(|source| RefusalReason::Unreadable { source })?;
     let mut foreign = Vec::new();
+    let mut any = false;
     for entry in entries {
         let entry = entry.map_err(|source| RefusalReason::Unreadable { source })?;
+        any = true;
         let name = entry.file_name();
         let file = entry.file_type().map(|t| t.is_file()).unwrap_or(false);
         if file && name == MARKER {
@@ -340,12 +408,30 @@ pub fn replaceable(dir: &Path) -> Result<(), RefusalReason> {
         }
     }
     if foreign.is_empty() {
-        return Ok(());
+        return if !any || is_egaits_summary(&dir.join(names::SUMMARY)) {
+            Ok(())
+        } else {
+            Err(RefusalReason::NoEgaitSummary)
+        };
     }
     foreign.sort();
     let total = foreign.len();
     foreign.truncate(2);
     Err(RefusalReason::Foreign { examples: foreign, total })
+}
+
+/// Whether `path` is a `summary.json` egait wrote: a JSON object with its `spec`,
+/// `robot.dof` and `zmp_max_error` fields (files larger than any summary are not read).
+fn is_egaits_summary(path: &Path) -> bool {
+    const MAX_SUMMARY_BYTES: u64 = 1 << 20;
+    if !std::fs::metadata(path).is_ok_and(|m| m.is_file() && m.len() <= MAX_SUMMARY_BYTES) {
+        return false;
+    }
+    let Ok(text) = std::fs::read_to_string(path) else { return false };
+    let Ok(value) = serde_json::from_str::<serde_json::Value>(&text) else { return false };
+    value.get("spec").is_some_and(serde_json::Value::is_string)
+        && value.get("robot").and_then(|r| r.get("dof")).is_some_and(serde_json::Value::is_u64)
+        && value.get("zmp_max_error").is_some()
 }
 
 /// Refuses an existing `target` that holds the current folder or one of `protect`.
@@ -441,9 +527,12 @@ fn fresh_staging(parent: &Path) -> std::io::Result<PathBuf> {
     }
 }
 
-/// The pid in the name of a leftover of a run: `.egait-tmp-<pid>-<n>`, `.egait-old-<pid>-<n>`,
-/// or egait 0.1.0's `.<name>.tmp-<pid>-<nanos>-<n>` and `.<name>.old-<pid>-<nanos>-<n>`.
-pub fn leftover_pid(name: &str) -> Option<u32> {
+/// The pid in the name of a leftover of a run into the output folder `target_name`:
+/// `.egait-tmp-<pid>-<n>`, `.egait-old-<pid>-<n>`, or egait 0.1.0's
+/// `.<target_name>.tmp-<pid>-<nanos>-<n>` and `.<target_name>.old-<pid>-<nanos>-<n>` (nanos:
+/// a time stamp of at least 16 digits). Nothing looser: a user's `.config.old-2024-05-17`
+/// is not a leftover.
+pub fn leftover_pid(name: &str, target_name: &str) -> Option<u32> {
     let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
     for prefix in [STAGING, ASIDE] {
         if let Some(rest) = name.strip_prefix(prefix) {
@@ -451,12 +540,14 @@ pub fn leftover_pid(name: &str) -> Option<u32> {
             return (digits(pid) && digits(n)).then(|| pid.parse().ok())?;
         }
     }
-    if !name.starts_with('.') {
-        return None;
-    }
-    let (_, tail) = name.rsplit_once(".tmp-").or_else(|| name.rsplit_once(".old-"))?;
+    let own = name.strip_prefix('.')?.strip_prefix(target_name)?;
+    let tail = own.strip_prefix(".tmp-").or_else(|| own.strip_prefix(".old-"))?;
     let parts: Vec<&str> = tail.split('-').collect();
-    (parts.len() == 3 && parts.iter().all(|p| digits(p))).then(|| parts[0].parse().ok())?
+    let well_formed = parts.len() == 3
+        && parts.iter().all(|p| digits(p))
+        && parts[1].len() >= 16
+        && !target_name.is_empty();
+    well_formed.then(|| parts[0].parse().ok())?
 }
 
 /// Whether the process `pid` that left `entry` is gone.
@@ -484,13 +575,18 @@ fn abandoned(pid: u32, entry: &std::fs::DirEntry) -> bool {
     }
 }
 
-/// Removes the staging and set-aside folders that killed runs left in `parent`.
-pub fn remove_leftovers(parent: &Path) {
+/// Removes the staging and set-aside folders that killed runs into `target_name` left in
+/// `parent`: only folders named as such ([`leftover_pid`]), whose process is gone, and whose
+/// content is egait's ([`replaceable`]: a user's folder that happens to match the name stays).
+pub fn remove_leftovers(parent: &Path, target_name: &str) {
     let Ok(entries) = std::fs::read_dir(parent) else { return };
     for entry in entries.flatten() {
         let name = entry.file_name();
-        let Some(pid) = name.to_str().and_then(leftover_pid) else { continue };
-        if entry.file_type().is_ok_and(|t| t.is_dir()) && abandoned(pid, &entry) {
+        let Some(pid) = name.to_str().and_then(|n| leftover_pid(n, target_name)) else { continue };
+        if entry.file_type().is_ok_and(|t| t.is_dir())
+            && abandoned(pid, &entry)
+            && replaceable(&entry.path()).is_ok()
+        {
             let _ = std::fs::remove_dir_all(entry.path());
         }
     }
@@ -507,18 +603,52 @@ fn still_replaceable(target: &Path, shown: &Path) -> Result<(), OutputError> {
         .map_err(|reason| OutputError::Refused(Refusal { path: shown.to_owned(), reason }))
 }
 
-/// Puts the complete folder `staging` at `target`, removing what was there.
-fn swap_into_place(staging: &Path, target: &Path, shown: &Path) -> Result<(), OutputError> {
+/// Puts the complete folder `staging` at `target`. `Ok(Some(old))`: the previous output,
+/// now at `old` (still in `pending`), for the caller to remove once the lock is released.
+/// `pending` is the locked list of folders a signal removes.
+fn swap_into_place(
+    staging: &Path,
+    target: &Path,
+    shown: &Path,
+    pending: &mut Vec<PathBuf>,
+) -> Result<Option<PathBuf>, OutputError> {
     #[cfg(any(target_os = "linux", target_os = "android"))]
-    if let Some(done) = exchange_into_place(staging, target, shown) {
+    if let Some(done) = exchange_into_place(staging, target, shown, pending) {
         return done;
     }
-    aside_into_place(staging, target, shown)
+    aside_into_place(staging, target, shown, pending)
+}
+
+/// The refusal of a folder found foreign after it was moved to `moved_to`, once
+/// `put_back` tried to return it to its place. If that failed, the folder stays where it is
+/// (off `pending`: nothing removes it) and the error says where.
+fn put_back_foreign(
+    reason: RefusalReason,
+    moved_to: &Path,
+    shown: &Path,
+    pending: &mut Vec<PathBuf>,
+    put_back: impl FnOnce() -> std::io::Result<()>,
+) -> OutputError {
+    let put_back =
+        if faults::fail_put_back() { Err(std::io::Error::other("injected failure")) } else { put_back() };
+    let reason = match put_back {
+        Ok(()) => reason,
+        Err(source) => {
+            interrupt::forget(pending, moved_to);
+            RefusalReason::NotPutBack { foreign: Box::new(reason), kept_at: moved_to.to_owned(), source }
+        }
+    };
+    OutputError::Refused(Refusal { path: shown.to_owned(), reason })
 }
 
 /// The Linux swap; `None` when the file system does not support `renameat2`'s flags.
 #[cfg(any(target_os = "linux", target_os = "android"))]
-fn exchange_into_place(staging: &Path, target: &Path, shown: &Path) -> Option<Result<(), OutputError>> {
+fn exchange_into_place(
+    staging: &Path,
+    target: &Path,
+    shown: &Path,
+    pending: &mut Vec<PathBuf>,
+) -> Option<Result<Option<PathBuf>, OutputError>> {
     use rustix::fs::{CWD, RenameFlags, renameat_with};
     use rustix::io::Errno;
     let unsupported = |e: Errno| matches!(e, Errno::INVAL | Errno::NOSYS | Errno::OPNOTSUPP);
@@ -526,7 +656,7 @@ fn exchange_into_place(staging: &Path, target: &Path, shown: &Path) -> Option<Re
     // A few rounds: another run may put or take a folder at `target` between two calls.
     for _ in 0..8 {
         match renameat_with(CWD, staging, CWD, target, RenameFlags::NOREPLACE) {
-            Ok(()) => return Some(Ok(())),
+            Ok(()) => return Some(Ok(None)),
             Err(e) if unsupported(e) => return None,
             Err(Errno::EXIST | Errno::NOTEMPTY) => {}
             Err(e) => return fail(e),
@@ -534,6 +664,7 @@ fn exchange_into_place(staging: &Path, target: &Path, shown: &Path) -> Option<Re
         if let Err(e) = still_replaceable(target, shown) {
             return Some(Err(e));
         }
+        faults::before_swap();
         match renameat_with(CWD, staging, CWD, target, RenameFlags::EXCHANGE) {
             Ok(()) => {}
             Err(Errno::NOENT) => continue,
@@ -543,18 +674,23 @@ fn exchange_into_place(staging: &Path, target: &Path, shown: &Path) -> Option<Re
         // `staging` now holds the previous output. Make sure it is one egait may remove
         // (it could have changed since the check); if not, put it back.
         if let Err(reason) = replaceable(staging) {
-            let _ = renameat_with(CWD, staging, CWD, target, RenameFlags::EXCHANGE);
-            return Some(Err(OutputError::Refused(Refusal { path: shown.to_owned(), reason })));
+            let back = || renameat_with(CWD, staging, CWD, target, RenameFlags::EXCHANGE).map_err(Into::into);
+            return Some(Err(put_back_foreign(reason, staging, shown, pending, back)));
         }
-        interrupt::remove_folder(staging);
-        return Some(Ok(()));
+        return Some(Ok(Some(staging.to_owned())));
     }
     fail(Errno::BUSY)
 }
 
-/// The portable swap: rename the previous output aside, the new one in, remove the old one
-/// (public for its test: on Linux it runs only on file systems without `renameat2` flags).
-pub fn aside_into_place(staging: &Path, target: &Path, shown: &Path) -> Result<(), OutputError> {
+/// The portable swap: rename the previous output aside, check it, rename the new one in.
+/// `Ok(Some(old))` as for [`swap_into_place`] (public for its test: on Linux it runs only
+/// on file systems without `renameat2` flags).
+pub fn aside_into_place(
+    staging: &Path,
+    target: &Path,
+    shown: &Path,
+    pending: &mut Vec<PathBuf>,
+) -> Result<Option<PathBuf>, OutputError> {
     let parent = match target.parent() {
         Some(p) if !p.as_os_str().is_empty() => p.to_owned(),
         _ => PathBuf::from("."),
@@ -563,7 +699,7 @@ pub fn aside_into_place(staging: &Path, target: &Path, shown: &Path) -> Result<(
     for _ in 0..8 {
         if std::fs::symlink_metadata(target).is_err() {
             match std::fs::rename(staging, target) {
-                Ok(()) => return Ok(()),
+                Ok(()) => return Ok(None),
                 Err(e) => {
                     // Someone else put a folder there meanwhile: swap with it instead.
                     if std::fs::symlink_metadata(target).is_err() {
@@ -575,22 +711,44 @@ pub fn aside_into_place(staging: &Path, target: &Path, shown: &Path) -> Result<(
             }
         }
         still_replaceable(target, shown)?;
+        faults::before_swap();
         let aside = fresh_name(&parent, ASIDE);
+        pending.push(aside.clone());
         match std::fs::rename(target, &aside) {
             Ok(()) => {}
-            Err(e) if e.kind() == ErrorKind::NotFound => continue,
-            Err(e) => return Err(io_error(shown, "move the previous output aside", e)),
+            Err(e) => {
+                interrupt::forget(pending, &aside);
+                if e.kind() == ErrorKind::NotFound {
+                    continue;
+                }
+                return Err(io_error(shown, "move the previous output aside", e));
+            }
+        }
+        // It could have changed since the check: a foreign folder goes back untouched.
+        if let Err(reason) = replaceable(&aside) {
+            let err = put_back_foreign(reason, &aside, shown, pending, || std::fs::rename(&aside, target));
+            interrupt::forget(pending, &aside);
+            return Err(err);
         }
         match std::fs::rename(staging, target) {
-            Ok(()) => {
-                interrupt::remove_folder(&aside);
-                return Ok(());
-            }
+            Ok(()) => return Ok(Some(aside)),
             Err(e) => {
-                if std::fs::rename(&aside, target).is_err() {
-                    // Another run's output took the place: ours is no longer the newest.
-                    interrupt::remove_folder(&aside);
+                let back = if faults::fail_put_back() {
+                    Err(std::io::Error::other("injected failure"))
+                } else {
+                    std::fs::rename(&aside, target)
+                };
+                if let Err(source) = back {
+                    // The previous output is not put back: it stays where it is, said so.
+                    interrupt::forget(pending, &aside);
+                    return Err(OutputError::Io {
+                        path: aside,
+                        action: "put the previous output back (it stays here; the new output \
+                                 could not be moved in)",
+                        source,
+                    });
                 }
+                interrupt::forget(pending, &aside);
                 last = Some(e);
             }
         }
@@ -605,4 +763,34 @@ fn sync_folder(dir: &Path) {
         let _ = f.sync_all();
     }
     let _ = dir;
+}
+
+/// Faults injected by the tests (`out_swap.rs`) into the swap, which no real test can time:
+/// a hook run between the last check and the swap, and a failing put-back. Outside tests,
+/// both do nothing.
+#[cfg(test)]
+pub mod faults {
+    use std::cell::{Cell, RefCell};
+    thread_local! {
+        /// Run once, just before the swap.
+        pub static BEFORE_SWAP: RefCell<Option<Box<dyn FnOnce()>>> = RefCell::new(None);
+        /// Make every put-back fail.
+        pub static FAIL_PUT_BACK: Cell<bool> = const { Cell::new(false) };
+    }
+    pub(super) fn before_swap() {
+        if let Some(hook) = BEFORE_SWAP.with(|h| h.borrow_mut().take()) {
+            hook();
+        }
+    }
+    pub(super) fn fail_put_back() -> bool {
+        FAIL_PUT_BACK.with(Cell::get)
+    }
+}
+
+#[cfg(not(test))]
+mod faults {
+    pub(super) fn before_swap() {}
+    pub(super) fn fail_put_back() -> bool {
+        false
+    }
 }

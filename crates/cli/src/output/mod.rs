@@ -142,7 +142,13 @@ pub fn write_into(
     let written = write_all(result, folder.spec_name(), draw, folder.staging())
         .map_err(|e| e.relocated(folder.staging(), folder.path()))?;
     let dir = folder.path().to_owned();
-    folder.commit()?;
+    if let Some(left) = folder.commit()? {
+        eprintln!(
+            "egait: warning: the new output is in place, but the previous one could not be removed entirely: \
+             what is left of it is in `{}`; remove it by hand",
+            left.display()
+        );
+    }
     Ok(written.iter().map(|f| dir.join(f)).collect())
 }
 
