@@ -11,7 +11,7 @@ mod output;
 mod synthetic;
 
 use egait_gait::spec::Draw;
-use output::animation::{MAX_BODY_POSITIONS, frame_budget};
+use output::animation::frame_budget;
 use output::write_outputs;
 use std::path::PathBuf;
 
@@ -96,7 +96,9 @@ fn the_animation_frames_are_capped() {
     assert_eq!(frame_budget(&long), 2000);
     let mut many_bodies = synthetic::walk(1, 0.5, 0.001);
     many_bodies.body_parents = vec![0; 7000];
-    assert_eq!(frame_budget(&many_bodies), (MAX_BODY_POSITIONS / 7000).max(2));
+    assert_eq!(frame_budget(&many_bodies), 9, "64 000 body positions / 7000 bodies");
+    many_bodies.body_parents = vec![0; 40_000];
+    assert_eq!(frame_budget(&many_bodies), 2, "never fewer than the two ends");
 }
 
 /// The numbers written as SVG text (tick labels), for a failure message.

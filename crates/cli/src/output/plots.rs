@@ -735,8 +735,9 @@ fn top_panel(
         .y_label_formatter(&ticks_for(&y))
         .draw()?;
     let inside = |p: &[f64; 2]| x.contains(&p[0]) && y.contains(&p[1]);
-    // The footprints of the drawn steps, and the one after the last (where it lands).
-    let footprint_drawn = |step: usize| step <= steps.end.saturating_add(1) && drawn(step);
+    // `steps` ends before `steps.end`: the footprint of step `steps.end` is the one after the
+    // last drawn step (where that step lands), and no further one.
+    let footprint_drawn = |step: usize| step <= steps.end && drawn(step);
     for f in result
         .footprints
         .iter()
