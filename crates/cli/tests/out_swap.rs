@@ -266,3 +266,20 @@ fn legacy_output(base: &Path) -> PathBuf {
     std::fs::write(res.join("trajectory.csv"), "t\n0\n").unwrap();
     res
 }
+
+/// The portable swap checks the folder it set aside: one filled with the user's files since
+/// the last check is put back untouched, and the run refused (before, it was removed).
+#[test]
+fn the_portable_swap_puts_back_a_folder_filled_since_the_check() {
+    let base = scratch("aside-filled");
+    let res = legacy_output(&base);
+    let staging = staged(&base, ".egait-tmp-1-0", "new");
+    let added = res.join("notes.txt");
+    faults::BEFORE_SWAP
+        .with(|h| *h.borrow_mut() = Some(Box::new(move || std::fs::write(added, "mine").unwrap())));
+    let err = aside(&staging, &res).unwrap_err().to_string();
+    assert!(err.contains("`notes.txt`"), "{err}");
+    assert_eq!(names(&res), ["notes.txt", "summary.json", "trajectory.csv"]);
+    assert_eq!(names(&base), [".egait-tmp-1-0", "res"], "nothing set aside; the staging is the caller's");
+    std::fs::remove_dir_all(&base).unwrap();
+}
