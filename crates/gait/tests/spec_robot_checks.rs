@@ -128,16 +128,39 @@ fn a_zmp_outside_the_sole_is_refused_with_the_polygon_and_margin() {
             "accepted: a ZMP inside that polygon at least zmp_margin from its edges (within x in [-0.0400, 0.1300], y in [-0.0337, 0.0337] m",
         ],
     );
-    // Inside the polygon but closer to the edge than the margin.
+    // Inside the polygon but closer to the edge than the margin: with `fail_on.zmp_outside`
+    // (the run would fail on it) it is refused ...
     let text = edit(&text, "zmp: Fixed(0.14, 0.0)", "zmp: Fixed(0.11, 0.0)");
     let text = edit(&text, "output_steps: 4,", "output_steps: 4,\n    zmp_margin: 0.03,");
-    let (m, _) = refused(&text);
+    let failing = edit(&text, "output_steps: 4,", "output_steps: 4,\n    fail_on: (zmp_outside: true),");
+    let (m, _) = refused(&failing);
     assert_at(
         &m,
-        &text,
+        &failing,
         "zmp: Fixed(0.11",
-        &["only 0.0200 m inside", "zmp_margin 0.03 m", "x in [-0.0100, 0.1000]"],
+        &[
+            "only 0.0200 m inside",
+            "zmp_margin 0.03 m",
+            "`fail_on.zmp_outside` is set",
+            "x in [-0.0100, 0.1000]",
+        ],
     );
+    // ... and without it (the default) the margin is a report threshold: a warning on the
+    // field, and the spec loads.
+    let (_, _, warnings) = load_spec_str(&text, "specs/case.ron").expect("a ZMP inside the sole loads");
+    let w: Vec<String> = warnings.iter().map(ToString::to_string).collect();
+    let (l, c) = position(&text, "zmp: Fixed(0.11");
+    assert!(
+        w.iter().any(|w| w.starts_with(&format!("specs/case.ron:{l}:{c}: warning: `steps[0].zmp`: "))
+            && w.contains("only 0.0200 m inside")
+            && w.contains("zmp_margin 0.03 m")
+            && w.contains("fail_on: (zmp_outside: true)")),
+        "{w:?}"
+    );
+    // Outside the polygon itself it is refused even with the flag off and no margin.
+    let outside = edit(&text, "zmp: Fixed(0.11, 0.0)", "zmp: Fixed(0.131, 0.0)");
+    let (m, _) = refused(&outside);
+    assert_at(&m, &outside, "zmp: Fixed(0.131", &["0.0010 m outside", "so the foot would tip"]);
     // The printed Case III path leaves the sole at its end, behind the heel.
     let text = shipped("romeo_case3_printed.ron");
     let (m, _) = refused(&text);
@@ -351,5 +374,42 @@ fn joints_left_at_zero_outside_their_limits_are_named() {
     std::fs::write(dir.join("mine.ron"), &text).unwrap();
     let (_, _, warnings) = load_spec(&dir.join("mine.ron")).unwrap();
     assert!(warnings.is_empty(), "{warnings:?}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A pelvis link welded by fixed joints to the body that carries the hips is that body for
+/// the solver: ROMEO's root `base_link` (fixed above `body`, off the URDF path between the
+/// soles) and a heavy `battery` fixed below `body` are accepted as the pelvis, and Case I
+/// solves to the same x-* as with `pelvis: "body"`.
+#[test]
+fn a_pelvis_welded_to_the_hip_body_is_accepted_and_walks_the_same() {
+    let dir = scratch("welded");
+    let battery = r#"<link name="battery"><inertial><mass value="50"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+  <joint name="battery_joint" type="fixed"><parent link="body"/><child link="battery"/><origin xyz="0 0 -0.1"/></joint>
+  <link name="base_link"/>"#;
+    let urdf = edit(egait_rbd::robots::ROMEO_URDF, r#"<link name="base_link"/>"#, battery);
+    std::fs::write(dir.join("robot.urdf"), urdf).unwrap();
+    // One output step: x-* comes from the periodic search, not from the output length.
+    let base = edit(
+        &edit(&shipped("romeo_case1.ron"), "robot: Romeo", "robot: Urdf(\"robot.urdf\")"),
+        "output_steps: 4",
+        "output_steps: 1",
+    );
+    let x_star = |pelvis: &str| {
+        let text = edit(&base, "pelvis: \"body\"", &format!("pelvis: {pelvis:?}"));
+        std::fs::write(dir.join("mine.ron"), &text).unwrap();
+        let (spec, urdf, _) =
+            load_spec(&dir.join("mine.ron")).unwrap_or_else(|e| panic!("pelvis {pelvis}: {e}"));
+        let r = egait_gait::run::generate(&spec, &urdf).unwrap_or_else(|e| panic!("pelvis {pelvis}: {e}"));
+        assert!(r.periodic.converged, "pelvis {pelvis}");
+        r.periodic.end_state
+    };
+    let body = x_star("body");
+    for pelvis in ["base_link", "battery"] {
+        let other = x_star(pelvis);
+        for (a, b) in body.iter().zip(&other) {
+            assert!((a - b).abs() < 1e-9, "pelvis {pelvis}: x-* {other:?} against {body:?}");
+        }
+    }
     std::fs::remove_dir_all(&dir).ok();
 }

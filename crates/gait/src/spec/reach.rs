@@ -1,6 +1,9 @@
 //! What can be known impossible before any solve: a desired ZMP outside the sole polygon
 //! (the essential model puts the ZMP exactly there, so the foot would tip), a CoM height the
-//! legs cannot reach even straight, and a step longer than the legs can span.
+//! legs cannot reach even straight, and a step longer than the legs can span. A desired ZMP
+//! inside the polygon but closer to its edge than `zmp_margin` is refused only with
+//! `fail_on.zmp_outside` (the run would fail on it); otherwise it is a warning, since the
+//! margin is then a report threshold.
 
 use super::error::SpecError;
 use super::structure::RobotFacts;
@@ -48,7 +51,7 @@ fn zmp_points(zmp: &ZmpSpec) -> Vec<(f64, (f64, f64))> {
 
 impl Check<'_> {
     /// Every pre-solve impossibility, step by step.
-    pub(super) fn reach(&self, spec: &GaitSpec, facts: &RobotFacts) -> Result<(), SpecError> {
+    pub(super) fn reach(&mut self, spec: &GaitSpec, facts: &RobotFacts) -> Result<(), SpecError> {
         for (i, _) in spec.steps.iter().enumerate() {
             self.zmp_in_sole(spec, i)?;
             self.com_height(spec, facts, i)?;
@@ -57,7 +60,7 @@ impl Check<'_> {
         Ok(())
     }
 
-    fn zmp_in_sole(&self, spec: &GaitSpec, i: usize) -> Result<(), SpecError> {
+    fn zmp_in_sole(&mut self, spec: &GaitSpec, i: usize) -> Result<(), SpecError> {
         let step = &spec.steps[i];
         // A step is written standing on the right foot, whose polygon is the left one mirrored.
         let right: Vec<(f64, f64)> = spec.sole_polygon.iter().rev().map(|&(x, y)| (x, -y)).collect();
@@ -101,16 +104,33 @@ impl Check<'_> {
         } else {
             format!("{:.4} m outside the stance sole's polygon", -d)
         };
+        let where_ = format!(
+            "the desired ZMP{at} is at ({:.4}, {:.4}) m, {how} (the right sole's, the left one mirrored: [{}], zmp_margin {} m)",
+            x,
+            y,
+            polygon.join(", "),
+            num(margin)
+        );
+        // Inside the polygon the foot does not tip: the margin is a report threshold unless
+        // the run is told to fail on it.
+        if d >= 0.0 && !spec.fail_on.zmp_outside {
+            self.warn(
+                &field,
+                format!(
+                    "{where_}; the foot stays on the sole, so the run goes on and its feasibility report flags the margin (`fail_on: (zmp_outside: true)` refuses this)"
+                ),
+            );
+            return Ok(());
+        }
+        let why = if d >= 0.0 {
+            "`fail_on.zmp_outside` is set, so the run would fail on it"
+        } else {
+            "the essential model puts the ZMP exactly there, so the foot would tip"
+        };
         Err(self.error(
             &field,
             value,
-            format!(
-                "the desired ZMP{at} is at ({:.4}, {:.4}) m, {how} (the right sole's, the left one mirrored: [{}], zmp_margin {} m); the essential model puts the ZMP exactly there, so the foot would tip",
-                x,
-                y,
-                polygon.join(", "),
-                num(margin)
-            ),
+            format!("{where_}; {why}"),
             if x0 <= x1 && y0 <= y1 {
                 format!(
                     "a ZMP inside that polygon at least zmp_margin from its edges (within x in [{:.4}, {:.4}], y in [{:.4}, {:.4}] m for a rectangle), or a larger `sole_polygon`",

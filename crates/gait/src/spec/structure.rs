@@ -74,6 +74,27 @@ fn leg_joints(spec: &GaitSpec, urdf: &UrdfRobot) -> Option<[Vec<usize>; 2]> {
     Some([leg(&spec.soles.left)?, leg(&spec.soles.right)?])
 }
 
+/// The merged body of each link, by link index: links joined by fixed joints share one
+/// representative (union-find with path halving, linear in the link count: no recursion).
+pub(crate) fn merged_bodies(urdf: &UrdfRobot) -> Vec<usize> {
+    let mut root: Vec<usize> = (0..urdf.links.len()).collect();
+    let find = |root: &mut Vec<usize>, mut l: usize| {
+        while root[l] != l {
+            root[l] = root[root[l]];
+            l = root[l];
+        }
+        l
+    };
+    for joint in urdf.joints.iter().filter(|j| j.kind == JointType::Fixed) {
+        if joint.parent >= root.len() || joint.child >= root.len() {
+            continue;
+        }
+        let (a, b) = (find(&mut root, joint.parent), find(&mut root, joint.child));
+        root[b] = a;
+    }
+    (0..root.len()).map(|l| find(&mut root, l)).collect()
+}
+
 fn sole_link(sole: &SoleFrame) -> &str {
     match sole {
         SoleFrame::Frame(name) => name,
@@ -216,7 +237,11 @@ impl Check<'_> {
         };
         let parent = parent_joints(urdf);
         let (links, joints) = path(urdf, &parent, left, right);
-        if links.contains(&pelvis) {
+        // The solver works on bodies merged across fixed joints: any link welded to a body
+        // of the chain (a `base_link` fixed to the link that carries the hips) is that body.
+        let body = merged_bodies(urdf);
+        let pelvis_body = body.get(pelvis).copied();
+        if links.iter().any(|&l| body.get(l).copied() == pelvis_body) {
             return Ok(());
         }
         // The common ancestor: the one link of the path whose parent joint is off it.

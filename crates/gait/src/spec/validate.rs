@@ -49,9 +49,9 @@ pub fn validate(
     check.robot_defaults(spec, robot)?;
     check.robot_names(spec, robot)?;
     check.foot_yaw(spec)?;
-    let joints = robot.joints.iter().filter(|j| j.kind != JointType::Fixed).count();
-    check.cost(spec, joints, joints + 1)?;
     let facts = check.structure(spec, robot)?;
+    // The cost from the model the run builds: the same figures `egait check` prints.
+    check.cost(spec, facts.joints, facts.bodies)?;
     check.reach(spec, &facts)?;
     check.limit_warnings(spec, robot);
     check.sampling_warnings(spec);
