@@ -188,15 +188,25 @@ fn init_prints_to_stdout_and_never_overwrites_without_force() {
     let dir = scratch("overwrite");
     let urdf = robot("talos/talos_reduced.urdf");
     let urdf = urdf.to_str().unwrap();
-    // Without -o: the spec on stdout, its URDF path relative to the current folder.
+    // Without -o: the spec on stdout, its URDF path absolute (it has no folder yet), and
+    // its comment says so; saved anywhere, it loads.
     let out = egait(&["init", urdf], &dir);
     assert!(out.status.success());
     let printed = String::from_utf8(out.stdout).unwrap();
     assert!(
-        printed.starts_with("// Starter gait for `talos`") && printed.contains("robot: Urdf("),
+        printed.starts_with("// Starter gait for `talos`")
+            && printed.contains(&format!("robot: Urdf({urdf:?})"))
+            && printed.contains("// The URDF, an absolute path")
+            && !printed.contains("relative to this file's folder."),
         "{printed}"
     );
     assert!(std::fs::read_dir(&dir).unwrap().next().is_none(), "nothing written without -o");
+    let elsewhere = scratch("overwrite-printed");
+    std::fs::create_dir_all(elsewhere.join("deep/er")).unwrap();
+    std::fs::write(elsewhere.join("deep/er/talos.ron"), &printed).unwrap();
+    let out = egait(&["check", "deep/er/talos.ron"], &elsewhere);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    std::fs::remove_dir_all(&elsewhere).ok();
 
     // An existing file is refused (exit 2) and left as it was ...
     std::fs::write(dir.join("mine.ron"), "my own spec").unwrap();
@@ -207,7 +217,9 @@ fn init_prints_to_stdout_and_never_overwrites_without_force() {
     // ... unless --force, which replaces it whole, leaving no temporary file behind.
     let out = egait(&["init", urdf, "-o", "mine.ron", "--force"], &dir);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    assert_eq!(std::fs::read_to_string(dir.join("mine.ron")).unwrap(), printed);
+    let written = std::fs::read_to_string(dir.join("mine.ron")).unwrap();
+    assert!(written.starts_with("// Starter gait for `talos`"), "{written}");
+    assert!(written.contains("// The URDF, relative to this file's folder."), "{written}");
     let files: Vec<_> = std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert_eq!(files, ["mine.ron"]);
 
@@ -229,6 +241,28 @@ fn init_prints_to_stdout_and_never_overwrites_without_force() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("arm.urdf") && err.contains("no pair of feet"), "{err}");
     assert!(!dir.join("arm.ron").exists());
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn init_refuses_soles_whose_x_is_not_forward_as_bad_input() {
+    // Proves a URDF whose sole frames are yawed by 90 degrees (ROMEO's, x sideways) is
+    // refused by `init` as bad input (exit 2) asking for a sole frame with x forward, not
+    // an "egait bug" (exit 1) from its own load-back; nothing is written.
+    let dir = scratch("yawed");
+    let mut urdf = egait_rbd::robots::ROMEO_URDF.to_owned();
+    for joint in ["l_sole_joint", "r_sole_joint"] {
+        let at = urdf.find(&format!("<joint name=\"{joint}\"")).unwrap();
+        let rpy = at + urdf[at..].find("rpy=\"0 0 0\"").unwrap();
+        urdf.replace_range(rpy..rpy + 11, "rpy=\"0 0 1.5708\"");
+    }
+    std::fs::write(dir.join("yawed.urdf"), urdf).unwrap();
+    let out = egait(&["init", "yawed.urdf", "-o", "yawed.ron"], &dir);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("yawed.urdf") && err.contains("l_sole") && err.contains("x forward"), "{err}");
+    assert!(!err.contains("egait bug"), "{err}");
+    assert!(!dir.join("yawed.ron").exists());
     std::fs::remove_dir_all(&dir).ok();
 }
 

@@ -126,7 +126,8 @@ pub fn run(urdf: &Path, out: Option<&Path>, force: bool) -> Result<String, InitE
     let robot =
         UrdfRobot::from_file(urdf).map_err(|source| InitError::Robot { path: urdf.to_owned(), source })?;
     let setup = analyse(&robot).map_err(|source| InitError::Setup { path: urdf.to_owned(), source })?;
-    let gait = starter_gait(&setup, spec_text::GRAVITY);
+    let gait = starter_gait(&setup, spec_text::GRAVITY)
+        .map_err(|source| InitError::Setup { path: urdf.to_owned(), source })?;
     let dof = setup.mirror.twin.len();
 
     let urdf_abs = canonical_or_absolute(urdf)?;
@@ -149,8 +150,14 @@ pub fn run(urdf: &Path, out: Option<&Path>, force: bool) -> Result<String, InitE
         }
         None => (canonical_or_absolute(Path::new("."))?, None),
     };
-    let urdf_rel = relative_to(&urdf_abs, &folder);
-    let text = spec_text::render(&setup, &gait, &robot.name, dof, &urdf_rel, &urdf.display().to_string());
+    // Written to a file, the URDF path is relative to its folder (the spec loader resolves
+    // it there); printed, the spec has no folder yet: an absolute path works wherever it
+    // is saved.
+    let urdf_path = match target {
+        Some(_) => spec_text::UrdfPath::Relative(relative_to(&urdf_abs, &folder)),
+        None => spec_text::UrdfPath::Absolute(urdf_abs.to_string_lossy().into_owned()),
+    };
+    let text = spec_text::render(&setup, &gait, &robot.name, dof, &urdf_path, &urdf.display().to_string());
 
     // The spec must load back, as written, from where it will be.
     let name_for_errors = match target {
@@ -161,7 +168,7 @@ pub fn run(urdf: &Path, out: Option<&Path>, force: bool) -> Result<String, InitE
         .map_err(|e| InitError::Invalid { urdf: urdf.to_owned(), source: Box::new(e) })?;
 
     let Some(path) = target else { return Ok(text) };
-    write_atomically(path, &folder, text.as_bytes())?;
+    write_atomically(path, &folder, text.as_bytes(), force)?;
     Ok(format!(
         "wrote {}: a starter gait for {} (z0 {} m, S {} m, D {} m, T {} s); run it with: egait run {}\n",
         path.display(),
@@ -174,9 +181,11 @@ pub fn run(urdf: &Path, out: Option<&Path>, force: bool) -> Result<String, InitE
     ))
 }
 
-/// Writes `bytes` to a temporary file beside `path`, then renames it over `path`: a reader
-/// sees the old file or the whole new one, never half of it.
-fn write_atomically(path: &Path, folder: &Path, bytes: &[u8]) -> Result<(), InitError> {
+/// Writes `bytes` to a temporary file beside `path`, then moves it onto `path`: a reader
+/// sees the old file or the whole new one, never half of it. With `force` the move is a
+/// rename over `path`; without, a hard link, which fails if `path` exists (a file created
+/// since the first check is never replaced: the check and the move are one step).
+fn write_atomically(path: &Path, folder: &Path, bytes: &[u8], force: bool) -> Result<(), InitError> {
     let name = path.file_name().unwrap_or_default().to_string_lossy();
     let tmp = folder.join(format!(".{name}.egait-init-{}.tmp", std::process::id()));
     let io = |action, source| InitError::Io { path: tmp.clone(), action, source };
@@ -189,16 +198,36 @@ fn write_atomically(path: &Path, folder: &Path, bytes: &[u8]) -> Result<(), Init
         f.write_all(bytes).map_err(|e| io("write", e))?;
         f.sync_all().map_err(|e| io("sync", e))?;
         drop(f);
-        std::fs::rename(&tmp, path).map_err(|source| InitError::Io {
+        if force {
+            return std::fs::rename(&tmp, path).map_err(|source| InitError::Io {
+                path: path.to_owned(),
+                action: "rename the temporary file onto",
+                source,
+            });
+        }
+        move_without_replacing(&tmp, path)
+    })();
+    // The temporary file goes in every case (after a hard link, `path` holds the data).
+    let _ = std::fs::remove_file(&tmp);
+    result
+}
+
+/// Links `tmp` at `path` unless `path` exists, atomically. On a file system without hard
+/// links (FAT, some network mounts) it falls back to a check then a rename, which a file
+/// created in between could lose to; the message of the check says so if it fires.
+fn move_without_replacing(tmp: &Path, path: &Path) -> Result<(), InitError> {
+    match std::fs::hard_link(tmp, path) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
+            Err(InitError::Exists { path: path.to_owned() })
+        }
+        Err(_) if path.symlink_metadata().is_ok() => Err(InitError::Exists { path: path.to_owned() }),
+        Err(_) => std::fs::rename(tmp, path).map_err(|source| InitError::Io {
             path: path.to_owned(),
             action: "rename the temporary file onto",
             source,
-        })
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
+        }),
     }
-    result
 }
 
 #[cfg(test)]
@@ -212,5 +241,27 @@ mod tests {
         assert_eq!(rel, "../../b/robots/r.urdf");
         assert_eq!(relative_to(Path::new("/a/r.urdf"), Path::new("/a")), "r.urdf");
         assert_eq!(relative_to(Path::new("/work/r.urdf"), Path::new("/tmp/x")), "/work/r.urdf");
+    }
+
+    #[test]
+    fn without_force_an_existing_target_is_never_replaced() {
+        // Proves the last step is a no-replace move: a file created after the early
+        // existence check (here: before the write) is kept, the error is `Exists`, and no
+        // temporary file is left; with `force` the same call replaces it.
+        let dir = std::env::temp_dir().join(format!("egait-init-noreplace-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let target = dir.join("spec.ron");
+        std::fs::write(&target, "theirs").unwrap();
+        let e = write_atomically(&target, &dir, b"ours", false).unwrap_err();
+        assert!(matches!(e, InitError::Exists { .. }), "{e}");
+        assert_eq!(std::fs::read_to_string(&target).unwrap(), "theirs");
+        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1, "no temporary file left");
+        write_atomically(&target, &dir, b"ours", true).unwrap();
+        assert_eq!(std::fs::read_to_string(&target).unwrap(), "ours");
+        std::fs::remove_file(&target).unwrap();
+        write_atomically(&target, &dir, b"new", false).unwrap();
+        assert_eq!(std::fs::read_to_string(&target).unwrap(), "new");
+        assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1, "no temporary file left");
+        std::fs::remove_dir_all(&dir).ok();
     }
 }

@@ -53,6 +53,29 @@ pub enum SetupError {
         /// Its z axis in the root frame.
         z_axis: [f64; 3],
     },
+    /// A sole's x axis does not point forward (DESIGN: soles have z up and x forward, so
+    /// the other foot is beside it, along y): the sides and the step direction would be
+    /// wrong.
+    #[error(
+        "the sole `{sole}` has its x axis {x_axis:?} (root frame) not forward: {reason}; the gait needs soles with z up and x forward (the feet side by side along their y): add a sole frame (a fixed child link of each foot, z up, x forward) to the URDF and name it in `soles`"
+    )]
+    SoleNotForward {
+        /// The sole's link.
+        sole: String,
+        /// Its x axis in the root frame.
+        x_axis: [f64; 3],
+        /// What shows it.
+        reason: String,
+    },
+    /// The CoM is not above the soles with straight legs: no CoM height can be chosen
+    /// below it.
+    #[error(
+        "with straight legs (the zero pose) the CoM is {height:?} m above the soles, not a positive height: no walking height lies below it; the URDF's zero pose must stand the robot upright on its soles"
+    )]
+    ComNotAboveSoles {
+        /// The straight-leg CoM height \[m\].
+        height: f64,
+    },
     /// The two legs do not meet at a body above both feet.
     #[error("the feet `{left}` and `{right}` hang from each other: no pelvis between them")]
     NoPelvis {
@@ -436,6 +459,83 @@ fn sole_on_foot(zp: &ZeroPose, body: usize) -> Result<Sole, SetupError> {
     })
 }
 
+/// The x axes of soles in a pair within this of each other (cosine of about 10 degrees).
+const SAME_HEADING: f64 = 0.985;
+
+/// Refuses soles whose x axis is not forward: the two x axes must agree, and each sole
+/// must see the other beside it (more along its y than along its x), as feet stand side by
+/// side at the zero pose. A sole yawed by 90 degrees fails the second test; one foot
+/// turned against the other fails the first.
+fn soles_face_forward(a: &Sole, b: &Sole) -> Result<(), SetupError> {
+    let (xa, xb) = (a.pose.rot.column(0), b.pose.rot.column(0));
+    if xa.dot(xb) < SAME_HEADING {
+        return Err(SetupError::SoleNotForward {
+            sole: b.link.clone(),
+            x_axis: xb.0,
+            reason: format!(
+                "it is {:.0} degrees from the x axis of the other sole `{}`, {:?}",
+                xa.dot(xb).clamp(-1.0, 1.0).acos().to_degrees(),
+                a.link,
+                xa.0
+            ),
+        });
+    }
+    for (this, other) in [(a, b), (b, a)] {
+        let d = this.pose.act_inv_point(other.pose.trans);
+        if d.y().abs() <= d.x().abs() {
+            return Err(SetupError::SoleNotForward {
+                sole: this.link.clone(),
+                x_axis: this.pose.rot.column(0).0,
+                reason: format!(
+                    "the other sole `{}` is at ({:.4}, {:.4}) m in its axes, ahead or behind rather than beside it",
+                    other.link,
+                    d.x(),
+                    d.y()
+                ),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Marks the URDF links on the tree path between the links named `a` and `b` (both
+/// included), by link index; all false when either is not a link.
+fn urdf_path_between(robot: &UrdfRobot, a: &str, b: &str) -> Vec<bool> {
+    let mut parent = vec![None; robot.links.len()];
+    for joint in &robot.joints {
+        if let Some(slot) = parent.get_mut(joint.child) {
+            *slot = Some(joint.parent);
+        }
+    }
+    // Each link's way up to the root (bounded by the link count against malformed trees).
+    let up = |from: usize| {
+        let mut marks = vec![false; robot.links.len()];
+        let mut link = Some(from);
+        for _ in 0..=robot.links.len() {
+            let Some(l) = link else { break };
+            marks[l] = true;
+            link = parent[l];
+        }
+        marks
+    };
+    let (Some(a), Some(b)) = (robot.link_index(a), robot.link_index(b)) else {
+        return vec![false; robot.links.len()];
+    };
+    let (from_a, from_b) = (up(a), up(b));
+    // The path: links above exactly one of the two, and the lowest common ancestor.
+    let mut on_path: Vec<bool> = from_a.iter().zip(&from_b).map(|(x, y)| x != y).collect();
+    let mut link = Some(a);
+    for _ in 0..=robot.links.len() {
+        let Some(l) = link else { break };
+        if from_b[l] {
+            on_path[l] = true;
+            break;
+        }
+        link = parent[l];
+    }
+    on_path
+}
+
 /// Half the smaller side of the hull's bounding box: a bound on its inradius, to scale a
 /// margin by.
 fn hull_inradius_bound(hull: &[(f64, f64)]) -> f64 {
@@ -644,6 +744,7 @@ pub fn analyse(robot: &UrdfRobot) -> Result<RobotSetup, SetupError> {
             (sole_on_foot(&zp, fa)?, sole_on_foot(&zp, fb)?, fa, fb)
         }
     };
+    soles_face_forward(&a, &b)?;
     // Left is the sole at +y of the other, in that other's axes (what the gait needs).
     let (mut left_body, mut right_body) = (a_body, b_body);
     if b.pose.act_inv_point(a.pose.trans).y() < 0.0 {
@@ -661,10 +762,16 @@ pub fn analyse(robot: &UrdfRobot) -> Result<RobotSetup, SetupError> {
     if pelvis_body == left_body || pelvis_body == right_body {
         return Err(SetupError::NoPelvis { left: left.link.clone(), right: right.link.clone() });
     }
-    let pelvis = zp
-        .links_of(pelvis_body)
-        .max_by(|&x, &y| robot.links[x].inertia.mass.total_cmp(&robot.links[y].inertia.mass))
-        .map_or_else(|| m.body_names[pelvis_body].clone(), |l| robot.links[l].name.clone());
+    // Of the links welded into that body, the one on the URDF path between the soles
+    // (what a reader expects and what `spec::validate` names), else the heaviest.
+    let on_path = urdf_path_between(robot, &left.link, &right.link);
+    let heaviest = |links: &mut dyn Iterator<Item = usize>| {
+        links.max_by(|&x, &y| robot.links[x].inertia.mass.total_cmp(&robot.links[y].inertia.mass))
+    };
+    let pelvis =
+        heaviest(&mut zp.links_of(pelvis_body).filter(|&l| on_path.get(l).copied().unwrap_or(false)))
+            .or_else(|| heaviest(&mut zp.links_of(pelvis_body)))
+            .map_or_else(|| m.body_names[pelvis_body].clone(), |l| robot.links[l].name.clone());
     let legs =
         Sides { left: leg_chain(m, pelvis_body, left_body), right: leg_chain(m, pelvis_body, right_body) };
     for (leg, chain) in [("left", &legs.left), ("right", &legs.right)] {
@@ -755,6 +862,50 @@ mod tests {
         assert_eq!((pair("LHipRoll").twin.as_str(), pair("LHipRoll").sign), ("RHipRoll", -1.0));
         assert_eq!(pair("LKneePitch").sign, 1.0);
         assert!(s.geometric_pairs().is_empty(), "ROMEO's names pair every joint");
+    }
+
+    /// ROMEO with `edit` applied to its URDF text (which must contain `from`).
+    fn romeo_with(from: &str, to: &str) -> UrdfRobot {
+        assert!(ROMEO_URDF.contains(from), "{from:?} not in ROMEO");
+        UrdfRobot::from_str(&ROMEO_URDF.replacen(from, to, 1)).unwrap()
+    }
+
+    #[test]
+    fn the_pelvis_is_the_link_of_its_body_on_the_path_between_the_soles() {
+        // Proves the pick prefers the link on the URDF path between the soles over a
+        // heavier link welded to the same body: ROMEO's root `base_link` (fixed above
+        // `body`) made 50 kg, and a 50 kg `battery` fixed below `body`, leave `body`.
+        let heavy = r#"<link name="base_link"><inertial><mass value="50"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>"#;
+        let s = analyse(&romeo_with(r#"<link name="base_link"/>"#, heavy)).unwrap();
+        assert_eq!(s.pelvis, "body");
+        let battery = r#"<link name="battery"><inertial><mass value="50"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
+  <joint name="battery_joint" type="fixed"><parent link="body"/><child link="battery"/><origin xyz="0 0 -0.1"/></joint>
+  <link name="base_link"/>"#;
+        let s = analyse(&romeo_with(r#"<link name="base_link"/>"#, battery)).unwrap();
+        assert_eq!(s.pelvis, "body");
+    }
+
+    #[test]
+    fn soles_whose_x_is_not_forward_are_refused() {
+        // Proves a sole frame yawed by 90 degrees (x sideways: the other foot is ahead of
+        // it, not beside it) and a single sole turned backward (the two x axes disagree)
+        // are each a SetupError naming the sole and asking for a frame with x forward,
+        // instead of a spec that fails its load-back or has its sides swapped.
+        let yawed = |text: &str, joint: &str, yaw: &str| {
+            let at = text.find(&format!("<joint name=\"{joint}\"")).unwrap();
+            let rpy = at + text[at..].find("rpy=\"0 0 0\"").unwrap();
+            format!("{}rpy=\"0 0 {yaw}\"{}", &text[..rpy], &text[rpy + 11..])
+        };
+        let both = yawed(&yawed(ROMEO_URDF, "l_sole_joint", "1.5708"), "r_sole_joint", "1.5708");
+        let e = analyse(&UrdfRobot::from_str(&both).unwrap()).unwrap_err();
+        let m = e.to_string();
+        assert!(matches!(e, SetupError::SoleNotForward { .. }), "{m}");
+        assert!(m.contains("ahead or behind rather than beside it") && m.contains("x forward"), "{m}");
+        let one = yawed(ROMEO_URDF, "r_sole_joint", "3.14159");
+        let e = analyse(&UrdfRobot::from_str(&one).unwrap()).unwrap_err();
+        let m = e.to_string();
+        assert!(matches!(e, SetupError::SoleNotForward { .. }), "{m}");
+        assert!(m.contains("180 degrees from the x axis of the other sole"), "{m}");
     }
 
     #[test]

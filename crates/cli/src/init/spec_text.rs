@@ -56,16 +56,27 @@ fn sole_reason(source: SoleSource) -> &'static str {
     }
 }
 
-/// Renders the starter spec for `setup`, its robot at `urdf` (a path relative to the spec's
-/// folder), `origin` saying where the URDF was read from.
+/// The URDF path a starter spec writes, and so what its comment says of it.
+pub enum UrdfPath {
+    /// Relative to the spec file's folder (a spec written with `-o`).
+    Relative(String),
+    /// Absolute (a spec printed to stdout: it has no folder yet).
+    Absolute(String),
+}
+
+/// Renders the starter spec for `setup`, its robot at `urdf`, `origin` saying where the
+/// URDF was read from. Free text from the URDF (its name, `origin`) is put in comments
+/// with its control characters replaced by `?`.
 pub fn render(
     setup: &RobotSetup,
     gait: &StarterGait,
     robot_name: &str,
     dof: usize,
-    urdf: &str,
+    urdf: &UrdfPath,
     origin: &str,
 ) -> String {
+    // A URDF's name is free text: a newline in it would end the comment.
+    let robot_name = robot_name.replace(char::is_control, "?");
     let mut s = String::new();
     let w = &mut s;
     let _ = writeln!(
@@ -81,8 +92,20 @@ pub fn render(
     let _ = writeln!(w, "// `egait model URDF` prints the analysis; specs/README.md documents every field.");
     let _ = writeln!(w, "// Units: SI, every angle in radians.");
     let _ = writeln!(w, "GaitSpec(");
-    let _ = writeln!(w, "    // The URDF, relative to this file's folder.");
-    let _ = writeln!(w, "    robot: Urdf({}),", string(urdf));
+    match urdf {
+        UrdfPath::Relative(p) => {
+            let _ = writeln!(w, "    // The URDF, relative to this file's folder.");
+            let _ = writeln!(w, "    robot: Urdf({}),", string(p));
+        }
+        UrdfPath::Absolute(p) => {
+            let _ = writeln!(
+                w,
+                "    // The URDF, an absolute path (printed, this spec has no folder yet); a path"
+            );
+            let _ = writeln!(w, "    // relative to the spec file's folder works too.");
+            let _ = writeln!(w, "    robot: Urdf({}),", string(p));
+        }
+    }
     let _ = writeln!(w, "    // Where the two leg chains meet: its roll, pitch and yaw are controlled.");
     let _ = writeln!(w, "    pelvis: {},", string(&setup.pelvis));
     let _ = writeln!(w, "    // The soles: {}.", sole_reason(setup.soles.left.source));
@@ -230,5 +253,20 @@ mod tests {
         assert_eq!(num(-0.0), "0.0");
         assert_eq!(num(-1e-9), "0.0");
         assert_eq!(num(-0.035), "-0.035");
+    }
+
+    #[test]
+    fn a_robot_name_with_a_newline_stays_inside_its_comment() {
+        // Proves a URDF robot name with control characters cannot end the `//` comment and
+        // inject RON: the spec still loads, and the name's newline is a `?`.
+        let robot = egait_rbd::urdf::UrdfRobot::from_str(egait_rbd::robots::ROMEO_URDF).unwrap();
+        let setup = egait_gait::setup::analyse(&robot).unwrap();
+        let gait = egait_gait::setup::starter::starter_gait(&setup, GRAVITY).unwrap();
+        let name = "romeo\nGaitSpec(\r";
+        let text = render(&setup, &gait, name, 31, &UrdfPath::Relative("r.urdf".into()), "r.urdf");
+        let first = text.lines().next().unwrap();
+        assert!(first.starts_with("// Starter gait for `romeo?GaitSpec(?`"), "{first}");
+        assert_eq!(text.matches("GaitSpec(").count(), 2, "one in the comment, one the spec:\n{text}");
+        assert!(text.lines().nth(1).is_some_and(|l| l.starts_with("//")), "{text}");
     }
 }

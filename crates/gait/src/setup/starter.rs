@@ -2,7 +2,7 @@
 //! chosen so that the periodic search converges without edits on robots from 1 m (iCub) to
 //! 1.7 m (Talos) tall. Each figure says why it is what it is.
 
-use super::RobotSetup;
+use super::{RobotSetup, SetupError};
 
 /// The CoM height of the starter gait, as a fraction of the straight-leg CoM height: the
 /// knees stay bent (a straight knee is a singular IK), with room for the stance leg to reach
@@ -39,18 +39,24 @@ fn round_to(v: f64, step: f64) -> f64 {
     (v / step).round() * step
 }
 
-/// The starter gait of `setup` for gravity `g` \[m/s^2\].
-pub fn starter_gait(setup: &RobotSetup, g: f64) -> StarterGait {
+/// The starter gait of `setup` for gravity `g` \[m/s^2\]; refused when the straight-leg
+/// CoM height is not a positive finite number (a robot upside down or below its soles at
+/// the zero pose): no CoM height can be scaled from it.
+pub fn starter_gait(setup: &RobotSetup, g: f64) -> Result<StarterGait, SetupError> {
+    let straight = setup.straight_leg_com_height;
+    if !(straight.is_finite() && straight > 0.0) {
+        return Err(SetupError::ComNotAboveSoles { height: straight });
+    }
     let com_height = (COM_HEIGHT_RATIO * setup.straight_leg_com_height * 1000.0).floor() / 1000.0;
     let leg = setup.leg_length.max(0.1);
     let time_constant = (com_height / g).sqrt();
-    StarterGait {
+    Ok(StarterGait {
         com_height,
         width: round_to(setup.foot_separation, 0.001),
         length: round_to(LENGTH_PER_LEG * leg, 0.01).max(0.02),
         duration: round_to(DURATION_PER_TIME_CONSTANT * time_constant, 0.05).max(0.2),
         swing_height: round_to(SWING_PER_LEG * leg, 0.005).max(0.01),
-    }
+    })
 }
 
 #[cfg(test)]
@@ -64,11 +70,25 @@ mod tests {
         // Proves the scaling gives a gait of the paper's order on ROMEO (Case I: z0 0.65 m,
         // S 0.3 m, T 0.5 s, hz 0.05 m), with the CoM below the straight-leg height.
         let s = analyse(&UrdfRobot::from_str(ROMEO_URDF).unwrap()).unwrap();
-        let g = starter_gait(&s, 9.81);
+        let g = starter_gait(&s, 9.81).unwrap();
         assert!(g.com_height < s.straight_leg_com_height && g.com_height > 0.6, "{g:?}");
         assert!(g.length > 0.05 && g.length <= 0.3, "{g:?}");
         assert!(g.duration >= 0.4 && g.duration <= 1.0, "{g:?}");
         assert!(g.swing_height >= 0.01 && g.swing_height <= 0.06, "{g:?}");
         assert!((g.width - s.foot_separation).abs() <= 5e-4);
+    }
+
+    #[test]
+    fn a_com_not_above_the_soles_is_a_setup_error() {
+        // Proves a straight-leg CoM height that is zero, negative or not finite (a robot
+        // whose zero pose stands it on its head) is a SetupError, not a spec that fails its
+        // own load-back.
+        let mut s = analyse(&UrdfRobot::from_str(ROMEO_URDF).unwrap()).unwrap();
+        for h in [0.0, -0.7, f64::NAN, f64::INFINITY] {
+            s.straight_leg_com_height = h;
+            let e = starter_gait(&s, 9.81).unwrap_err();
+            assert!(matches!(e, SetupError::ComNotAboveSoles { .. }), "{e}");
+            assert!(e.to_string().contains("not a positive height"), "{e}");
+        }
     }
 }
