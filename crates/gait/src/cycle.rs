@@ -188,8 +188,10 @@ impl SearchError {
 }
 
 /// The wall-clock budget of a search (`solver.time_budget`), checked cheaply (one clock
-/// read) between Newton iterations, trial points, Jacobian columns, shooting segments and
-/// continuation stages.
+/// read) between Newton iterations, trial points, Jacobian columns and continuation stages.
+/// A residual evaluation ([`Cycle::residual`]: every step's shooting segments integrated)
+/// is not interrupted, so a search ends at most one residual evaluation (or one Jacobian
+/// column) after its budget.
 ///
 /// ```
 /// use egait_gait::cycle::Budget;
