@@ -32,7 +32,8 @@ pub const MAX_SEGMENTS: usize = 1000;
 ///
 /// Returns the warnings: `impact: true` with a cycloid swing (which lands with zero velocity:
 /// no impact), fields a cycloid swing ignores, upper-body targets outside the URDF's limits,
-/// durations that are no whole number of sample periods.
+/// durations that are no whole number of sample periods, a desired ZMP inside the sole but
+/// closer to its edge than `zmp_margin` (refused instead with `fail_on.zmp_outside`).
 pub fn validate(
     spec: &GaitSpec,
     robot: &UrdfRobot,
