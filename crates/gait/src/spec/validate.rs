@@ -32,7 +32,8 @@ pub const MAX_SEGMENTS: usize = 1000;
 ///
 /// Returns the warnings: `impact: true` with a cycloid swing (which lands with zero velocity:
 /// no impact), fields a cycloid swing ignores, upper-body targets outside the URDF's limits,
-/// durations that are no whole number of sample periods.
+/// durations that are no whole number of sample periods, a desired ZMP inside the sole but
+/// closer to its edge than `zmp_margin` (refused instead with `fail_on.zmp_outside`).
 pub fn validate(
     spec: &GaitSpec,
     robot: &UrdfRobot,
@@ -49,9 +50,9 @@ pub fn validate(
     check.robot_defaults(spec, robot)?;
     check.robot_names(spec, robot)?;
     check.foot_yaw(spec)?;
-    let joints = robot.joints.iter().filter(|j| j.kind != JointType::Fixed).count();
-    check.cost(spec, joints, joints + 1)?;
     let facts = check.structure(spec, robot)?;
+    // The cost from the model the run builds: the same figures `egait check` prints.
+    check.cost(spec, facts.joints, facts.bodies)?;
     check.reach(spec, &facts)?;
     check.limit_warnings(spec, robot);
     check.sampling_warnings(spec);
