@@ -95,7 +95,7 @@ pub fn check(path: &Path) -> Result<String, CliError> {
     );
     let _ = writeln!(s, "periodicity by {:?}, tolerance {:e}", spec.solver.symmetry, spec.solver.tolerance);
     for w in &warnings {
-        let _ = writeln!(s, "warning: {w}");
+        let _ = writeln!(s, "{w}");
     }
     Ok(s)
 }

@@ -26,7 +26,7 @@ pub fn run(spec: Option<&Path>, out: Option<&Path>, quiet: bool) -> Result<Strin
     if !quiet {
         for w in &warnings {
             progress.finish();
-            eprintln!("warning: {w}");
+            eprintln!("{w}");
         }
     }
     let dir = out.map_or_else(|| PathBuf::from("out").join(&name), Path::to_owned);
