@@ -32,6 +32,7 @@ pub mod search;
 pub mod setup;
 pub mod spec;
 pub mod symmetry;
+mod tree_path;
 pub mod walk;
 
 pub use result::{

@@ -24,6 +24,7 @@ pub mod footprint;
 pub mod starter;
 
 use crate::symmetry::{Mirror, SymmetryError, mirror_name};
+use crate::tree_path;
 use egait_rbd::urdf::UrdfRobot;
 use egait_rbd::{Data, Model, RbdError, Rooting, Se3, Vec3, center_of_mass, forward_kinematics, frame_pose};
 use footprint::{CONTACT_TOLERANCE, centroid, convex_hull, inertia_box, inside_distance, shape_points};
@@ -501,37 +502,12 @@ fn soles_face_forward(a: &Sole, b: &Sole) -> Result<(), SetupError> {
 /// Marks the URDF links on the tree path between the links named `a` and `b` (both
 /// included), by link index; all false when either is not a link.
 fn urdf_path_between(robot: &UrdfRobot, a: &str, b: &str) -> Vec<bool> {
-    let mut parent = vec![None; robot.links.len()];
-    for joint in &robot.joints {
-        if let Some(slot) = parent.get_mut(joint.child) {
-            *slot = Some(joint.parent);
-        }
-    }
-    // Each link's way up to the root (bounded by the link count against malformed trees).
-    let up = |from: usize| {
-        let mut marks = vec![false; robot.links.len()];
-        let mut link = Some(from);
-        for _ in 0..=robot.links.len() {
-            let Some(l) = link else { break };
-            marks[l] = true;
-            link = parent[l];
-        }
-        marks
-    };
-    let (Some(a), Some(b)) = (robot.link_index(a), robot.link_index(b)) else {
-        return vec![false; robot.links.len()];
-    };
-    let (from_a, from_b) = (up(a), up(b));
-    // The path: links above exactly one of the two, and the lowest common ancestor.
-    let mut on_path: Vec<bool> = from_a.iter().zip(&from_b).map(|(x, y)| x != y).collect();
-    let mut link = Some(a);
-    for _ in 0..=robot.links.len() {
-        let Some(l) = link else { break };
-        if from_b[l] {
+    let mut on_path = vec![false; robot.links.len()];
+    if let (Some(a), Some(b)) = (robot.link_index(a), robot.link_index(b)) {
+        let (links, _joints) = tree_path::path(robot, &tree_path::parent_joints(robot), a, b);
+        for l in links {
             on_path[l] = true;
-            break;
         }
-        link = parent[l];
     }
     on_path
 }

@@ -27,7 +27,6 @@ mod parse;
 mod reach;
 mod source;
 mod structure;
-mod tree_path;
 pub mod types;
 mod validate;
 

@@ -6,11 +6,11 @@
 //! `run`.
 
 use super::error::SpecError;
-use super::tree_path::{parent_joints, path};
 use super::types::{GaitSpec, RobotSource, SoleFrame};
 use super::validate::{Check, num};
 use crate::robot::{RobotError, WalkingRobot};
 use crate::symmetry::SymmetryError;
+use crate::tree_path::{parent_joints, path};
 use egait_kinematics::TaskModelError;
 use egait_rbd::urdf::{JointType, UrdfRobot};
 use egait_rbd::{Data, Model, center_of_mass, forward_kinematics, frame_pose};

@@ -4,10 +4,10 @@
 use super::error::{NameKind, SpecError, SpecWarning, closest};
 use super::fields::accepted;
 use super::source::{LineCol, SourceMap, strip_bom};
-use super::tree_path::{parent_joints, path};
 use super::types::{
     GaitSpec, JointTarget, ModelKind, Phase, SoleFrame, StepSpec, SwingShape, SymmetryMethod, ZmpSpec,
 };
+use crate::tree_path::{parent_joints, path};
 use egait_rbd::urdf::{JointType, UrdfRobot};
 use std::path::Path;
 
