@@ -1,10 +1,8 @@
 //! `egait check`: parse and validate a spec, and say what would run.
 
 use crate::exit::CliError;
-use egait_gait::spec::{
-    JointTarget, ModelKind, Phase, RobotSource, SwingShape, ZmpSpec, human_bytes, load_spec, output_estimate,
-    robot_facts,
-};
+use egait_gait::problem::{JointTarget, Phase, ReducedModel, SwingShape};
+use egait_gait::spec::{RobotSource, ZmpSpec, human_bytes, load_spec, output_estimate, robot_facts};
 use std::fmt::Write;
 use std::path::Path;
 
@@ -21,8 +19,8 @@ pub fn check(path: &Path) -> Result<String, CliError> {
     let _ = writeln!(s, "{}: valid", path.display());
     let _ = writeln!(s, "gait `{name}` on {} ({robot_source}, {dof} DoF)", robot.name);
     let model = match spec.model {
-        ModelKind::Essential => "essential model",
-        ModelKind::Lip => "3D LIP (replayed on the complete model)",
+        ReducedModel::Essential => "essential model",
+        ReducedModel::Lip => "3D LIP (replayed on the complete model)",
     };
     let phase = match spec.phase {
         Phase::Time => "time-based (theta = x, y, t)",
@@ -69,9 +67,9 @@ pub fn check(path: &Path) -> Result<String, CliError> {
         }
     }
     // The spec passed validation, which built this robot already: this cannot fail.
-    let (_, facts) = robot_facts(&spec, &robot).map_err(|e| CliError::Gait {
+    let (_, facts) = robot_facts(&spec, &robot).map_err(|e| CliError::Problem {
         spec: name.clone(),
-        source: Box::new(egait_gait::run::GaitError::Robot(e)),
+        source: Box::new(egait_gait::spec::BuildError::Robot(e)),
     })?;
     let [lx, ly, _] = facts.left_sole_in_right;
     let _ = writeln!(

@@ -19,6 +19,15 @@ pub enum CliError {
     /// The gait spec is invalid.
     #[error(transparent)]
     Spec(#[from] SpecError),
+    /// The spec does not make a gait problem on its robot (the robot does not suit walking
+    /// as the spec sets it up).
+    #[error("{spec}: {source}")]
+    Problem {
+        /// The spec's name.
+        spec: String,
+        /// Why.
+        source: Box<egait_gait::spec::BuildError>,
+    },
     /// The gait could not be generated.
     #[error("{spec}: {source}")]
     Gait {
@@ -47,7 +56,7 @@ impl CliError {
             // Refused at the swap: the folder was filled with other files during the solve.
             CliError::Output(OutputError::Refused(_)) => 2,
             // A robot that does not suit the spec (legs, frames) is bad input too.
-            CliError::Gait { source, .. } if matches!(**source, GaitError::Robot(_)) => 2,
+            CliError::Problem { .. } => 2,
             CliError::Gait { .. } | CliError::Output(_) => 1,
             CliError::Init(e) => e.exit_code(),
         }

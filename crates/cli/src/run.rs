@@ -33,7 +33,11 @@ pub fn run(spec: Option<&Path>, out: Option<&Path>, quiet: bool) -> Result<Strin
     let protect: Vec<&Path> = spec_path.into_iter().collect();
     let folder = OutputFolder::prepare(&dir, &name, &protect).inspect_err(|_| progress.finish())?;
     progress.stage("finding the periodic gait and sampling it on the complete model");
-    let result = egait_gait::run::generate(&spec, &robot).map_err(|source| {
+    let problem = spec.to_problem(&robot).map_err(|source| {
+        progress.finish();
+        CliError::Problem { spec: name.clone(), source: Box::new(source) }
+    })?;
+    let result = egait_gait::run::generate(&problem).map_err(|source| {
         progress.finish();
         CliError::Gait { spec: name.clone(), source: Box::new(source) }
     })?;
@@ -51,8 +55,8 @@ fn report(name: &str, r: &GaitResult, dir: &Path, files: &[PathBuf]) -> String {
     let _ = writeln!(
         s,
         "{name}: {} model, {} phase, {} ({} DoF, {:.3} kg)",
-        r.model,
-        r.phase,
+        r.model.name(),
+        r.phase.name(),
         r.robot,
         r.joint_names.len(),
         r.mass
@@ -61,13 +65,13 @@ fn report(name: &str, r: &GaitResult, dir: &Path, files: &[PathBuf]) -> String {
         s,
         "periodic orbit: {} ({}), residual {:.2e} after {} iterations",
         if p.converged { "converged" } else { "NOT converged" },
-        p.method,
+        p.method_description(),
         p.residual,
         p.iterations
     );
-    let _ = writeln!(s, "  x-* (end of step, Sigma0)  {}", v(&p.end_state));
-    let _ = writeln!(s, "  x+* (after the exchange)   {}", v(&p.start_state));
-    let _ = writeln!(s, "  3D LIP x-* (same step)     {}", v(&r.lip_end_state));
+    let _ = writeln!(s, "  x-* (end of step, Sigma0)  {}", v(&p.end_state.to_array()));
+    let _ = writeln!(s, "  x+* (after the exchange)   {}", v(&p.start_state.to_array()));
+    let _ = writeln!(s, "  3D LIP x-* (same step)     {}", v(&r.lip_end_state.to_array()));
     let _ = writeln!(
         s,
         "ZMP: max |complete model - desired| = {:.2e} m, min margin in the sole {:.4} m",

@@ -13,8 +13,7 @@ use egait_gait::GaitResult;
 use egait_gait::spec::Draw;
 use output::animation::{animation_html, frame_indices, write_animation};
 use output::csv::write_trajectory_csv;
-use output::plots::{com_velocity_in_stance, torque_panels};
-use output::sides::{Side, is_leg_joint, split_side};
+use output::plots::torque_panels;
 use output::summary::summary_json;
 use output::write_outputs;
 use std::path::{Path, PathBuf};
@@ -176,7 +175,10 @@ mod csv {
     fn every_value_round_trips_exactly() {
         let mut r = synthetic::walk(2, 0.5, 0.05);
         // Awkward values: tiny, huge, negative zero, many digits.
-        r.samples[0].wrench = [1e-300, -2.5e-17, 1e300, -0.0, 0.1 + 0.2, std::f64::consts::PI];
+        r.samples[0].wrench = egait_gait::Wrench {
+            force: [1e-300, -2.5e-17, 1e300],
+            moment: [-0.0, 0.1 + 0.2, std::f64::consts::PI],
+        };
         let text = write(&r, "roundtrip");
         let mut lines = text.lines();
         lines.next();
@@ -195,7 +197,7 @@ mod csv {
                 .chain(s.com)
                 .chain(s.zmp)
                 .chain(s.zmp_desired)
-                .chain(s.wrench)
+                .chain(s.wrench.to_array())
                 .chain(s.q.iter().copied())
                 .chain(s.dq.iter().copied())
                 .chain(s.ddq.iter().copied())
@@ -293,7 +295,7 @@ mod summary {
         assert_eq!(p["method"], "mirror");
         assert_eq!(p["residual_history"].as_array().unwrap().len(), 4);
         assert_eq!(p["start_state"].as_array().unwrap().len(), 4);
-        assert_eq!(p["end_state"][2].as_f64().unwrap(), r.periodic.end_state[2]);
+        assert_eq!(p["end_state"][2].as_f64().unwrap(), r.periodic.end_state.velocity[0]);
         assert_eq!(v["lip_end_state"][0].as_f64().unwrap(), 0.15);
         assert_eq!(v["steps"], 2);
         assert_eq!(v["samples"], r.samples.len());
@@ -350,13 +352,13 @@ mod summary {
     #[test]
     fn numbers_round_trip_exactly() {
         let mut r = synthetic::walk(1, 0.5, 0.1);
-        r.periodic.end_state = [0.147532, 0.07544, 0.663698, 0.1 + 0.2];
+        r.periodic.end_state = [0.147532, 0.07544, 0.663698, 0.1 + 0.2].into();
         r.feasibility.zmp_max_error = 1.234567890123e-13;
         let v: Value = serde_json::from_str(&summary_json(&r, "x").unwrap()).unwrap();
         for k in 0..4 {
             assert_eq!(
                 v["periodic"]["end_state"][k].as_f64().unwrap().to_bits(),
-                r.periodic.end_state[k].to_bits()
+                r.periodic.end_state.to_array()[k].to_bits()
             );
         }
         assert_eq!(v["zmp_max_error"].as_f64().unwrap(), 1.234567890123e-13);
@@ -448,33 +450,33 @@ mod animation {
 
 mod sides {
     use super::*;
+    use egait_gait::Side;
 
     #[test]
-    fn reads_the_usual_side_spellings() {
-        let cases = [
-            ("LHipYaw", Side::Left, "HipYaw"),
-            ("RHipYaw", Side::Right, "HipYaw"),
-            ("l_hip_pitch", Side::Left, "hip_pitch"),
-            ("r_sole", Side::Right, "sole"),
-            ("leg_left_1_joint", Side::Left, "leg__1_joint"),
-            ("leg_right_1_joint", Side::Right, "leg__1_joint"),
-            ("left_knee_joint", Side::Left, "_knee_joint"),
-            ("arm_r", Side::Right, "arm"),
-            ("TrunkYaw", Side::Centre, "TrunkYaw"),
-            ("body", Side::Centre, "body"),
-            ("LinkX", Side::Centre, "LinkX"),
-            ("NeckPitch", Side::Centre, "NeckPitch"),
-        ];
-        for (name, side, stem) in cases {
-            assert_eq!(split_side(name), (side, stem.to_owned()), "{name}");
-        }
-        assert!(is_leg_joint("LKneePitch") && is_leg_joint("leg_left_3_joint") && !is_leg_joint("LElbowYaw"));
+    fn the_stick_figure_takes_its_sides_from_the_result() {
+        // The animation colours each body by the side the solver reports (from the task
+        // coordinates and the mirror), never by reading names: swap two bodies' sides in
+        // the result and the page's side string follows.
+        let mut r = synthetic::walk(1, 0.5, 0.1);
+        let left = r.body_names.iter().position(|n| n == "LKneePitch_link").unwrap_or(1);
+        r.body_sides[left] = Side::Right;
+        let html = animation_html(&r, "x");
+        let expected: String = r
+            .body_sides
+            .iter()
+            .map(|s| match s {
+                Side::Left => 'L',
+                Side::Right => 'R',
+                Side::Centre => 'C',
+            })
+            .collect();
+        assert!(html.contains(&format!("\"side\":\"{expected}\"")), "side string not {expected}");
+        assert!(expected.contains('L') && expected.contains('R') && expected.contains('C'), "{expected}");
     }
 }
 
 mod plots {
     use super::*;
-    use egait_gait::GroundPose;
 
     fn write_svg(r: &GaitResult, name: &str, tag: &str) -> String {
         let path = std::env::temp_dir().join(format!("egait-plot-{tag}-{}-{name}", std::process::id()));
@@ -604,28 +606,11 @@ mod plots {
     fn non_finite_samples_never_reach_the_svg() {
         let mut r = synthetic::walk(2, 0.5, 0.01);
         r.samples[10].com = [f64::NAN; 3];
-        r.samples[20].wrench[2] = f64::INFINITY;
+        r.samples[20].wrench.force[2] = f64::INFINITY;
         r.samples[30].tau[7] = f64::NAN;
         for name in ["top_view.svg", "com_velocity.svg", "ground_forces.svg", "torques.svg"] {
             let svg = write_svg(&r, name, "nan");
             assert!(!svg.contains("NaN") && !svg.contains("inf"), "{name}");
-        }
-    }
-
-    #[test]
-    fn com_velocity_is_exact_for_quadratic_motion_in_a_turned_stance_frame() {
-        let mut r = synthetic::walk(2, 0.5, 0.01);
-        // In each step's Sigma0 (turned by 0.4 rad): x = 0.5 t^2 + 0.2 t, y = -0.1 t.
-        for s in &mut r.samples {
-            s.sole = GroundPose { x: 1.0, y: -2.0, yaw: 0.4 };
-            let t = s.t - if s.step == 0 { 0.0 } else { 0.5 };
-            let [x, y] = s.sole.to_world([0.5 * t * t + 0.2 * t, -0.1 * t]);
-            s.com = [x, y, 0.6];
-        }
-        let v = com_velocity_in_stance(&r);
-        for (s, v) in r.samples.iter().zip(&v) {
-            let t = s.t - if s.step == 0 { 0.0 } else { 0.5 };
-            assert!((v[0] - (t + 0.2)).abs() < 1e-9 && (v[1] + 0.1).abs() < 1e-9, "t {}: {v:?}", s.t);
         }
     }
 
@@ -644,13 +629,13 @@ mod plots {
         assert_eq!(names(&panels[1].1)[3], "RKneePitch");
         assert_eq!(panels[2].1.len(), 8);
         assert!(panels[2].0.contains("8 largest of 19"), "{}", panels[2].0);
-        // Without leg names: the twelve largest, one panel, then the rest.
+        // Names play no part: the legs and their sides are the result's (the task chain and
+        // the mirror), so joints named `joint0`, `joint1`, ... give the same panels.
         let mut anonymous = r.clone();
         for (j, n) in anonymous.joint_names.iter_mut().enumerate() {
             *n = format!("joint{j}");
         }
-        let panels = torque_panels(&anonymous);
-        assert_eq!(panels[0].1.len(), 12);
-        assert!(panels[0].0.contains("largest"));
+        let same: Vec<Vec<usize>> = torque_panels(&anonymous).into_iter().map(|p| p.1).collect();
+        assert_eq!(same, panels.iter().map(|p| p.1.clone()).collect::<Vec<_>>());
     }
 }

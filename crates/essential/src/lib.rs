@@ -87,6 +87,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+mod com_state;
 pub mod desired;
 pub mod error;
 pub mod ground_wrench;
@@ -97,6 +98,7 @@ pub mod step;
 pub mod trajectory;
 pub mod zmp_path;
 
+pub use com_state::CoMState;
 pub use desired::{Abscissa, ControlledVariable, DesiredMotion, DesiredSample};
 pub use error::EssentialError;
 pub use model::{EssentialData, EssentialModel, WrenchMethod};

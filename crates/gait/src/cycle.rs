@@ -16,8 +16,8 @@
 use crate::exchange::{Exchange, ExchangeError, exchange};
 use crate::guess::{bent_knee_guess, solve_with_continuation};
 use crate::plan::{StepDef, StepPlan, plan_step};
+use crate::problem::Phase;
 use crate::robot::WalkingRobot;
-use crate::spec::Phase;
 use crate::symmetry::mirror_state;
 use egait_essential::ode::{OdeError, Options};
 use egait_essential::trajectory::TrajectoryError;

@@ -4,8 +4,8 @@
 //! step's target.
 
 use crate::exchange::PostExchange;
+use crate::problem::{DesiredZmp, Phase, Step, SwingShape};
 use crate::result::Stance;
-use crate::spec::{JointTarget, Phase, StepSpec, SwingShape, ZmpSpec};
 use crate::symmetry::Mirror;
 use egait_essential::trajectory::{CycloidAdvance, CycloidLift, Polynomial, Profile, TrajectoryError};
 use egait_essential::{Abscissa, ControlledVariable, DesiredMotion, External, StepEnd, ZmpPath};
@@ -40,7 +40,7 @@ pub struct StepDef {
     /// Landing vertical velocity \[m/s\].
     pub landing_velocity: f64,
     /// Desired ZMP, in this stance's Sigma0.
-    pub zmp: ZmpSpec,
+    pub zmp: DesiredZmp,
     /// Pelvis roll, pitch, yaw at the end \[rad\].
     pub pelvis_end: [f64; 3],
     /// End value of every joint (URDF order; only the non-leg ones are used) \[rad\].
@@ -48,42 +48,36 @@ pub struct StepDef {
 }
 
 impl StepDef {
-    /// Resolves `spec` for `stance` (mirrored through E for a left stance).
-    pub fn resolve(spec: &StepSpec, stance: Stance, phase: Phase, mirror: &Mirror, model: &Model) -> StepDef {
+    /// Resolves `step` for `stance` (mirrored through E for a left stance).
+    pub fn resolve(step: &Step, stance: Stance, phase: Phase, mirror: &Mirror, model: &Model) -> StepDef {
         let m = match stance {
             Stance::Right => 1.0,
             Stance::Left => -1.0,
         };
         let mut written = vec![0.0; model.nq()];
-        for (name, target) in &spec.upper_body {
+        for (name, target) in &step.upper_body {
             if let Ok(j) = model.joint_index(name) {
-                written[j] = match target {
-                    JointTarget::Constant(v) => *v,
-                    JointTarget::Ramp(_, end) => *end,
-                };
+                written[j] = target.end();
             }
         }
         let joint_end = if stance == Stance::Right { written } else { mirror.mirrored(&written) };
-        let zmp = match &spec.zmp {
-            ZmpSpec::Fixed(x, y) => ZmpSpec::Fixed(*x, m * y),
-            ZmpSpec::Path { x, y } => ZmpSpec::Path { x: *x, y: (m * y.0, m * y.1, m * y.2) },
-        };
+        let zmp = if stance == Stance::Right { step.zmp } else { step.zmp.mirrored() };
         StepDef {
             stance,
             phase,
-            shape: spec.swing,
-            duration: spec.duration,
-            landing: [spec.length, m * spec.width],
-            landing_yaw: wrap_angle(m * spec.foot_yaw_end),
-            com_height: spec.com_height,
-            com_bump: spec.com_bump,
-            swing_height: spec.swing_height,
-            landing_velocity: spec.landing_velocity,
+            shape: step.swing.shape,
+            duration: step.duration,
+            landing: [step.length, m * step.width],
+            landing_yaw: wrap_angle(m * step.foot_yaw),
+            com_height: step.com_height,
+            com_bump: step.com_bump,
+            swing_height: step.swing.height,
+            landing_velocity: step.swing.landing_velocity,
             zmp,
             pelvis_end: [
-                wrap_angle(m * spec.pelvis_end.0),
-                wrap_angle(spec.pelvis_end.1),
-                wrap_angle(m * spec.pelvis_end.2),
+                wrap_angle(m * step.pelvis.roll),
+                wrap_angle(step.pelvis.pitch),
+                wrap_angle(m * step.pelvis.yaw),
             ],
             joint_end,
         }
@@ -194,26 +188,45 @@ pub fn plan_step(
         variables.push(ControlledVariable { profile, abscissa });
     }
     let n_external = usize::from(def.phase == Phase::Time);
-    let zmp = match def.zmp {
-        ZmpSpec::Fixed(x, y) => ZmpPath::fixed(x, y),
-        ZmpSpec::Path { x, y } => ZmpPath {
-            x: ControlledVariable {
-                profile: Profile::Polynomial(Polynomial::cubic_hermite(s0, x.0, 0.0, s1, x.1, 0.0)?),
-                abscissa,
-            },
-            y: ControlledVariable {
-                profile: Profile::Polynomial(Polynomial::quartic_through_midpoint(
-                    s0, y.0, 0.0, sm, y.1, s1, y.2, 0.0,
-                )?),
-                abscissa,
-            },
-        },
-    };
+    let zmp = desired_zmp_path(&def.zmp, s0, s1, abscissa)?;
     let (external, end) = match def.phase {
         Phase::Time => (External::time(), StepEnd::Time(def.duration)),
         Phase::Com => (External::none(), StepEnd::ComX { x_end: s1, t_max: 4.0 * def.duration }),
     };
     Ok(StepPlan { desired: DesiredMotion { variables, n_external }, zmp, external, end, start: post.state })
+}
+
+/// The desired ZMP as a path over `[s0, s1]` of `abscissa` (section 6.3.2): a fixed point,
+/// or p_x a cubic and p_y a quartic through its mid-step value, with zero slopes at both
+/// ends.
+pub fn desired_zmp_path(
+    zmp: &DesiredZmp,
+    s0: f64,
+    s1: f64,
+    abscissa: Abscissa,
+) -> Result<ZmpPath, TrajectoryError> {
+    Ok(match *zmp {
+        DesiredZmp::Fixed { x, y } => ZmpPath::fixed(x, y),
+        DesiredZmp::Path { x, y } => ZmpPath {
+            x: ControlledVariable {
+                profile: Profile::Polynomial(Polynomial::cubic_hermite(s0, x[0], 0.0, s1, x[1], 0.0)?),
+                abscissa,
+            },
+            y: ControlledVariable {
+                profile: Profile::Polynomial(Polynomial::quartic_through_midpoint(
+                    s0,
+                    y[0],
+                    0.0,
+                    0.5 * (s0 + s1),
+                    y[1],
+                    s1,
+                    y[2],
+                    0.0,
+                )?),
+                abscissa,
+            },
+        },
+    })
 }
 
 #[cfg(test)]
@@ -249,7 +262,7 @@ mod tests {
             com_bump: 0.0,
             swing_height: 0.05,
             landing_velocity: 0.0,
-            zmp: ZmpSpec::Fixed(0.0, 0.0),
+            zmp: DesiredZmp::default(),
             pelvis_end: [0.0, 0.0, yaw],
             joint_end: q,
         };
@@ -279,11 +292,9 @@ mod tests {
         let model = Model::from_urdf_str(ROMEO_URDF, &Rooting::fixed("r_sole")).unwrap();
         let urdf = egait_rbd::UrdfRobot::from_str(ROMEO_URDF).unwrap();
         let mirror = Mirror::from_urdf(&urdf, &[]).unwrap();
-        let mut spec: StepSpec =
-            ron::from_str("(length: 0.3, width: 0.15, duration: 0.5, com_height: 0.65, swing_height: 0.05)")
-                .unwrap();
-        spec.pelvis_end = (0.0, 0.0, std::f64::consts::PI - 0.01);
-        spec.foot_yaw_end = 2.0 * std::f64::consts::PI + 0.2;
+        let mut spec = Step::new(0.3, 0.15, 0.5, 0.65, 0.05);
+        spec.pelvis.yaw = std::f64::consts::PI - 0.01;
+        spec.foot_yaw = 2.0 * std::f64::consts::PI + 0.2;
         let left = StepDef::resolve(&spec, Stance::Left, Phase::Time, &mirror, &model);
         assert!((left.pelvis_end[2] + std::f64::consts::PI - 0.01).abs() < 1e-12, "{:?}", left.pelvis_end);
         assert!((left.landing_yaw + 0.2).abs() < 1e-12, "{}", left.landing_yaw);

@@ -2,9 +2,13 @@
 //! world, and the figures that summarise it. The CLI writes these to files
 //! (`trajectory.csv`, `summary.json`, plots, animation); nothing here does I/O.
 
+use crate::problem::{Phase, ReducedModel, SearchMethod};
+pub use egait_essential::CoMState;
+
 /// Which foot is on the ground.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "spec", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "spec", serde(rename_all = "lowercase"))]
 pub enum Stance {
     /// Standing on the left sole.
     Left,
@@ -29,8 +33,66 @@ impl Stance {
     }
 }
 
+/// A side of the robot.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Side {
+    /// On the robot's left (+y).
+    Left,
+    /// On the robot's right (-y).
+    Right,
+    /// On the sagittal plane: a joint that mirrors onto itself.
+    Centre,
+}
+
+/// Where a joint is: its side, and whether it is a leg joint (a column of the 12 x 12 leg
+/// block of the task Jacobian). From the task coordinates and the mirror E, not from names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct JointSide {
+    /// The side.
+    pub side: Side,
+    /// True for a leg joint.
+    pub leg: bool,
+    /// Its mirror twin under E (itself for a central joint), URDF index.
+    pub twin: usize,
+}
+
+/// A wrench (or, in units of N s and N m s, an impulse) on a body, in a stated frame about
+/// its origin: force and moment, named so that no order of six numbers is to be remembered.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Wrench {
+    /// Force `[fx, fy, fz]` \[N\].
+    pub force: [f64; 3],
+    /// Moment `[mx, my, mz]` \[N m\].
+    pub moment: [f64; 3],
+}
+
+impl Wrench {
+    /// `[fx, fy, fz, mx, my, mz]`: the column order of `trajectory.csv`.
+    pub fn to_array(&self) -> [f64; 6] {
+        let (f, m) = (self.force, self.moment);
+        [f[0], f[1], f[2], m[0], m[1], m[2]]
+    }
+    /// The normal force `fz`.
+    pub fn normal(&self) -> f64 {
+        self.force[2]
+    }
+    /// The tangential force `|(fx, fy)|`.
+    pub fn tangential(&self) -> f64 {
+        self.force[0].hypot(self.force[1])
+    }
+}
+
+/// A pose in the world: position and unit quaternion `[w, x, y, z]`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pose {
+    /// Position \[m\].
+    pub position: [f64; 3],
+    /// Orientation, unit quaternion `[w, x, y, z]`.
+    pub quaternion: [f64; 4],
+}
+
 /// A planar pose on the ground: position and heading of a sole in the world.
-#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct GroundPose {
     /// x \[m\].
     pub x: f64,
@@ -75,13 +137,17 @@ pub struct Sample {
     pub base_quaternion: [f64; 4],
     /// CoM \[m\].
     pub com: [f64; 3],
+    /// The CoM state the reduced model integrates, in the stance-sole frame Sigma0: exact
+    /// position and velocity (the ODE state, not a difference of positions).
+    pub com_state: CoMState,
+    /// The swing sole in the world.
+    pub swing_sole: Pose,
     /// ZMP of the complete model (RNEA on q, qd, qdd) \[m\].
     pub zmp: [f64; 2],
     /// Desired ZMP \[m\].
     pub zmp_desired: [f64; 2],
-    /// Ground wrench on the stance foot in Sigma0 (the stance-sole frame), about its origin:
-    /// `[fx, fy, fz, mx, my, mz]` \[N, N m\].
-    pub wrench: [f64; 6],
+    /// Ground wrench on the stance foot in Sigma0 (the stance-sole frame), about its origin.
+    pub wrench: Wrench,
     /// Joint positions, URDF order \[rad, m\].
     pub q: Vec<f64>,
     /// Joint velocities.
@@ -118,13 +184,26 @@ pub struct PeriodicReport {
     pub iterations: usize,
     /// Residual after each iteration.
     pub residual_history: Vec<f64>,
-    /// x+* just after the exchange, Sigma0 of the first step: `[x, y, xdot, ydot]`.
-    pub start_state: [f64; 4],
+    /// x+* just after the exchange, Sigma0 of the first step.
+    pub start_state: CoMState,
     /// x-* just before the exchange, Sigma0 of the first step.
-    pub end_state: [f64; 4],
-    /// How periodicity was imposed: `"mirror"` (one step and its mirror image) or
-    /// `"two-step"` (the real left and right models).
-    pub method: String,
+    pub end_state: CoMState,
+    /// How periodicity was imposed.
+    pub method: SearchMethod,
+    /// The lambdas of the continuation's converged stages (empty when the direct search
+    /// from the LIP seed converged); the last is 1.
+    pub continuation: Vec<f64>,
+}
+
+impl PeriodicReport {
+    /// How the orbit was found, in words: the method's name, and the continuation's stages
+    /// when it needed them, e.g. `"mirror + two-step (continuation in 3 stages)"`.
+    pub fn method_description(&self) -> String {
+        match self.continuation.len() {
+            0 => self.method.name().to_owned(),
+            n => format!("{} (continuation in {n} stages)", self.method.name()),
+        }
+    }
 }
 
 /// Contact and actuation figures over every sample of the gait.
@@ -176,16 +255,20 @@ pub struct GaitResult {
     pub body_names: Vec<String>,
     /// Parent of each body (`usize::MAX` for the root), for drawing links.
     pub body_parents: Vec<usize>,
+    /// Side and role of each joint, URDF order.
+    pub joint_sides: Vec<JointSide>,
+    /// Side of each body (the side of the joint that moves it; the root body is central).
+    pub body_sides: Vec<Side>,
     /// Robot mass \[kg\].
     pub mass: f64,
-    /// `"essential"` or `"lip"`.
-    pub model: String,
-    /// `"time"` or `"com"`.
-    pub phase: String,
+    /// The reduced model.
+    pub model: ReducedModel,
+    /// The phase variable.
+    pub phase: Phase,
     /// The periodic orbit.
     pub periodic: PeriodicReport,
     /// The 3D LIP periodic state for the same (first) step.
-    pub lip_end_state: [f64; 4],
+    pub lip_end_state: CoMState,
     /// Every sample, uniform dt, both ends of every step included.
     pub samples: Vec<Sample>,
     /// Footprints of the stance soles.

@@ -2,12 +2,68 @@
 //! single-support dynamics and the task coordinates) and one free-flyer model per sole (for
 //! the impact of that foot landing), plus the mirror E.
 
-use crate::result::Stance;
-use crate::spec::{GaitSpec, SoleFrame};
+use crate::result::{JointSide, Side, Stance};
 use crate::symmetry::{Mirror, SymmetryError};
 use egait_kinematics::{TaskModel, TaskModelError};
 use egait_rbd::urdf::{JointType, UrdfJoint, UrdfLink, UrdfRobot};
-use egait_rbd::{Inertia, Model, RbdError, Rooting, Se3, Vec3};
+use egait_rbd::{Data, Inertia, Model, RbdError, Rooting, STANDARD_GRAVITY, Se3, Vec3, forward_kinematics};
+
+/// A sole frame: a URDF link or frame, or a link plus a fixed offset (many URDFs have no
+/// sole frame: the ankle link's origin sits above the ground).
+#[derive(Clone, Debug, PartialEq)]
+pub enum SoleFrame {
+    /// A URDF link (fixed child links are frames).
+    Frame(String),
+    /// A link and the sole origin's position in it \[m\] (axes of the link).
+    Offset {
+        /// The link.
+        link: String,
+        /// Position of the sole origin in the link frame \[m\].
+        xyz: [f64; 3],
+    },
+}
+
+impl SoleFrame {
+    /// The URDF link or frame `name`.
+    pub fn frame(name: &str) -> SoleFrame {
+        SoleFrame::Frame(name.to_owned())
+    }
+}
+
+/// How a URDF robot walks: its pelvis, its soles, gravity and the mirror pairs its joint
+/// names do not tell.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RobotSetup {
+    /// The link whose roll, pitch and yaw are controlled (between the legs).
+    pub pelvis: String,
+    /// The left sole.
+    pub left_sole: SoleFrame,
+    /// The right sole.
+    pub right_sole: SoleFrame,
+    /// Gravity \[m/s^2\], along -z.
+    pub gravity: f64,
+    /// Extra left/right joint pairs for the mirror E.
+    pub mirror_pairs: Vec<(String, String)>,
+}
+
+impl RobotSetup {
+    /// Pelvis `pelvis`, soles `left` and `right`, standard gravity, no extra mirror pairs.
+    pub fn new(pelvis: &str, left: SoleFrame, right: SoleFrame) -> RobotSetup {
+        RobotSetup {
+            pelvis: pelvis.to_owned(),
+            left_sole: left,
+            right_sole: right,
+            gravity: STANDARD_GRAVITY,
+            mirror_pairs: Vec::new(),
+        }
+    }
+
+    /// The embedded ROMEO ([`egait_rbd::robots::ROMEO_URDF`]): pelvis `body`, soles
+    /// `l_sole` and `r_sole`.
+    pub fn romeo() -> RobotSetup {
+        RobotSetup::new("body", SoleFrame::frame("l_sole"), SoleFrame::frame("r_sole"))
+    }
+}
 
 /// Why the robot could not be set up for walking.
 #[derive(Debug, thiserror::Error)]
@@ -46,6 +102,14 @@ pub struct WalkingRobot {
     pub mirror: Mirror,
     /// Names of the sole frames (left, right) in the models.
     pub sole_names: [String; 2],
+    /// Robot name (the URDF's).
+    pub name: String,
+    /// The URDF's root link (the base whose pose the trajectory reports).
+    pub root_link: String,
+    /// Gravity \[m/s^2\] along -z.
+    gravity: f64,
+    /// The side of each joint (URDF order) and whether it is a leg joint.
+    sides: Vec<JointSide>,
 }
 
 /// Adds a massless frame `name` to `link` at `xyz` (link axes): a sole given as link +
@@ -72,33 +136,51 @@ fn sole_name(robot: &mut UrdfRobot, sole: &SoleFrame, generated: &str) -> Result
     match sole {
         SoleFrame::Frame(name) => Ok(name.clone()),
         SoleFrame::Offset { link, xyz } => {
-            add_frame(robot, generated, link, *xyz)?;
+            add_frame(robot, generated, link, (xyz[0], xyz[1], xyz[2]))?;
             Ok(generated.to_owned())
         }
     }
 }
 
 impl WalkingRobot {
-    /// Builds the stance models for `robot` as the spec describes it (soles, pelvis, gravity,
-    /// mirror pairs).
-    pub fn new(robot: &UrdfRobot, spec: &GaitSpec) -> Result<WalkingRobot, RobotError> {
+    /// Builds the stance models of `robot` as `setup` describes it.
+    pub fn new(robot: &UrdfRobot, setup: &RobotSetup) -> Result<WalkingRobot, RobotError> {
+        let urdf = robot;
         let mut robot = robot.clone();
-        let left_sole = sole_name(&mut robot, &spec.soles.left, "egait_left_sole")?;
-        let right_sole = sole_name(&mut robot, &spec.soles.right, "egait_right_sole")?;
-        let gravity = Vec3::new(0.0, 0.0, -spec.gravity);
+        let left_sole = sole_name(&mut robot, &setup.left_sole, "egait_left_sole")?;
+        let right_sole = sole_name(&mut robot, &setup.right_sole, "egait_right_sole")?;
+        let gravity = Vec3::new(0.0, 0.0, -setup.gravity);
         let stance = |stance: Stance, sole: &str, swing: &str| -> Result<StanceModel, RobotError> {
             let mut fixed = Model::new(&robot, &Rooting::fixed(sole))?;
             fixed.gravity = gravity;
             let mut landing = Model::new(&robot, &Rooting::free_flyer(sole))?;
             landing.gravity = gravity;
-            Ok(StanceModel { stance, task: TaskModel::new(&fixed, &spec.pelvis, swing)?, landing })
+            Ok(StanceModel { stance, task: TaskModel::new(&fixed, &setup.pelvis, swing)?, landing })
         };
+        let left = stance(Stance::Left, &left_sole, &right_sole)?;
+        let mirror = Mirror::from_urdf(&robot, &setup.mirror_pairs)?;
+        let sides = joint_sides(&left.task, &mirror);
         Ok(WalkingRobot {
-            left: stance(Stance::Left, &left_sole, &right_sole)?,
+            left,
             right: stance(Stance::Right, &right_sole, &left_sole)?,
-            mirror: Mirror::from_urdf(&robot, &spec.mirror_pairs)?,
+            mirror,
             sole_names: [left_sole, right_sole],
+            name: urdf.name.clone(),
+            root_link: urdf.links[urdf.root_link].name.clone(),
+            gravity: setup.gravity,
+            sides,
         })
+    }
+
+    /// Gravity \[m/s^2\] along -z.
+    pub fn gravity(&self) -> f64 {
+        self.gravity
+    }
+
+    /// The side of every joint (URDF order), and whether it is a leg joint: from the task
+    /// coordinates and the mirror, not from the joint names.
+    pub fn joint_sides(&self) -> &[JointSide] {
+        &self.sides
     }
 
     /// The models of `stance`.
@@ -108,4 +190,36 @@ impl WalkingRobot {
             Stance::Right => &self.right,
         }
     }
+}
+
+/// Each joint's side and role. A leg joint is on the side of the sole it leads to (the left
+/// stance's task lists the left leg from the sole up, then the right leg down); any other
+/// joint with a mirror twin is on the side where it sits at the zero pose (y in the left
+/// stance sole frame, compared with its twin's); a joint that mirrors onto itself is central.
+fn joint_sides(left_stance: &TaskModel, mirror: &Mirror) -> Vec<JointSide> {
+    let model = left_stance.model();
+    let legs = left_stance.leg_joints();
+    let mut data = Data::new(model);
+    forward_kinematics(model, &mut data, &vec![0.0; model.nq()]);
+    let y_of = |j: usize| data.o_m_i[model.joints[j].body].trans.y();
+    let pelvis_body = model.frames[left_stance.pelvis()].body;
+    (0..model.nq())
+        .map(|j| {
+            let leg = legs.contains(&j);
+            let side = match leg {
+                // The stance (left) leg runs from the sole up to the pelvis: its joints move it.
+                true if model.in_subtree(model.joints[j].body, pelvis_body) => Side::Left,
+                true => Side::Right,
+                false if mirror.twin[j] == j => Side::Centre,
+                false => {
+                    if y_of(j) >= y_of(mirror.twin[j]) {
+                        Side::Left
+                    } else {
+                        Side::Right
+                    }
+                }
+            };
+            JointSide { side, leg, twin: mirror.twin[j] }
+        })
+        .collect()
 }

@@ -1,24 +1,20 @@
-//! A whole gait from a spec: the periodic orbit (or the LIP's), the output steps sampled on
-//! the complete model, the feasibility figures, and the decision whether they pass.
+//! A whole gait from a problem: the periodic orbit (or the LIP's), the output steps sampled
+//! on the complete model, the feasibility figures, and the decision whether they pass.
 
 use crate::cycle::{Cycle, CycleKind, EvaluatedStep, Infeasible, SearchError};
 use crate::feasibility::FeasibilityAccumulator;
-use crate::result::{GaitResult, PeriodicReport};
-use crate::robot::{RobotError, WalkingRobot};
+use crate::problem::{GaitProblem, ImpactModel, ReducedModel, SearchMethod};
+use crate::result::{CoMState, GaitResult, PeriodicReport, Side};
+use crate::robot::WalkingRobot;
 use crate::search::{Orbit, find_orbit, lip_periodic, step_defs, with_mirrored_step};
-use crate::spec::{GaitSpec, ModelKind, Phase};
 use crate::walk::{CoMSource, WalkError, sample_walk};
 use egait_essential::lip::LipParameters;
 use egait_essential::ode::Options;
-use egait_rbd::urdf::UrdfRobot;
 use std::time::Instant;
 
-/// Why a gait could not be generated (exit code 1 in the CLI, except `Robot`: 2).
+/// Why a gait could not be generated (exit code 1 in the CLI).
 #[derive(Debug, thiserror::Error)]
 pub enum GaitError {
-    /// The robot does not suit walking as the spec describes it.
-    #[error(transparent)]
-    Robot(#[from] RobotError),
     /// No periodic orbit.
     #[error(transparent)]
     Search(Box<SearchError>),
@@ -28,9 +24,70 @@ pub enum GaitError {
     /// Sampling failed.
     #[error("sampling the gait: {0}")]
     Walk(#[source] Box<WalkError>),
-    /// The gait violates a constraint the spec asks to enforce.
-    #[error("the gait is infeasible: {0}")]
-    Infeasible(String),
+    /// The gait violates constraints the problem enforces (every one found).
+    #[error("the gait is infeasible: {}", list(.0))]
+    Infeasible(Vec<Violation>),
+}
+
+fn list(violations: &[Violation]) -> String {
+    violations.iter().map(ToString::to_string).collect::<Vec<_>>().join("; ")
+}
+
+/// A feasibility violation of an enforced kind ([`crate::problem::Enforce`]).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum Violation {
+    /// The ZMP leaves the sole polygon (less its margin).
+    #[error("the ZMP leaves the sole polygon by {by:.4} m")]
+    ZmpOutside {
+        /// How far \[m\].
+        by: f64,
+    },
+    /// The normal force is not positive.
+    #[error("the normal force drops to {fz_min:.2} N")]
+    NormalForce {
+        /// Its minimum \[N\].
+        fz_min: f64,
+    },
+    /// The tangential force leaves the friction cone.
+    #[error("|F_tan|/F_z reaches {ratio:.3} > mu = {friction}")]
+    Friction {
+        /// Max |F_tan| / F_z.
+        ratio: f64,
+        /// mu.
+        friction: f64,
+    },
+    /// An impact is unphysical.
+    #[error(
+        "impact {index}: normal impulse {normal_impulse:.4} N s, friction ratio {friction_ratio:.3}, take-off velocity {takeoff_velocity:.4} m/s"
+    )]
+    Impact {
+        /// Which impact, from 0.
+        index: usize,
+        /// Normal impulse \[N s\].
+        normal_impulse: f64,
+        /// |tangential| / normal impulse.
+        friction_ratio: f64,
+        /// Vertical velocity of the old stance sole after the impact \[m/s\].
+        takeoff_velocity: f64,
+    },
+    /// A joint leaves its position limits.
+    #[error("joint {joint} exceeds its limits by {excess:+.4} rad")]
+    JointLimit {
+        /// The joint.
+        joint: String,
+        /// Worst excursion (signed) \[rad\].
+        excess: f64,
+    },
+    /// A torque exceeds its effort limit.
+    #[error("joint {joint} needs {torque:.2} N m > effort limit {limit}")]
+    Torque {
+        /// The joint.
+        joint: String,
+        /// Max |tau| \[N m\].
+        torque: f64,
+        /// The URDF effort limit \[N m\].
+        limit: f64,
+    },
 }
 
 impl From<SearchError> for GaitError {
@@ -51,101 +108,105 @@ impl From<WalkError> for GaitError {
     }
 }
 
-/// Generates the gait the spec describes, on `urdf`.
-pub fn generate(spec: &GaitSpec, urdf: &UrdfRobot) -> Result<GaitResult, GaitError> {
+/// Generates the gait of `problem`: its periodic orbit, the output steps sampled on the
+/// complete model, and the feasibility figures; fails when an enforced check fails.
+pub fn generate(problem: &GaitProblem) -> Result<GaitResult, GaitError> {
     let started = Instant::now();
-    let robot = WalkingRobot::new(urdf, spec)?;
-    let defs = step_defs(spec, &robot);
-    let lip = lip_periodic(&defs[0], spec.gravity).map_err(|e| SearchError::Seed(e.into()))?;
-    let ode = Options::with_tolerances(spec.solver.rtol, spec.solver.atol);
-    let (steps, periodic, sources) = match spec.model {
-        ModelKind::Essential => {
-            let orbit = find_orbit(spec, &robot)?;
-            let steps = real_steps(spec, &robot, &orbit, &ode)?;
+    let robot = problem.robot();
+    let defs = step_defs(problem);
+    let lip = lip_periodic(&defs[0], problem.gravity()).map_err(|e| SearchError::Seed(e.into()))?;
+    let solver = problem.solver();
+    let ode = Options::with_tolerances(solver.rtol, solver.atol);
+    let (steps, periodic, sources) = match problem.model() {
+        ReducedModel::Essential => {
+            let orbit = find_orbit(problem)?;
+            let steps = real_steps(problem, &orbit, &ode)?;
+            let z = &orbit.solved.z;
             let report = PeriodicReport {
                 converged: true,
                 residual: orbit.solved.residual,
                 iterations: orbit.iterations,
                 residual_history: orbit.history.clone(),
-                start_state: steps[0].plan.start,
-                end_state: [orbit.solved.z[0], orbit.solved.z[1], orbit.solved.z[2], orbit.solved.z[3]],
-                method: orbit.method.clone(),
+                start_state: CoMState::from_array(steps[0].plan.start),
+                end_state: CoMState::from_array([z[0], z[1], z[2], z[3]]),
+                method: orbit.method,
+                continuation: orbit.continuation.clone(),
             };
             let sources = vec![CoMSource::Essential; steps.len()];
             (steps, report, sources)
         }
-        ModelKind::Lip => lip_steps(spec, &robot, &ode, lip)?,
+        ReducedModel::Lip => lip_steps(problem, &ode, lip)?,
     };
     let model = robot.left.task.model();
     let names: Vec<String> = model.joint_names().map(str::to_owned).collect();
     let effort = model.joints.iter().map(|j| j.limits.map(|l| l.effort)).collect();
     let limits = model.joints.iter().map(|j| j.limits.map(|l| (l.lower, l.upper))).collect();
+    let contact = problem.contact();
     let mut feasibility =
-        FeasibilityAccumulator::new(names.clone(), effort, limits, spec.friction, spec.zmp_margin);
-    for i in 0..spec.output_steps {
+        FeasibilityAccumulator::new(names.clone(), effort, limits, contact.friction, contact.zmp_margin);
+    let sampling = problem.sampling();
+    for i in 0..sampling.steps {
         if let Some(check) = steps[i % steps.len()].exchange.impact.clone() {
             feasibility.add_impact(check);
         }
     }
-    let root_link = urdf.links[urdf.root_link].name.clone();
     let walk = sample_walk(
-        &robot,
+        robot,
         &steps,
-        spec.output_steps,
-        spec.sample_period,
-        &spec.sole_polygon,
+        sampling.steps,
+        sampling.period,
+        &contact.sole_polygon,
         &sources,
         feasibility,
-        &root_link,
+        &robot.root_link,
     )?;
     let feasibility = walk.feasibility.finish();
+    let joint_sides = robot.joint_sides().to_vec();
+    let body_sides = (0..model.n_bodies())
+        .map(|b| match model.q_index[b] {
+            usize::MAX => Side::Centre,
+            j => joint_sides[j].side,
+        })
+        .collect();
     let result = GaitResult {
-        robot: urdf.name.clone(),
+        robot: robot.name.clone(),
         joint_names: names,
         body_names: model.body_names.clone(),
         body_parents: model.parent.clone(),
+        joint_sides,
+        body_sides,
         mass: model.total_mass(),
-        model: match spec.model {
-            ModelKind::Essential => "essential".into(),
-            ModelKind::Lip => "lip".into(),
-        },
-        phase: match spec.phase {
-            Phase::Time => "time".into(),
-            Phase::Com => "com".into(),
-        },
+        model: problem.model(),
+        phase: problem.phase(),
         periodic,
-        lip_end_state: lip.1,
+        lip_end_state: CoMState::from_array(lip.1),
         samples: walk.samples,
         footprints: walk.footprints,
         feasibility,
-        steps: spec.output_steps,
+        steps: sampling.steps,
         solve_seconds: started.elapsed().as_secs_f64(),
     };
-    check_feasibility(spec, &result)?;
+    check_feasibility(problem, &result)?;
     Ok(result)
 }
 
 /// The cycle's steps, each evaluated on its real stance model: the orbit's own steps for a
 /// two-step cycle; for a mirror cycle, its step and the real step on the other foot that
 /// follows it.
-fn real_steps(
-    spec: &GaitSpec,
-    robot: &WalkingRobot,
-    orbit: &Orbit,
-    ode: &Options,
-) -> Result<Vec<EvaluatedStep>, Infeasible> {
+fn real_steps(problem: &GaitProblem, orbit: &Orbit, ode: &Options) -> Result<Vec<EvaluatedStep>, Infeasible> {
     if orbit.solved.steps.len() == 2 {
         return Ok(orbit.solved.steps.clone());
     }
-    let [first, second] = step_defs(spec, robot);
+    let robot: &WalkingRobot = problem.robot();
+    let [first, second] = step_defs(problem);
     let z = with_mirrored_step(&orbit.solved.z);
     let mut cycle = Cycle::new(
         robot,
         vec![first, second],
         None,
         CycleKind::Sequence,
-        spec.impact,
-        spec.solver.segments,
+        problem.impact() == ImpactModel::Rigid,
+        problem.solver().segments,
         *ode,
     );
     let mut r = vec![0.0; cycle.n_unknowns()];
@@ -157,21 +218,23 @@ fn real_steps(
 /// swing foot and posture, replayed on the complete model.
 #[allow(clippy::type_complexity)]
 fn lip_steps(
-    spec: &GaitSpec,
-    robot: &WalkingRobot,
+    problem: &GaitProblem,
     ode: &Options,
     lip: ([f64; 4], [f64; 4]),
 ) -> Result<(Vec<EvaluatedStep>, PeriodicReport, Vec<CoMSource>), GaitError> {
-    let defs = step_defs(spec, robot);
-    let k = spec.solver.segments;
-    let mut cycle = Cycle::new(robot, defs.to_vec(), None, CycleKind::Sequence, spec.impact, k, *ode);
+    let robot = problem.robot();
+    let defs = step_defs(problem);
+    let k = problem.solver().segments;
+    let impact = problem.impact() == ImpactModel::Rigid;
+    let g = problem.gravity();
+    let mut cycle = Cycle::new(robot, defs.to_vec(), None, CycleKind::Sequence, impact, k, *ode);
     let mut z = vec![0.0; cycle.n_unknowns()];
     let mut steps = Vec::new();
     let mut sources = Vec::new();
     for (s, def) in defs.iter().enumerate() {
-        let (start, end) = lip_periodic(def, spec.gravity).map_err(|e| SearchError::Seed(e.into()))?;
+        let (start, end) = lip_periodic(def, g).map_err(|e| SearchError::Seed(e.into()))?;
         z[4 * k * s..4 * k * s + 4].copy_from_slice(&end);
-        let p = LipParameters::new(def.com_height, spec.gravity).map_err(|e| SearchError::Seed(e.into()))?;
+        let p = LipParameters::new(def.com_height, g).map_err(|e| SearchError::Seed(e.into()))?;
         sources.push(CoMSource::Lip { start, lip: p });
     }
     for (s, def) in defs.iter().enumerate() {
@@ -182,46 +245,50 @@ fn lip_steps(
         residual: 0.0,
         iterations: 0,
         residual_history: Vec::new(),
-        start_state: lip.0,
-        end_state: lip.1,
-        method: "lip closed form".into(),
+        start_state: CoMState::from_array(lip.0),
+        end_state: CoMState::from_array(lip.1),
+        method: SearchMethod::LipClosedForm,
+        continuation: Vec::new(),
     };
     Ok((steps, report, sources))
 }
 
-/// Fails the run when a violation the spec enforces occurred.
-fn check_feasibility(spec: &GaitSpec, r: &GaitResult) -> Result<(), GaitError> {
+/// Fails the run when a violation the problem enforces occurred.
+fn check_feasibility(problem: &GaitProblem, r: &GaitResult) -> Result<(), GaitError> {
     let f = &r.feasibility;
-    let mut problems = Vec::new();
-    if spec.fail_on.zmp_outside && f.zmp_min_margin < 0.0 {
-        problems.push(format!("the ZMP leaves the sole polygon by {:.4} m", -f.zmp_min_margin));
+    let enforce = problem.enforce();
+    let mu = problem.contact().friction;
+    let mut found = Vec::new();
+    if enforce.zmp_outside && f.zmp_min_margin < 0.0 {
+        found.push(Violation::ZmpOutside { by: -f.zmp_min_margin });
     }
-    if spec.fail_on.contact {
+    if enforce.contact {
         if f.fz_min <= 0.0 {
-            problems.push(format!("the normal force drops to {:.2} N", f.fz_min));
+            found.push(Violation::NormalForce { fz_min: f.fz_min });
         }
-        if f.friction_ratio_max > spec.friction {
-            problems
-                .push(format!("|F_tan|/F_z reaches {:.3} > mu = {}", f.friction_ratio_max, spec.friction));
+        if f.friction_ratio_max > mu {
+            found.push(Violation::Friction { ratio: f.friction_ratio_max, friction: mu });
         }
-        for (i, imp) in f.impacts.iter().enumerate() {
-            if imp.normal_impulse <= 0.0 || imp.friction_ratio > spec.friction || imp.takeoff_velocity < 0.0 {
-                problems.push(format!(
-                    "impact {i}: normal impulse {:.4} N s, friction ratio {:.3}, take-off velocity {:.4} m/s",
-                    imp.normal_impulse, imp.friction_ratio, imp.takeoff_velocity
-                ));
+        for (index, imp) in f.impacts.iter().enumerate() {
+            if imp.normal_impulse <= 0.0 || imp.friction_ratio > mu || imp.takeoff_velocity < 0.0 {
+                found.push(Violation::Impact {
+                    index,
+                    normal_impulse: imp.normal_impulse,
+                    friction_ratio: imp.friction_ratio,
+                    takeoff_velocity: imp.takeoff_velocity,
+                });
             }
         }
     }
-    if spec.fail_on.joint_limits {
-        for (name, excess) in &f.joint_limit_excursions {
-            problems.push(format!("joint {name} exceeds its limits by {excess:+.4} rad"));
+    if enforce.joint_limits {
+        for (joint, excess) in &f.joint_limit_excursions {
+            found.push(Violation::JointLimit { joint: joint.clone(), excess: *excess });
         }
     }
-    if spec.fail_on.torque_limits {
-        for (name, tau, limit) in &f.torque_over_limit {
-            problems.push(format!("joint {name} needs {tau:.2} N m > effort limit {limit}"));
+    if enforce.torque_limits {
+        for (joint, torque, limit) in &f.torque_over_limit {
+            found.push(Violation::Torque { joint: joint.clone(), torque: *torque, limit: *limit });
         }
     }
-    if problems.is_empty() { Ok(()) } else { Err(GaitError::Infeasible(problems.join("; "))) }
+    if found.is_empty() { Ok(()) } else { Err(GaitError::Infeasible(found)) }
 }

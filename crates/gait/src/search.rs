@@ -1,27 +1,27 @@
-//! From a spec to a periodic orbit: the steps of the cycle, the LIP seed, the mirror search
-//! and its two-step refinement on the real models.
+//! From a gait problem to a periodic orbit: the steps of the cycle, the LIP seed, the
+//! mirror search and its two-step refinement on the real models.
 
 use crate::cycle::{Budget, Cycle, CycleKind, SearchError, Solved};
-use crate::plan::StepDef;
+use crate::plan::{StepDef, desired_zmp_path};
+use crate::problem::{GaitProblem, ImpactModel, SearchMethod, SymmetryMethod};
 use crate::result::Stance;
-use crate::robot::WalkingRobot;
-use crate::spec::ZmpSpec;
-use crate::spec::{GaitSpec, SymmetryMethod};
 use crate::symmetry::mirror_state;
 use egait_essential::lip::{LipError, LipParameters, lip_periodic_step, lip_rhs};
 use egait_essential::ode::{OdeError, Options, Solution, integrate};
-use egait_essential::trajectory::Polynomial;
+use egait_essential::trajectory::TrajectoryError;
+use egait_essential::{Abscissa, ZmpPath};
 use std::convert::Infallible;
 
-/// The cycle's step definitions: `(first stance, spec.steps[0])`, then
-/// `(other stance, spec.steps[1] or its mirror of steps[0])`.
-pub fn step_defs(spec: &GaitSpec, robot: &WalkingRobot) -> [StepDef; 2] {
+/// The cycle's step definitions: `(first stance, steps[0])`, then `(other stance, steps[1]
+/// or the mirror image of steps[0])`.
+pub fn step_defs(problem: &GaitProblem) -> [StepDef; 2] {
+    let robot = problem.robot();
     let model = robot.left.task.model();
-    let first = spec.first_stance;
-    let second_spec = spec.steps.get(1).unwrap_or(&spec.steps[0]);
+    let (steps, first, phase) = (problem.steps(), problem.first_stance(), problem.phase());
+    let second = steps.get(1).unwrap_or(&steps[0]);
     [
-        StepDef::resolve(&spec.steps[0], first, spec.phase, &robot.mirror, model),
-        StepDef::resolve(second_spec, first.other(), spec.phase, &robot.mirror, model),
+        StepDef::resolve(&steps[0], first, phase, &robot.mirror, model),
+        StepDef::resolve(second, first.other(), phase, &robot.mirror, model),
     ]
 }
 
@@ -39,26 +39,6 @@ pub fn lip_periodic(
     })
 }
 
-/// The ZMP path of `def` as a function of time (the seed uses time even for virtual
-/// constraints).
-fn zmp_of_time(def: &StepDef) -> impl Fn(f64) -> [f64; 2] + use<> {
-    let t1 = def.duration;
-    let (px, py) = match def.zmp {
-        ZmpSpec::Fixed(x, y) => (None, [x, y]),
-        ZmpSpec::Path { x, y } => (
-            Some((
-                Polynomial::cubic_hermite(0.0, x.0, 0.0, t1, x.1, 0.0),
-                Polynomial::quartic_through_midpoint(0.0, y.0, 0.0, 0.5 * t1, y.1, t1, y.2, 0.0),
-            )),
-            [0.0, 0.0],
-        ),
-    };
-    move |t| match &px {
-        Some((Ok(x), Ok(y))) => [x.eval(t).value, y.eval(t).value],
-        _ => py,
-    }
-}
-
 /// The 3D LIP's periodic step for `def`'s ZMP path (fixed or moving), through the same
 /// exchange as a straight step (`x+ = x- - S`, `xdot+ = xdot-`, `y+ = D - y-`,
 /// `ydot+ = -ydot-`, D signed by the stance): the LIP is linear, so its periodic state
@@ -66,8 +46,9 @@ fn zmp_of_time(def: &StepDef) -> impl Fn(f64) -> [f64; 2] + use<> {
 /// (integrated with the ZMP path). Returns the periodic step's dense solution from t = 0.
 pub fn lip_orbit(def: &StepDef, gravity: f64, ode: &Options) -> Result<Solution<4>, SeedError> {
     let lip = LipParameters::new(def.com_height, gravity)?;
-    let zmp = zmp_of_time(def);
-    let rhs = |t: f64, s: &[f64; 4]| Ok::<_, Infallible>(lip_rhs(s, zmp(t), &lip));
+    // The seed uses time even for virtual constraints.
+    let zmp: ZmpPath = desired_zmp_path(&def.zmp, 0.0, def.duration, Abscissa::External(0))?;
+    let rhs = |t: f64, s: &[f64; 4]| Ok::<_, Infallible>(lip_rhs(s, zmp.at(&[s[0], s[1], t]), &lip));
     let t1 = def.duration;
     let particular = integrate(rhs, 0.0, [0.0; 4], t1, ode)?.final_state();
     let w = lip.omega();
@@ -92,6 +73,9 @@ pub enum SeedError {
     /// The LIP integration failed.
     #[error(transparent)]
     Ode(#[from] OdeError<Infallible>),
+    /// The desired ZMP path could not be built.
+    #[error(transparent)]
+    Zmp(#[from] TrajectoryError),
 }
 
 /// What the search found, and how.
@@ -101,8 +85,8 @@ pub struct Orbit {
     pub solved: Solved,
     /// The step definitions of the cycle.
     pub defs: Vec<StepDef>,
-    /// `"mirror"`, `"two-step"` or `"mirror + two-step"`.
-    pub method: String,
+    /// How periodicity was imposed.
+    pub method: SearchMethod,
     /// Iterations over both searches.
     pub iterations: usize,
     /// Residual history over both searches.
@@ -114,9 +98,9 @@ pub struct Orbit {
 
 impl Orbit {
     /// The orbit of one search, its iterations and history taken from it.
-    fn new(solved: Solved, defs: Vec<StepDef>, method: &str) -> Orbit {
+    fn new(solved: Solved, defs: Vec<StepDef>, method: SearchMethod) -> Orbit {
         let (iterations, history) = (solved.iterations, solved.history.clone());
-        Orbit { solved, defs, method: method.to_owned(), iterations, history, continuation: Vec::new() }
+        Orbit { solved, defs, method, iterations, history, continuation: Vec::new() }
     }
 }
 
@@ -128,26 +112,22 @@ pub fn with_mirrored_step(z: &[f64]) -> Vec<f64> {
     out
 }
 
-/// Finds the periodic orbit of the spec's steps on `robot`: directly from the LIP seed
-/// and, when that fails, by continuation from the same gait without its refinements; the
-/// whole within `spec.solver.time_budget` seconds.
-pub fn find_orbit(spec: &GaitSpec, robot: &WalkingRobot) -> Result<Orbit, SearchError> {
-    find_orbit_within(spec, robot, Budget::new(spec.solver.time_budget))
+/// Finds the periodic orbit of the problem: directly from the LIP seed and, when that
+/// fails, by continuation from the same gait without its refinements; the whole within
+/// the problem's `solver.time_budget` seconds.
+pub fn find_orbit(problem: &GaitProblem) -> Result<Orbit, SearchError> {
+    find_orbit_within(problem, Budget::new(problem.solver().time_budget))
 }
 
 /// [`find_orbit`] within `budget`.
-pub fn find_orbit_within(
-    spec: &GaitSpec,
-    robot: &WalkingRobot,
-    budget: Budget,
-) -> Result<Orbit, SearchError> {
-    let direct = match find_orbit_from(spec, robot, None, budget) {
+pub fn find_orbit_within(problem: &GaitProblem, budget: Budget) -> Result<Orbit, SearchError> {
+    let direct = match find_orbit_from(problem, None, budget) {
         Ok(orbit) => return Ok(orbit),
         // Out of time already: the continuation has not started.
         Err(e @ SearchError::OutOfTime { .. }) => return Err(e),
         Err(e) => e,
     };
-    continuation(spec, robot, budget, &direct).map_err(|failure| match failure {
+    continuation(problem, budget, &direct).map_err(|failure| match failure {
         Stop::OutOfTime { reached, best_residual, last } => SearchError::OutOfTime {
             budget: budget.seconds(),
             best_residual,
@@ -158,29 +138,6 @@ pub fn find_orbit_within(
             SearchError::Continuation { direct: Box::new(direct), reached, failed_at, last: Box::new(last) }
         }
     })
-}
-
-/// The spec with its refinements scaled by `lambda` in [0, 1]: ZMP offsets and path, CoM
-/// bump, landing velocity, landing yaw and pelvis targets. At 0 the steps keep their length,
-/// width, duration, heights and posture, with the ZMP at the stance origin: the problem
-/// closest to the LIP, where its seed works.
-pub fn scaled_spec(spec: &GaitSpec, lambda: f64) -> GaitSpec {
-    let mut s = spec.clone();
-    for step in &mut s.steps {
-        step.zmp = match step.zmp {
-            ZmpSpec::Fixed(x, y) => ZmpSpec::Fixed(lambda * x, lambda * y),
-            ZmpSpec::Path { x, y } => ZmpSpec::Path {
-                x: (lambda * x.0, lambda * x.1),
-                y: (lambda * y.0, lambda * y.1, lambda * y.2),
-            },
-        };
-        step.com_bump *= lambda;
-        step.landing_velocity *= lambda;
-        step.foot_yaw_end *= lambda;
-        step.pelvis_end =
-            (lambda * step.pelvis_end.0, lambda * step.pelvis_end.1, lambda * step.pelvis_end.2);
-    }
-    s
 }
 
 /// The lambdas of the continuation: from 0, each converged stage lengthens the increment
@@ -266,14 +223,9 @@ enum Stop {
     OutOfTime { reached: f64, best_residual: f64, last: Option<SearchError> },
 }
 
-/// Continuation in `lambda` from 0 to 1 ([`scaled_spec`], [`LambdaSchedule`]), each
-/// solution seeding the next, within `budget`.
-fn continuation(
-    spec: &GaitSpec,
-    robot: &WalkingRobot,
-    budget: Budget,
-    direct: &SearchError,
-) -> Result<Orbit, Stop> {
+/// Continuation in `lambda` from 0 to 1 (the problem with its refinements scaled by
+/// lambda, [`LambdaSchedule`]), each solution seeding the next, within `budget`.
+fn continuation(problem: &GaitProblem, budget: Budget, direct: &SearchError) -> Result<Orbit, Stop> {
     let mut seed = None;
     let mut schedule = LambdaSchedule::new();
     let (mut iterations, mut history, mut lambdas) = (0, Vec::new(), Vec::new());
@@ -294,14 +246,13 @@ fn continuation(
                 last: last_failure,
             });
         }
-        match find_orbit_from(&scaled_spec(spec, lambda), robot, seed.clone(), budget) {
+        match find_orbit_from(&problem.with_refinements_scaled(lambda), seed.clone(), budget) {
             Ok(orbit) => {
                 iterations += orbit.iterations;
                 history.extend(&orbit.history);
                 lambdas.push(lambda);
                 if schedule.converged().is_none() {
-                    let method = format!("{} (continuation in {} stages)", orbit.method, lambdas.len());
-                    return Ok(Orbit { method, iterations, history, continuation: lambdas, ..orbit });
+                    return Ok(Orbit { iterations, history, continuation: lambdas, ..orbit });
                 }
                 seed = Some(orbit.solved.z);
             }
@@ -319,42 +270,39 @@ fn continuation(
     }
 }
 
-/// One search at the spec's parameters, from `seed` (unknowns of the final cycle) or the
-/// LIP.
+/// One search at the problem's parameters, from `seed` (unknowns of the final cycle) or
+/// the LIP.
 pub fn find_orbit_from(
-    spec: &GaitSpec,
-    robot: &WalkingRobot,
+    problem: &GaitProblem,
     seed: Option<Vec<f64>>,
     budget: Budget,
 ) -> Result<Orbit, SearchError> {
-    let [first, second] = step_defs(spec, robot);
-    let ode = Options::with_tolerances(spec.solver.rtol, spec.solver.atol);
-    let g = spec.gravity;
+    let robot = problem.robot();
+    let [first, second] = step_defs(problem);
+    let solver = problem.solver();
+    let ode = Options::with_tolerances(solver.rtol, solver.atol);
+    let g = problem.gravity();
+    let impact = problem.impact() == ImpactModel::Rigid;
     let seed_of = |def: &StepDef| lip_orbit(def, g, &ode).map_err(SearchError::Seed);
     let seeds = [seed_of(&first)?, seed_of(&second)?];
     let lip_state = |k: usize, t: f64| seeds[k].state_at(t).unwrap_or_else(|_| seeds[k].final_state());
-    let (tol, max_it, k) = (spec.solver.tolerance, spec.solver.max_iterations, spec.solver.segments);
-    let two_specs = spec.steps.len() == 2;
-    let method = if two_specs { SymmetryMethod::TwoStep } else { spec.solver.symmetry };
+    let (tol, max_it, k) = (solver.tolerance, solver.max_iterations, solver.segments);
+    let two_steps = problem.steps().len() == 2;
+    let method = if two_steps { SymmetryMethod::TwoStep } else { solver.symmetry };
     let two_step = |seed: Option<Vec<f64>>| -> Result<Solved, SearchError> {
-        let mut cycle = Cycle::new(
-            robot,
-            vec![first.clone(), second.clone()],
-            None,
-            CycleKind::Sequence,
-            spec.impact,
-            k,
-            ode,
-        )
-        .with_budget(budget);
+        let mut cycle =
+            Cycle::new(robot, vec![first.clone(), second.clone()], None, CycleKind::Sequence, impact, k, ode)
+                .with_budget(budget);
         let seed = seed.unwrap_or_else(|| cycle.lip_seed(lip_state));
         cycle.solve(seed, tol, max_it)
     };
     let two_step_len = 2 * 4 * k;
     match (method, seed) {
-        (SymmetryMethod::TwoStep, seed) => Ok(Orbit::new(two_step(seed)?, vec![first, second], "two-step")),
+        (SymmetryMethod::TwoStep, seed) => {
+            Ok(Orbit::new(two_step(seed)?, vec![first, second], SearchMethod::TwoStep))
+        }
         (SymmetryMethod::MirrorThenTwoStep, Some(seed)) if seed.len() == two_step_len => {
-            Ok(Orbit::new(two_step(Some(seed))?, vec![first, second], "mirror + two-step"))
+            Ok(Orbit::new(two_step(Some(seed))?, vec![first, second], SearchMethod::MirrorThenTwoStep))
         }
         (SymmetryMethod::Mirror | SymmetryMethod::MirrorThenTwoStep, seed) => {
             let mut cycle = Cycle::new(
@@ -362,7 +310,7 @@ pub fn find_orbit_from(
                 vec![first.clone()],
                 Some(second.clone()),
                 CycleKind::Mirror,
-                spec.impact,
+                impact,
                 k,
                 ode,
             )
@@ -370,10 +318,10 @@ pub fn find_orbit_from(
             let seed = seed.unwrap_or_else(|| cycle.lip_seed(|_, t| lip_state(0, t)));
             let mirror = cycle.solve(seed, tol, max_it)?;
             if method == SymmetryMethod::Mirror {
-                return Ok(Orbit::new(mirror, vec![first], "mirror"));
+                return Ok(Orbit::new(mirror, vec![first], SearchMethod::Mirror));
             }
             let solved = two_step(Some(with_mirrored_step(&mirror.z)))?;
-            let mut orbit = Orbit::new(solved, vec![first, second], "mirror + two-step");
+            let mut orbit = Orbit::new(solved, vec![first, second], SearchMethod::MirrorThenTwoStep);
             orbit.iterations += mirror.iterations;
             orbit.history.splice(0..0, mirror.history.iter().copied());
             Ok(orbit)

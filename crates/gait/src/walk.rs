@@ -4,7 +4,7 @@
 
 use crate::cycle::{EvaluatedStep, Infeasible};
 use crate::feasibility::FeasibilityAccumulator;
-use crate::result::{Footprint, GroundPose, Sample, Stance};
+use crate::result::{CoMState, Footprint, GroundPose, Pose, Sample, Stance, Wrench};
 use crate::robot::WalkingRobot;
 use egait_essential::lip::{LipParameters, lip_closed_form};
 use egait_essential::{EssentialError, essential_rhs};
@@ -63,12 +63,12 @@ pub struct Walk {
     pub feasibility: FeasibilityAccumulator,
 }
 
-/// The sole polygon of `stance` in its Sigma0 (the spec gives the left one; the right one is
-/// its mirror image, reordered to stay counter-clockwise).
-pub fn stance_polygon(left: &[(f64, f64)], stance: Stance) -> Vec<[f64; 2]> {
+/// The sole polygon of `stance` in its Sigma0 (the problem gives the left one; the right one
+/// is its mirror image, reordered to stay counter-clockwise).
+pub fn stance_polygon(left: &[[f64; 2]], stance: Stance) -> Vec<[f64; 2]> {
     match stance {
-        Stance::Left => left.iter().map(|&(x, y)| [x, y]).collect(),
-        Stance::Right => left.iter().rev().map(|&(x, y)| [x, -y]).collect(),
+        Stance::Left => left.to_vec(),
+        Stance::Right => left.iter().rev().map(|&[x, y]| [x, -y]).collect(),
     }
 }
 
@@ -80,7 +80,7 @@ pub fn sample_walk(
     cycle_steps: &[EvaluatedStep],
     n_steps: usize,
     dt: f64,
-    sole_polygon: &[(f64, f64)],
+    sole_polygon: &[[f64; 2]],
     com_source: &[CoMSource],
     mut feasibility: FeasibilityAccumulator,
     root_link: &str,
@@ -138,8 +138,10 @@ pub fn sample_walk(
             }
             let tau = rnea(rbd_model, &mut rbd, &data.q, &data.qd, &data.qdd).to_vec();
             let w = rbd.root_wrench;
-            let wrench =
-                [w.linear.x(), w.linear.y(), w.linear.z(), w.angular.x(), w.angular.y(), w.angular.z()];
+            let wrench = Wrench {
+                force: [w.linear.x(), w.linear.y(), w.linear.z()],
+                moment: [w.angular.x(), w.angular.y(), w.angular.z()],
+            };
             let p = zmp(&w).map_err(|source| WalkError::NoContact { step: i, t, source })?;
             forward_kinematics(rbd_model, &mut rbd, &data.q);
             let com = subtree_moments(rbd_model, &mut rbd);
@@ -150,7 +152,7 @@ pub fn sample_walk(
                 p,
                 data.zmp_desired,
                 &polygon,
-                &wrench,
+                &wrench.to_array(),
                 &data.q,
                 &tau,
                 interior.then_some(swing.trans.z()),
@@ -164,6 +166,7 @@ pub fn sample_walk(
                 [x, y, v.z()]
             };
             let base_rot: Mat3 = world_rot * base.rot;
+            let swing_rot: Mat3 = world_rot * swing.rot;
             samples.push(Sample {
                 t: t_global + t,
                 step: i,
@@ -172,6 +175,8 @@ pub fn sample_walk(
                 base_position: to_world(base.trans),
                 base_quaternion: to_quaternion(&base_rot),
                 com: to_world(com),
+                com_state: CoMState::from_array(state),
+                swing_sole: Pose { position: to_world(swing.trans), quaternion: to_quaternion(&swing_rot) },
                 zmp: sole.to_world(p),
                 zmp_desired: sole.to_world(data.zmp_desired),
                 wrench,

@@ -28,9 +28,8 @@ use egait_essential::{EssentialModel, StepEnd, essential_rhs, integrate_step};
 use egait_gait::Stance::{Left, Right};
 use egait_gait::exchange::{PostExchange, exchange};
 use egait_gait::plan::plan_step;
-use egait_gait::robot::WalkingRobot;
+use egait_gait::problem::{GaitProblem, ImpactModel, Phase, SearchMethod};
 use egait_gait::search::{Orbit, find_orbit};
-use egait_gait::spec::{GaitSpec, Phase};
 use egait_gait::{GaitResult, GroundPose, mirror_state};
 use egait_rbd::Se3;
 use egait_rbd::spatial::rotation::to_rpy;
@@ -44,18 +43,22 @@ const SINGLE_SHOT_RATES: f64 = 1e-8;
 /// The re-integration is this much tighter than the spec's integrator tolerances.
 const TIGHTER: f64 = 1e-2;
 
-/// A solved gait: spec, robot, orbit.
+/// A solved gait: problem (with its robot) and orbit.
 struct Solved {
-    spec: GaitSpec,
-    robot: WalkingRobot,
+    problem: GaitProblem,
     orbit: Orbit,
 }
 
+impl Solved {
+    fn impact(&self) -> bool {
+        self.problem.impact() == ImpactModel::Rigid
+    }
+}
+
 fn solve(text: &str) -> Solved {
-    let spec = spec(text);
-    let robot = WalkingRobot::new(romeo(), &spec).expect("ROMEO walks");
+    let problem = problem(text);
     let started = std::time::Instant::now();
-    let orbit = find_orbit(&spec, &robot).unwrap_or_else(|e| panic!("no orbit: {e}"));
+    let orbit = find_orbit(&problem).unwrap_or_else(|e| panic!("no orbit: {e}"));
     println!(
         "orbit: {} in {:.3} s, {} iterations, residual {:.2e}, history {:?}",
         orbit.method,
@@ -64,22 +67,23 @@ fn solve(text: &str) -> Solved {
         orbit.solved.residual,
         orbit.history
     );
-    assert!(orbit.solved.residual <= spec.solver.tolerance, "residual {:e}", orbit.solved.residual);
-    assert!(spec.solver.tolerance <= 1e-10);
-    Solved { spec, robot, orbit }
+    let tolerance = problem.solver().tolerance;
+    assert!(orbit.solved.residual <= tolerance, "residual {:e}", orbit.solved.residual);
+    assert!(tolerance <= 1e-10);
+    Solved { problem, orbit }
 }
 
 fn generate(text: &str) -> GaitResult {
-    let spec = spec(text);
+    let problem = problem(text);
     let started = std::time::Instant::now();
-    let result = egait_gait::run::generate(&spec, romeo()).unwrap_or_else(|e| panic!("generate: {e}"));
+    let result = egait_gait::run::generate(&problem).unwrap_or_else(|e| panic!("generate: {e}"));
     println!("generate: {:.3} s, {} samples", started.elapsed().as_secs_f64(), result.samples.len());
     result
 }
 
 /// The end state e_k of cycle step k in z.
 fn end_of(s: &Solved, k: usize) -> [f64; 4] {
-    let o = 4 * s.spec.solver.segments * k;
+    let o = 4 * s.problem.solver().segments * k;
     s.orbit.solved.z[o..o + 4].try_into().unwrap()
 }
 
@@ -111,7 +115,7 @@ fn segment_wise(s: &Solved) -> [f64; 3] {
         let (t, end) = (last.t_end(), last.end_state());
         // The integrated end is the unknown e_k to the residual.
         let e = end_of(s, k);
-        let end_mismatch = match s.spec.phase {
+        let end_mismatch = match s.problem.phase() {
             Phase::Time => abs_err(&end, &e),
             Phase::Com => abs_err(&end[1..], &e[1..]).max((t - s.orbit.defs[k].duration).abs()),
         };
@@ -120,9 +124,11 @@ fn segment_wise(s: &Solved) -> [f64; 3] {
         assert!(abs_err(&step.state_at(t), &end) <= 1e-15);
         let (q, qd) = joint_state(&step.model, &step.plan.external, t, end, step.warm.last().unwrap());
         let next = (k + 1) % n;
-        let (this, other) =
-            (s.robot.stance(s.orbit.defs[k].stance), s.robot.stance(s.orbit.defs[next].stance));
-        let ex = exchange(this, other, &q, &qd, s.spec.impact).expect("exchange");
+        let (this, other) = (
+            s.problem.robot().stance(s.orbit.defs[k].stance),
+            s.problem.robot().stance(s.orbit.defs[next].stance),
+        );
+        let ex = exchange(this, other, &q, &qd, s.impact()).expect("exchange");
         let start = &steps[next].exchange.post;
         let d = [
             abs_err(&ex.post.state, &steps[next].plan.start),
@@ -148,13 +154,14 @@ struct Shot {
 }
 
 fn single_shot(s: &Solved) -> Shot {
-    let ode = Options::with_tolerances(s.spec.solver.rtol * TIGHTER, s.spec.solver.atol * TIGHTER);
+    let ode = Options::with_tolerances(s.problem.solver().rtol * TIGHTER, s.problem.solver().atol * TIGHTER);
     let defs = &s.orbit.defs;
     let n = defs.len();
     let mut post = s.orbit.solved.steps[0].exchange.post.clone();
     let mut shot = Shot { starts: vec![post.clone()], end_mismatch: Vec::new(), landings: Vec::new() };
     for k in 0..n {
-        let (this, next) = (s.robot.stance(defs[k].stance), s.robot.stance(defs[(k + 1) % n].stance));
+        let (this, next) =
+            (s.problem.robot().stance(defs[k].stance), s.problem.robot().stance(defs[(k + 1) % n].stance));
         let e = end_of(s, k);
         let plan = plan_step(&defs[k], &this.task, &post, e).expect("trajectories");
         let model =
@@ -169,7 +176,7 @@ fn single_shot(s: &Solved) -> Shot {
             StepEnd::ComX { .. } => abs_err(&end[1..], &e[1..]).max((t - defs[k].duration).abs()),
         });
         let (q, qd) = joint_state(&model, &plan.external, t, end, &data.q);
-        let ex = exchange(this, next, &q, &qd, s.spec.impact).expect("exchange");
+        let ex = exchange(this, next, &q, &qd, s.impact()).expect("exchange");
         shot.landings.push(ex.landing_pose);
         post = ex.post;
         shot.starts.push(post.clone());
@@ -208,7 +215,7 @@ fn check_repeats(name: &str, s: &Solved) -> Shot {
 #[test]
 fn case1_orbit_repeats() {
     let s = solve(CASE1);
-    assert!(s.orbit.method.contains("two-step"), "{}", s.orbit.method);
+    assert_eq!(s.orbit.method, SearchMethod::MirrorThenTwoStep);
     check_repeats("Case I", &s);
 }
 
@@ -234,7 +241,7 @@ fn case2_orbit_repeats() {
 #[test]
 fn turning_gait_returns_rotated_by_its_turning_angle() {
     let s = solve(TURN);
-    assert_eq!(s.orbit.method, "two-step");
+    assert_eq!(s.orbit.method, SearchMethod::TwoStep);
     let turn = -0.1745 + -0.1745;
     // The orbit re-integrated: back at the start after one cycle, in the new stance frame
     // (the CoM state at the start of step 2 is that of step 0, to 1e-9).
@@ -321,7 +328,7 @@ fn case1_generated_gait_matches_the_known_figures() {
     // Constant CoM height z0 on flat ground: Fz = m (g + zddot) = m g. zddot is zero up to
     // the IK's accuracy (~1e-12 m) differentiated through J_xi: we ask 1e-6 N (2.5e-9 of m g).
     let mg = r.mass * 9.81;
-    let fz = r.samples.iter().fold(0.0_f64, |m, s| m.max((s.wrench[2] - mg).abs()));
+    let fz = r.samples.iter().fold(0.0_f64, |m, s| m.max((s.wrench.normal() - mg).abs()));
     let dz = r.samples.iter().fold(0.0_f64, |m, s| m.max((s.com[2] - 0.65).abs()));
     println!(
         "[Case I] fz_min {:.9} N, m g {mg:.9} N, max |Fz - m g| {fz:.1e} N, max |z - z0| {dz:.1e} m",
@@ -353,10 +360,10 @@ fn case1_generated_gait_matches_the_known_figures() {
     // implementation lands within 0.9%.
     let paper = [0.147532, 0.075440, 0.663698, 0.189616];
     let p = &r.periodic;
-    let rel = relative_to(p.end_state, paper);
+    let rel = relative_to(p.end_state.to_array(), paper);
     println!("[Case I] x-* {:?} ({}), relative to the paper {rel:.3?}", p.end_state, p.method);
     assert!(rel.iter().all(|e| *e <= 0.01), "{rel:?}");
-    assert!(p.converged && p.residual <= 1e-10 && p.method.contains("two-step"));
+    assert!(p.converged && p.residual <= 1e-10 && p.method == SearchMethod::MirrorThenTwoStep);
 }
 
 /// Case II as generated: every impact is physical (the ground pushes, within the friction
@@ -380,7 +387,7 @@ fn case2_generated_gait_has_physical_impacts() {
     // authors' exact model).
     let paper = [0.151838, 0.075902, 0.679682, 0.190554];
     let p = &r.periodic;
-    let rel = relative_to(p.end_state, paper);
+    let rel = relative_to(p.end_state.to_array(), paper);
     println!("[Case II] x-* {:?} ({}), relative to the paper {rel:.3?}", p.end_state, p.method);
     assert!(rel.iter().all(|e| *e <= 0.025), "{rel:?}");
 }
@@ -391,10 +398,10 @@ fn case2_generated_gait_has_physical_impacts() {
 #[test]
 fn case1_mirror_orbit_is_the_two_step_orbit() {
     let mirror = solve(&CASE1.replace("steps: [", "solver: (symmetry: Mirror),\n    steps: ["));
-    assert_eq!(mirror.orbit.method, "mirror");
+    assert_eq!(mirror.orbit.method, SearchMethod::Mirror);
     assert_eq!(mirror.orbit.solved.steps.len(), 1);
     let two = solve(&CASE1.replace("steps: [", "solver: (symmetry: TwoStep),\n    steps: ["));
-    assert_eq!(two.orbit.method, "two-step");
+    assert_eq!(two.orbit.method, SearchMethod::TwoStep);
     let d0 = abs_err(&mirror.orbit.solved.z, &two.orbit.solved.z[..mirror.orbit.solved.z.len()]);
     // The second step's unknowns are the mirror images of the first's.
     let mirrored: Vec<f64> =

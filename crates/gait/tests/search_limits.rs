@@ -4,10 +4,9 @@
 
 mod common;
 
-use common::{romeo, spec};
+use common::problem;
 use egait_gait::cycle::{Budget, SearchError};
 use egait_gait::plan::plan_step;
-use egait_gait::robot::WalkingRobot;
 use egait_gait::run::{GaitError, generate};
 use egait_gait::search::{LambdaSchedule, find_orbit_within, step_defs};
 use egait_kinematics::IkError;
@@ -106,16 +105,16 @@ fn a_gait_found_by_continuation_meets_the_spec_s_own_targets() {
     // lambdas rise to exactly 1, never beyond, and the orbit's step definitions (ZMP path,
     // CoM bump, landing velocity, turn, pelvis targets) are those of the unscaled spec; each
     // converged step was planned from exactly those definitions.
-    let spec = spec(NEEDS_CONTINUATION);
-    let robot = WalkingRobot::new(romeo(), &spec).unwrap();
+    let problem = problem(NEEDS_CONTINUATION);
+    let robot = problem.robot();
     // A generous budget: the point is where the continuation ends, not how fast.
-    let orbit = find_orbit_within(&spec, &robot, Budget::new(300.0))
+    let orbit = find_orbit_within(&problem, Budget::new(300.0))
         .unwrap_or_else(|e| panic!("{}", chain(&e).join("\n  caused by: ")));
     assert!(!orbit.continuation.is_empty(), "the direct search converged: this spec proves nothing");
     assert!(orbit.continuation.iter().all(|&l| (0.0..=1.0).contains(&l)), "{:?}", orbit.continuation);
     assert!(orbit.continuation.windows(2).all(|w| w[0] < w[1]), "{:?}", orbit.continuation);
     assert_eq!(orbit.continuation.last(), Some(&1.0));
-    let defs = step_defs(&spec, &robot);
+    let defs = step_defs(&problem);
     assert_eq!(orbit.defs, defs.to_vec());
     for (k, step) in orbit.solved.steps.iter().enumerate() {
         let task = &robot.stance(defs[k].stance).task;
@@ -128,7 +127,7 @@ fn a_gait_found_by_continuation_meets_the_spec_s_own_targets() {
         let plan = plan_step(&defs[k], task, &step.exchange.post, end).unwrap();
         assert_eq!(step.plan, plan, "step {k} was not planned from the spec's own step");
     }
-    assert!(orbit.solved.residual <= spec.solver.tolerance);
+    assert!(orbit.solved.residual <= problem.solver().tolerance);
 }
 
 #[test]
@@ -137,10 +136,9 @@ fn a_search_that_cannot_succeed_ends_within_its_budget_and_says_so() {
     // budget's field, the best residual and how far the continuation got, and chaining why
     // the direct search failed. Wall time is asserted with a generous bound (budget + 15 s:
     // the final evaluation and a loaded CI machine); the real figure is in the report.
-    let spec = spec(NO_ORBIT);
-    let robot = WalkingRobot::new(romeo(), &spec).unwrap();
+    let problem = problem(NO_ORBIT);
     let started = Instant::now();
-    let err = find_orbit_within(&spec, &robot, Budget::new(2.0)).unwrap_err();
+    let err = find_orbit_within(&problem, Budget::new(2.0)).unwrap_err();
     let elapsed = started.elapsed().as_secs_f64();
     assert!(elapsed < 17.0, "{elapsed} s");
     let SearchError::OutOfTime { budget, best_residual, .. } = &err else {
@@ -159,9 +157,7 @@ fn a_search_that_cannot_succeed_ends_within_its_budget_and_says_so() {
 #[test]
 fn a_spent_budget_stops_the_search_before_the_continuation() {
     // A budget already spent stops after the seed's evaluation, with no continuation.
-    let spec = spec(common::CASE1);
-    let robot = WalkingRobot::new(romeo(), &spec).unwrap();
-    match find_orbit_within(&spec, &robot, Budget::new(0.0)) {
+    match find_orbit_within(&problem(common::CASE1), Budget::new(0.0)) {
         Err(SearchError::OutOfTime { reached: None, .. }) => {}
         other => panic!("{other:?}"),
     }
@@ -173,8 +169,7 @@ fn an_unreachable_com_height_fails_with_the_ik_s_reason_in_the_chain() {
     // it, but out of reach with the legs spread 0.3 m apart): the failure's chain reaches
     // the IK error, which names com_z and its residual, and the near-singular knee.
     let text = common::CASE1.replace("com_height: 0.65", "com_height: 0.70");
-    let spec = spec(&text);
-    let err = generate(&spec, romeo()).unwrap_err();
+    let err = generate(&problem(&text)).unwrap_err();
     assert!(matches!(err, GaitError::Search(_)), "{err}");
     let messages = chain(&err);
     let mut ik = None;

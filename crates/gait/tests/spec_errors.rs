@@ -2,6 +2,7 @@
 //! which field, what value and what would be accepted.
 
 use egait_gait::Stance;
+use egait_gait::problem::*;
 use egait_gait::spec::*;
 use std::path::{Path, PathBuf};
 
@@ -76,7 +77,7 @@ fn shipped_specs_are_the_papers_cases() {
         |step: &StepSpec, joint: &str| step.upper_body.iter().find(|(n, _)| n == joint).map(|(_, t)| *t);
 
     let case1 = load("romeo_case1.ron");
-    assert_eq!((case1.model, case1.phase, case1.impact), (ModelKind::Essential, Phase::Time, false));
+    assert_eq!((case1.model, case1.phase, case1.impact), (ReducedModel::Essential, Phase::Time, false));
     let s = &case1.steps[0];
     assert_eq!(
         (s.length, s.width, s.swing, s.zmp.clone()),
@@ -86,7 +87,7 @@ fn shipped_specs_are_the_papers_cases() {
     assert_eq!(target(s, "LElbowYaw"), Some(JointTarget::Constant(-0.05)));
 
     let lip = load("romeo_case1_lip.ron");
-    assert_eq!(lip.model, ModelKind::Lip);
+    assert_eq!(lip.model, ReducedModel::Lip);
     assert_eq!(lip.steps, case1.steps);
 
     let case2 = load("romeo_case2.ron");
@@ -507,7 +508,7 @@ fn minimal_spec_takes_the_defaults() {
     assert_eq!(spec.pelvis, "body");
     assert_eq!(spec.soles, Soles::default());
     assert_eq!((spec.friction, spec.gravity, spec.sample_period, spec.output_steps), (0.7, 9.81, 1e-3, 4));
-    assert_eq!(spec.solver, SolverSpec::default());
+    assert_eq!(spec.solver, SolverOptions::default());
     assert_eq!(spec.steps[0].foot_yaw_start, Some(0.0));
     let text = text
         .replace("foot_yaw_start: 0.0", "foot_yaw_start: Some(0.0)")

@@ -91,7 +91,7 @@ fn runs_too_large_for_memory_are_refused_with_their_cost() {
         &text,
         "output_steps: 10000",
         &[
-            "`output_steps` = 10000: 10000 output steps at 0.001 s make 5010000 samples, about 10.9 GB of memory and a 16.2 GB trajectory.csv; a run holds at most 200000 samples on this robot",
+            "`output_steps` = 10000: 10000 output steps at 0.001 s make 5010000 samples, about 11.3 GB of memory and a 16.2 GB trajectory.csv; a run holds at most 200000 samples on this robot",
             "accepted: output_steps <= 399 at sample_period 0.001 s, or sample_period >= 0.02632 s for 10000 output steps",
         ],
     );
@@ -400,9 +400,10 @@ fn a_pelvis_welded_to_the_hip_body_is_accepted_and_walks_the_same() {
         std::fs::write(dir.join("mine.ron"), &text).unwrap();
         let (spec, urdf, _) =
             load_spec(&dir.join("mine.ron")).unwrap_or_else(|e| panic!("pelvis {pelvis}: {e}"));
-        let r = egait_gait::run::generate(&spec, &urdf).unwrap_or_else(|e| panic!("pelvis {pelvis}: {e}"));
+        let problem = spec.to_problem(&urdf).unwrap_or_else(|e| panic!("pelvis {pelvis}: {e}"));
+        let r = egait_gait::run::generate(&problem).unwrap_or_else(|e| panic!("pelvis {pelvis}: {e}"));
         assert!(r.periodic.converged, "pelvis {pelvis}");
-        r.periodic.end_state
+        r.periodic.end_state.to_array()
     };
     let body = x_star("body");
     for pelvis in ["base_link", "battery"] {

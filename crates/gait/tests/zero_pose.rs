@@ -38,13 +38,13 @@ fn a_pelvis_with_x_backward_walks_like_romeo() {
     // hip yaws included (before, the turned robot's gait spun its pelvis by 180 degrees:
     // hip yaws at +-3.2 rad). Only the written base orientation differs, by the half turn.
     let spec = spec(CASE1);
-    let plain = generate(&spec, romeo()).unwrap();
-    let turned = generate(&spec, &romeo_with_backward_pelvis()).unwrap();
+    let plain = generate(&spec.to_problem(romeo()).unwrap()).unwrap();
+    let turned = generate(&spec.to_problem(&romeo_with_backward_pelvis()).unwrap()).unwrap();
     let readme = [0.146931, 0.075318, 0.663283, 0.188024];
-    for (got, want) in plain.periodic.end_state.iter().zip(readme) {
+    for (got, want) in plain.periodic.end_state.to_array().iter().zip(readme) {
         assert!((got - want).abs() < 1e-6, "x-* {:?}", plain.periodic.end_state);
     }
-    for (a, b) in plain.periodic.end_state.iter().zip(&turned.periodic.end_state) {
+    for (a, b) in plain.periodic.end_state.to_array().iter().zip(&turned.periodic.end_state.to_array()) {
         assert!(
             (a - b).abs() < 1e-9,
             "x-*: {:?} vs {:?}",

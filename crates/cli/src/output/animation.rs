@@ -20,7 +20,7 @@ use egait_gait::GaitResult;
 use std::fmt::Write;
 use std::path::Path;
 
-use super::sides::{Side, split_side};
+use egait_gait::Side;
 
 /// The largest number of frames embedded in the page.
 pub const MAX_FRAMES: usize = 2000;
@@ -151,14 +151,14 @@ fn data_json(r: &GaitResult, spec_name: &str) -> String {
     o.push_str(",\"robot\":");
     string(&mut o, &r.robot);
     o.push_str(",\"model\":");
-    string(&mut o, &r.model);
+    string(&mut o, r.model.name());
     o.push_str(",\"phase\":");
-    string(&mut o, &r.phase);
+    string(&mut o, r.phase.name());
     let _ = write!(o, ",\"steps\":{},\"samples\":{}", r.steps, r.samples.len());
     o.push_str(",\"converged\":");
     o.push_str(if r.periodic.converged { "true" } else { "false" });
     o.push_str(",\"method\":");
-    string(&mut o, &r.periodic.method);
+    string(&mut o, &r.periodic.method_description());
     o.push_str(",\"zmp_max_error\":");
     let e = r.feasibility.zmp_max_error;
     if e.is_finite() {
@@ -185,8 +185,8 @@ fn data_json(r: &GaitResult, spec_name: &str) -> String {
         }
     }
     o.push_str("],\"side\":\"");
-    for n in &r.body_names {
-        o.push(match split_side(n).0 {
+    for side in &r.body_sides {
+        o.push(match side {
             Side::Left => 'L',
             Side::Right => 'R',
             Side::Centre => 'C',

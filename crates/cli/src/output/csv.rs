@@ -96,6 +96,7 @@ fn write_row(s: &Sample, w: &mut impl Write) -> std::io::Result<()> {
     write_number(w, s.t)?;
     write!(w, ",{},{}", s.step, s.stance.name())?;
     let sole = [s.sole.x, s.sole.y, s.sole.yaw];
+    let wrench = s.wrench.to_array();
     let fixed = sole
         .iter()
         .chain(&s.base_position)
@@ -103,7 +104,7 @@ fn write_row(s: &Sample, w: &mut impl Write) -> std::io::Result<()> {
         .chain(&s.com)
         .chain(&s.zmp)
         .chain(&s.zmp_desired)
-        .chain(&s.wrench);
+        .chain(&wrench);
     for &x in fixed.chain(&s.q).chain(&s.dq).chain(&s.ddq).chain(&s.tau) {
         w.write_all(b",")?;
         write_number(w, x)?;

@@ -14,7 +14,6 @@ pub mod csv;
 pub mod folder;
 pub mod interrupt;
 pub mod plots;
-pub mod sides;
 pub mod summary;
 
 use egait_gait::GaitResult;

@@ -19,8 +19,7 @@
 //! and ZMP of at most [`MAX_TOP_VIEW_STEPS`] steps (every k-th, said in the caption).
 
 use super::OutputError;
-use super::sides::{Side, is_leg_joint, split_side};
-use egait_gait::{GaitResult, Sample};
+use egait_gait::{GaitResult, Sample, Side};
 use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
@@ -390,48 +389,15 @@ fn with_legend<'a>(area: &Area<'a>) -> (Area<'a>, Area<'a>) {
 // ---------------------------------------------------------------------------------------
 // com_velocity.svg
 
-/// The CoM velocity of every sample in its stance-sole frame (Sigma0 axes), by central
-/// differences within the step (second-order one-sided at its ends); NaN for a step of a
-/// single sample.
-pub fn com_velocity_in_stance(result: &GaitResult) -> Vec<[f64; 2]> {
-    let s = &result.samples;
-    let mut v = vec![[f64::NAN; 2]; s.len()];
-    for r in step_ranges(s) {
-        let (a, b) = (r.start, r.end - 1);
-        for k in r.clone() {
-            let d = |i: usize, j: usize, c: usize| (s[j].com[c] - s[i].com[c]) / (s[j].t - s[i].t);
-            let world = if b == a {
-                [f64::NAN; 2]
-            } else if b - a == 1 {
-                [d(a, b, 0), d(a, b, 1)]
-            } else if k == a {
-                let h = s[a + 1].t - s[a].t;
-                let f = |c: usize| (-3.0 * s[a].com[c] + 4.0 * s[a + 1].com[c] - s[a + 2].com[c]) / (2.0 * h);
-                [f(0), f(1)]
-            } else if k == b {
-                let h = s[b].t - s[b - 1].t;
-                let f = |c: usize| (3.0 * s[b].com[c] - 4.0 * s[b - 1].com[c] + s[b - 2].com[c]) / (2.0 * h);
-                [f(0), f(1)]
-            } else {
-                [d(k - 1, k + 1, 0), d(k - 1, k + 1, 1)]
-            };
-            let (sn, cs) = s[k].sole.yaw.sin_cos();
-            v[k] = [cs * world[0] + sn * world[1], -sn * world[0] + cs * world[1]];
-        }
-    }
-    v
-}
-
 /// Writes `com_velocity.svg`: xdot and ydot in Sigma0 against time (the paper's Fig. 7).
 pub fn write_com_velocity(result: &GaitResult, spec_name: &str, path: &Path) -> Result<(), OutputError> {
-    let v = com_velocity_in_stance(result);
     let px = WIDTH - LEGEND_WIDTH - Y_LABELS;
     let curve = |c: usize, label: &str, color| Curve {
         label: label.to_owned(),
         color,
         dashed: false,
         width: 2,
-        segments: time_series(result, px, |k, _| v[k][c]),
+        segments: time_series(result, px, |_, s| s.com_state.velocity[c]),
     };
     let xdot = [curve(0, "ẋ (forward)", TAB_BLUE)];
     let ydot = [curve(1, "ẏ (lateral)", TAB_ORANGE)];
@@ -471,7 +437,7 @@ pub fn write_ground_forces(result: &GaitResult, spec_name: &str, path: &Path) ->
     let weight = result.mass * 9.81;
     let t = time_range(result);
     let normal = [
-        curve("normal force F_z".into(), TAB_BLUE, false, &|s| s.wrench[2]),
+        curve("normal force F_z".into(), TAB_BLUE, false, &|s| s.wrench.normal()),
         Curve {
             label: format!("weight m g = {weight:.1} N"),
             color: BROWN,
@@ -485,8 +451,8 @@ pub fn write_ground_forces(result: &GaitResult, spec_name: &str, path: &Path) ->
         },
     ];
     let tangential = [
-        curve("tangential |F_tan|".into(), TAB_GREEN, false, &|s| s.wrench[0].hypot(s.wrench[1])),
-        curve(format!("friction limit μ F_z (μ = {mu})"), TAB_RED, true, &|s| mu * s.wrench[2]),
+        curve("tangential |F_tan|".into(), TAB_GREEN, false, &|s| s.wrench.tangential()),
+        curve(format!("friction limit μ F_z (μ = {mu})"), TAB_RED, true, &|s| mu * s.wrench.normal()),
     ];
     write_svg(path, (WIDTH, 760), |root| {
         let body =
@@ -512,10 +478,10 @@ pub fn write_ground_forces(result: &GaitResult, spec_name: &str, path: &Path) ->
 /// How many upper-body joints `torques.svg` shows (those with the largest peaks).
 pub const UPPER_BODY_SHOWN: usize = 8;
 
-/// The panels of `torques.svg`, each a caption and joints in URDF order: the leg joints (by
-/// name, see [`is_leg_joint`]), split into the left and the right leg when names tell the
-/// sides (if no name says "leg", the twelve joints with the largest peaks), then the other
-/// joints with the largest peaks (at most [`UPPER_BODY_SHOWN`]).
+/// The panels of `torques.svg`, each a caption and joints in URDF order: the left leg, the
+/// right leg (the leg joints and their sides as the solver reports them, from the task
+/// coordinates and the mirror E), then the other joints with the largest peaks (at most
+/// [`UPPER_BODY_SHOWN`]).
 pub fn torque_panels(result: &GaitResult) -> Vec<(String, Vec<usize>)> {
     let n = result.joint_names.len();
     let peak: Vec<f64> = (0..n)
@@ -529,32 +495,21 @@ pub fn torque_panels(result: &GaitResult) -> Vec<(String, Vec<usize>)> {
                 .fold(0.0, f64::max)
         })
         .collect();
-    let by_peak = |mut v: Vec<usize>, keep: usize| {
-        v.sort_by(|&a, &b| peak[b].total_cmp(&peak[a]));
-        v.truncate(keep);
-        v.sort_unstable();
-        v
-    };
-    let side = |j: usize| split_side(&result.joint_names[j]).0;
-    let mut legs: Vec<usize> = (0..n).filter(|&j| is_leg_joint(&result.joint_names[j])).collect();
-    let named = !legs.is_empty();
-    if !named {
-        legs = by_peak((0..n).collect(), 12);
-    }
+    let sides = &result.joint_sides;
+    let leg_on =
+        |side: Side| -> Vec<usize> { (0..n).filter(|&j| sides[j].leg && sides[j].side == side).collect() };
     let mut panels = Vec::new();
-    let right: Vec<usize> = legs.iter().copied().filter(|&j| side(j) == Side::Right).collect();
-    let left: Vec<usize> = legs.iter().copied().filter(|&j| side(j) != Side::Right).collect();
-    if named && !right.is_empty() && left.iter().any(|&j| side(j) == Side::Left) {
-        panels.push((format!("left leg ({} joints)", left.len()), left));
-        panels.push((format!("right leg ({} joints)", right.len()), right));
-    } else if named {
-        panels.push((format!("legs ({} joints)", legs.len()), legs.clone()));
-    } else {
-        panels.push((format!("the {} joints with the largest torques", legs.len()), legs.clone()));
+    for (name, side) in [("left", Side::Left), ("right", Side::Right)] {
+        let joints = leg_on(side);
+        if !joints.is_empty() {
+            panels.push((format!("{name} leg ({} joints)", joints.len()), joints));
+        }
     }
-    let others: Vec<usize> = (0..n).filter(|j| !legs.contains(j)).collect();
-    let total = others.len();
-    let rest = by_peak(others, UPPER_BODY_SHOWN);
+    let mut rest: Vec<usize> = (0..n).filter(|&j| !sides[j].leg).collect();
+    let total = rest.len();
+    rest.sort_by(|&a, &b| peak[b].total_cmp(&peak[a]));
+    rest.truncate(UPPER_BODY_SHOWN);
+    rest.sort_unstable();
     if !rest.is_empty() {
         let caption = if rest.len() < total {
             format!("upper body: the {} largest of {total} joints (right dashed)", rest.len())
@@ -566,30 +521,31 @@ pub fn torque_panels(result: &GaitResult) -> Vec<(String, Vec<usize>)> {
     panels
 }
 
-/// Curves for joints, coloured by joint kind (`stem`: the name without its side, the
-/// same colour for a left/right pair); the right one dashed when `dash_right`.
+/// Curves for joints, coloured by joint kind (a joint and its mirror twin share a colour);
+/// the right one dashed when `dash_right`.
 fn joint_curves(
     result: &GaitResult,
     joints: &[usize],
-    stems: &mut Vec<String>,
+    kinds: &mut Vec<usize>,
     dash_right: bool,
     px: u32,
 ) -> Vec<Curve> {
     joints
         .iter()
         .map(|&j| {
-            let (side, stem) = split_side(&result.joint_names[j]);
-            let colour = match stems.iter().position(|s| *s == stem) {
+            let side = result.joint_sides[j];
+            let kind = j.min(side.twin);
+            let colour = match kinds.iter().position(|&k| k == kind) {
                 Some(i) => i,
                 None => {
-                    stems.push(stem);
-                    stems.len() - 1
+                    kinds.push(kind);
+                    kinds.len() - 1
                 }
             };
             Curve {
                 label: result.joint_names[j].clone(),
                 color: PALETTE[colour % PALETTE.len()],
-                dashed: dash_right && side == Side::Right,
+                dashed: dash_right && side.side == Side::Right,
                 width: 2,
                 segments: time_series(result, px, |_, s| s.tau[j]),
             }
@@ -612,14 +568,14 @@ pub fn write_torques(result: &GaitResult, spec_name: &str, path: &Path) -> Resul
     }
     let panels = torque_panels(result);
     let px = WIDTH - LEGEND_WIDTH - Y_LABELS;
-    let mut stems = Vec::new();
+    let mut kinds = Vec::new();
     let last = panels.len().saturating_sub(1);
     let curves: Vec<Vec<Curve>> = panels
         .iter()
         .enumerate()
         .map(|(i, (caption, joints))| {
             let upper = i == last && caption.starts_with("upper");
-            joint_curves(result, joints, &mut stems, upper, px)
+            joint_curves(result, joints, &mut kinds, upper, px)
         })
         .collect();
     let heights: Vec<u32> = panels.iter().map(|(_, j)| (j.len() as u32 * 25 + 70).max(320)).collect();

@@ -29,7 +29,7 @@ struct Summary<'a> {
     robot: Robot<'a>,
     model: &'a str,
     phase: &'a str,
-    periodic: Periodic<'a>,
+    periodic: Periodic,
     lip_end_state: [Num; 4],
     zmp_max_error: Num,
     zmp_min_margin: Num,
@@ -54,11 +54,11 @@ struct Robot<'a> {
 }
 
 #[derive(Serialize)]
-struct Periodic<'a> {
+struct Periodic {
     converged: bool,
     residual: Num,
     iterations: usize,
-    method: &'a str,
+    method: String,
     residual_history: Vec<Num>,
     start_state: [Num; 4],
     end_state: [Num; 4],
@@ -111,18 +111,18 @@ fn summary<'a>(r: &'a GaitResult, spec_name: &'a str) -> Summary<'a> {
     Summary {
         spec: spec_name,
         robot: Robot { name: &r.robot, dof: r.joint_names.len(), mass: Num(r.mass) },
-        model: &r.model,
-        phase: &r.phase,
+        model: r.model.name(),
+        phase: r.phase.name(),
         periodic: Periodic {
             converged: p.converged,
             residual: Num(p.residual),
             iterations: p.iterations,
-            method: &p.method,
+            method: p.method_description(),
             residual_history: p.residual_history.iter().copied().map(Num).collect(),
-            start_state: nums(p.start_state),
-            end_state: nums(p.end_state),
+            start_state: nums(p.start_state.to_array()),
+            end_state: nums(p.end_state.to_array()),
         },
-        lip_end_state: nums(r.lip_end_state),
+        lip_end_state: nums(r.lip_end_state.to_array()),
         zmp_max_error: Num(f.zmp_max_error),
         zmp_min_margin: Num(f.zmp_min_margin),
         fz_min: Num(f.fz_min),

@@ -8,13 +8,13 @@
 //! ZMP near the sole origin, the "computed" one a millimetre off it) and the ground moments
 //! are set to match them; the periodic report is fake.
 
+use egait_gait::problem::{Phase, ReducedModel, SearchMethod};
 use egait_gait::{
-    Feasibility, Footprint, GaitResult, GroundPose, ImpactCheck, PeriodicReport, Sample, Stance,
+    CoMState, Feasibility, Footprint, GaitResult, GroundPose, ImpactCheck, JointSide, PeriodicReport, Pose,
+    RobotSetup, Sample, Side, Stance, WalkingRobot, Wrench,
 };
 use egait_rbd::spatial::rotation::{from_rpy, to_quaternion};
 use egait_rbd::{Data, Model, Rooting, UrdfRobot, center_of_mass, forward_kinematics, frame_pose, rnea};
-
-use crate::output::sides::split_side;
 
 /// Step length [m].
 const STEP: f64 = 0.2;
@@ -33,6 +33,13 @@ struct Romeo {
     left: Model,
     mirror: Vec<(usize, f64)>,
     index: std::collections::HashMap<String, usize>,
+    joint_sides: Vec<JointSide>,
+}
+
+/// The sides of the joints and bodies, as the solver reports them.
+struct Sides {
+    joints: Vec<JointSide>,
+    bodies: Vec<Side>,
 }
 
 impl Romeo {
@@ -45,24 +52,11 @@ impl Romeo {
         let names: Vec<String> = canonical.joints.iter().map(|j| j.name.clone()).collect();
         let index: std::collections::HashMap<String, usize> =
             names.iter().enumerate().map(|(i, n)| (n.clone(), i)).collect();
-        // The mirror: twin by name, sign flipped for roll and yaw (axis not along y).
-        let mirror = canonical
-            .joints
-            .iter()
-            .map(|j| {
-                let (side, stem) = split_side(&j.name);
-                let twin = names
-                    .iter()
-                    .position(|n| {
-                        let (s, st) = split_side(n);
-                        st == stem && s != side
-                    })
-                    .unwrap_or(index[&j.name]);
-                let sign = if j.urdf_axis.y().abs() > 0.5 { 1.0 } else { -1.0 };
-                (twin, sign)
-            })
-            .collect();
-        Romeo { canonical, right, left, mirror, index }
+        // The mirror E and the joint sides, as the solver derives them.
+        let walking = WalkingRobot::new(&robot, &RobotSetup::romeo()).expect("ROMEO walks");
+        let mirror = walking.mirror.twin.iter().copied().zip(walking.mirror.sign.iter().copied()).collect();
+        let joint_sides = walking.joint_sides().to_vec();
+        Romeo { canonical, right, left, mirror, index, joint_sides }
     }
 
     fn set(&self, q: &mut [f64], name: &str, v: f64) {
@@ -163,6 +157,7 @@ pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
         let mut data = Data::new(model);
         let frames: Vec<usize> = body_names.iter().map(|b| model.frame_id(b).unwrap()).collect();
         let base = model.frame_id(&body_names[0]).unwrap();
+        let swing_frame = model.frame_id(if stance == Stance::Right { "l_sole" } else { "r_sole" }).unwrap();
         for i in 0..=n {
             let s = i as f64 / n as f64;
             let t = k as f64 * duration + duration * s;
@@ -172,6 +167,10 @@ pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
             let ddq: Vec<f64> = (0..nj).map(|j| (qp[j] - 2.0 * q[j] + qm[j]) / (h * h)).collect();
             let tau = rnea(model, &mut data, &q, &dq, &ddq).to_vec();
             let ground = data.root_wrench;
+            // The CoM velocity by central differences of the synthetic motion.
+            let (com_p, com_m) =
+                (center_of_mass(model, &mut data, &qp), center_of_mass(model, &mut data, &qm));
+            let com_velocity = [(com_p.x() - com_m.x()) / (2.0 * h), (com_p.y() - com_m.y()) / (2.0 * h)];
             forward_kinematics(model, &mut data, &q);
             let com = center_of_mass(model, &mut data, &q);
             let to_world = |p: egait_rbd::Vec3| {
@@ -182,6 +181,8 @@ pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
                 frames.iter().map(|&f| to_world(frame_pose(model, &data, f).trans)).collect();
             let base_pose = frame_pose(model, &data, base);
             let base_rot = from_rpy(0.0, 0.0, sole.yaw) * base_pose.rot;
+            let swing_pose = frame_pose(model, &data, swing_frame);
+            let swing_rot = from_rpy(0.0, 0.0, sole.yaw) * swing_pose.rot;
             // Desired ZMP: a little forward drift over the sole origin; "computed": 1 mm off.
             let zmp_local = [0.01 * (s - 0.5), 0.0];
             let err = [1e-3 * (7.0 * s).sin(), side * 5e-4 * (5.0 * s).cos()];
@@ -189,7 +190,10 @@ pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
             let zmp = sole.to_world([zmp_local[0] + err[0], zmp_local[1] + err[1]]);
             let fz = ground.linear.z();
             let (zx, zy) = (zmp_local[0] + err[0], zmp_local[1] + err[1]);
-            let wrench = [ground.linear.x(), ground.linear.y(), fz, zy * fz, -zx * fz, ground.angular.z()];
+            let wrench = Wrench {
+                force: [ground.linear.x(), ground.linear.y(), fz],
+                moment: [zy * fz, -zx * fz, ground.angular.z()],
+            };
             samples.push(Sample {
                 t,
                 step: k,
@@ -198,6 +202,11 @@ pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
                 base_position: to_world(base_pose.trans),
                 base_quaternion: to_quaternion(&base_rot),
                 com: to_world(com),
+                com_state: CoMState { position: [com.x(), com.y()], velocity: com_velocity },
+                swing_sole: Pose {
+                    position: to_world(swing_pose.trans),
+                    quaternion: to_quaternion(&swing_rot),
+                },
                 zmp,
                 zmp_desired,
                 wrench,
@@ -210,30 +219,39 @@ pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
         }
     }
     let joint_names: Vec<String> = r.canonical.joints.iter().map(|j| j.name.clone()).collect();
+    let sides = Sides {
+        joints: r.joint_sides.clone(),
+        bodies: (0..r.canonical.n_bodies())
+            .map(|b| match r.canonical.q_index[b] {
+                usize::MAX => Side::Centre,
+                j => r.joint_sides[j].side,
+            })
+            .collect(),
+    };
     let feasibility = feasibility(&r.canonical, &samples, steps);
     let first = &samples[0];
     let last = &samples[n.min(samples.len() - 1)];
-    let velocity = |a: &Sample, b: &Sample| [(b.com[0] - a.com[0]) / dt, (b.com[1] - a.com[1]) / dt];
-    let v0 = velocity(&samples[0], &samples[1]);
-    let v1 = velocity(&samples[n - 1], &samples[n]);
     GaitResult {
         robot: r.canonical.name.clone(),
         joint_names,
         body_names,
         body_parents: r.canonical.parent.clone(),
         mass: r.canonical.total_mass(),
-        model: "essential".into(),
-        phase: "time".into(),
+        joint_sides: sides.joints,
+        body_sides: sides.bodies,
+        model: ReducedModel::Essential,
+        phase: Phase::Time,
         periodic: PeriodicReport {
             converged: true,
             residual: 3.2e-12,
             iterations: 4,
             residual_history: vec![2.1e-2, 3.5e-5, 8.8e-9, 3.2e-12],
-            start_state: [first.com[0], first.com[1], v0[0], v0[1]],
-            end_state: [last.com[0], last.com[1], v1[0], v1[1]],
-            method: "mirror".into(),
+            start_state: first.com_state,
+            end_state: last.com_state,
+            method: SearchMethod::Mirror,
+            continuation: Vec::new(),
         },
-        lip_end_state: [0.15, 0.075, 0.777764, 0.218303],
+        lip_end_state: CoMState::from_array([0.15, 0.075, 0.777764, 0.218303]),
         samples,
         footprints,
         feasibility,
@@ -252,8 +270,8 @@ fn feasibility(model: &Model, samples: &[Sample], steps: usize) -> Feasibility {
     for s in samples {
         let e = ((s.zmp[0] - s.zmp_desired[0]).powi(2) + (s.zmp[1] - s.zmp_desired[1]).powi(2)).sqrt();
         zmp_max_error = zmp_max_error.max(e);
-        fz_min = fz_min.min(s.wrench[2]);
-        friction_ratio_max = friction_ratio_max.max(s.wrench[0].hypot(s.wrench[1]) / s.wrench[2]);
+        fz_min = fz_min.min(s.wrench.normal());
+        friction_ratio_max = friction_ratio_max.max(s.wrench.tangential() / s.wrench.normal());
         for j in 0..nj {
             torque[j] = torque[j].max(s.tau[j].abs());
             if let Some(l) = model.joints[j].limits {

@@ -1,4 +1,7 @@
-//! The gait spec (RON): types, parsing with positions, validation against the robot.
+//! The gait spec (RON): types, parsing with positions, validation against the robot, and
+//! the one conversion into the typed problem the algorithms take
+//! ([`GaitSpec::to_problem`]). Behind the cargo feature `spec` (on by default), which
+//! brings serde and ron; nothing outside this module names a spec type.
 //!
 //! [`load_spec`] reads a spec file, loads the robot it names and validates them together;
 //! [`parse_spec`] and [`validate`] are the two halves. Every error is a [`SpecError`] whose
@@ -24,17 +27,20 @@ mod error;
 mod fields;
 mod load;
 mod parse;
+mod problem;
 mod reach;
 mod source;
 mod structure;
 pub mod types;
 mod validate;
 
+pub use crate::problem::{MAX_OUTPUT_STEPS, MAX_SEGMENTS};
 pub use cost::{MAX_SAMPLE_MEMORY, MAX_SAMPLES, OutputEstimate, human_bytes, output_estimate};
 pub use error::{NameKind, SpecError, SpecWarning};
 pub use load::MAX_SPEC_BYTES;
 pub use load::{DEFAULT_SPEC, DEFAULT_SPEC_NAME, LoadedSpec, load_robot, load_spec, load_spec_str};
 pub use parse::parse_spec;
+pub use problem::BuildError;
 pub use structure::{LEG_JOINTS, RobotFacts, robot_facts};
 pub use types::*;
-pub use validate::{MAX_OUTPUT_STEPS, MAX_SEGMENTS, validate};
+pub use validate::validate;

@@ -16,17 +16,17 @@ use std::path::Path;
 /// [`super::validate`] checks ranges and the robot's names.
 ///
 /// ```
-/// use egait_gait::spec::{ModelKind, parse_spec};
+/// use egait_gait::spec::{ReducedModel, parse_spec};
 /// use std::path::Path;
 ///
 /// let text = "(steps: [(length: 0.3, width: 0.15, duration: 0.5, com_height: 0.65, swing_height: 0.05)])";
 /// let spec = parse_spec(text, Path::new("walk.ron"))?;
-/// assert_eq!(spec.model, ModelKind::Essential);
+/// assert_eq!(spec.model, ReducedModel::Essential);
 ///
 /// let err = parse_spec("(model: Lipp, steps: [])", Path::new("walk.ron")).unwrap_err();
 /// assert_eq!(
 ///     err.to_string(),
-///     "walk.ron:1:9: `model`: unknown variant `Lipp` of ModelKind (did you mean `Lip`?); \
+///     "walk.ron:1:9: `model`: unknown variant `Lipp` of ReducedModel (did you mean `Lip`?); \
 ///      found `Lipp`; accepted: `Essential` | `Lip`"
 /// );
 /// # Ok::<(), egait_gait::spec::SpecError>(())

@@ -7,8 +7,9 @@
 
 use super::error::SpecError;
 use super::structure::RobotFacts;
-use super::types::{GaitSpec, SwingShape, ZmpSpec};
+use super::types::{GaitSpec, ZmpSpec};
 use super::validate::{Check, num};
+use crate::problem::SwingShape;
 use egait_essential::trajectory::Polynomial;
 
 /// Points along a ZMP path at which it is checked (the path is a cubic and a quartic: smooth

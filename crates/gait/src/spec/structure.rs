@@ -54,7 +54,7 @@ pub struct RobotFacts {
 /// # Ok::<(), egait_gait::spec::SpecError>(())
 /// ```
 pub fn robot_facts(spec: &GaitSpec, urdf: &UrdfRobot) -> Result<(WalkingRobot, RobotFacts), RobotError> {
-    let robot = WalkingRobot::new(urdf, spec)?;
+    let robot = WalkingRobot::new(urdf, &spec.robot_setup())?;
     let legs = leg_joints(spec, urdf).unwrap_or_default();
     let names = |side: &[usize]| side.iter().map(|&j| urdf.joints[j].name.clone()).collect::<Vec<_>>();
     let facts = measure(&robot, [names(&legs[0]), names(&legs[1])]);
@@ -217,7 +217,7 @@ impl Check<'_> {
         self.chain_between_soles(spec, urdf)?;
         let legs = leg_joints(spec, urdf).unwrap_or_default();
         self.leg_counts(spec, urdf, &legs)?;
-        let robot = WalkingRobot::new(urdf, spec).map_err(|e| self.robot_error(spec, e))?;
+        let robot = WalkingRobot::new(urdf, &spec.robot_setup()).map_err(|e| self.robot_error(spec, e))?;
         self.mirror(spec, urdf, &robot, &legs)?;
         let names = |side: &[usize]| side.iter().map(|&j| urdf.joints[j].name.clone()).collect::<Vec<_>>();
         let facts = measure(&robot, [names(&legs[0]), names(&legs[1])]);

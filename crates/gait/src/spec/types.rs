@@ -1,6 +1,7 @@
 //! The gait spec: one declarative description of a periodic gait (RON). Every field, its
 //! unit and default is documented in `specs/README.md`.
 
+use crate::problem::{Enforce, JointTarget, Phase, ReducedModel, SolverOptions, SwingShape};
 use crate::result::Stance;
 use serde::{Deserialize, Serialize};
 
@@ -29,7 +30,7 @@ pub struct GaitSpec {
     pub zmp_margin: f64,
     /// Reduced model that generates the CoM motion.
     #[serde(default)]
-    pub model: ModelKind,
+    pub model: ReducedModel,
     /// What the desired trajectories are functions of.
     #[serde(default)]
     pub phase: Phase,
@@ -60,10 +61,10 @@ pub struct GaitSpec {
     pub output_steps: usize,
     /// Periodic-orbit search and integration settings.
     #[serde(default)]
-    pub solver: SolverSpec,
+    pub solver: SolverOptions,
     /// Which feasibility violations make the run fail (all are reported anyway).
     #[serde(default)]
-    pub fail_on: FailOn,
+    pub fail_on: Enforce,
     /// Extra left/right joint pairs for the mirror E, when names do not tell.
     #[serde(default)]
     pub mirror_pairs: Vec<(String, String)>,
@@ -113,27 +114,6 @@ pub enum SoleFrame {
     },
 }
 
-/// Which reduced model generates the CoM motion.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum ModelKind {
-    /// The essential model (exact ZMP on the complete model).
-    #[default]
-    Essential,
-    /// The 3D LIP (the CoM from eqs. 19-20), replayed on the complete model.
-    Lip,
-}
-
-/// The abscissa of the desired trajectories.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Phase {
-    /// Time: theta = (x, y, t), eq. (36); each step lasts `duration`.
-    #[default]
-    Time,
-    /// The CoM x (virtual constraints): theta = (x, y), eq. (35); the periodic search fixes
-    /// the step duration to `duration`.
-    Com,
-}
-
 /// One step's parameters (Table 1 of the paper), written for a step standing on the right
 /// foot (the swing foot lands at +y); a left-stance step runs its mirror image.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -177,18 +157,6 @@ pub struct StepSpec {
     pub upper_body: Vec<(String, JointTarget)>,
 }
 
-/// Shape of a step's desired trajectories.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum SwingShape {
-    /// Section 6.1.1: cycloids (zero velocity at both ends, no impact); every other
-    /// variable blends from its start value to its end value on the same cycloidal law.
-    #[default]
-    Cycloid,
-    /// Sections 6.2-6.3: polynomials from boundary conditions (start value and velocity from
-    /// the exchange, end value, mid-step values for the CoM bump and the swing height).
-    Polynomial,
-}
-
 /// The desired ZMP of a step, in the stance frame.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum ZmpSpec {
@@ -208,88 +176,6 @@ impl Default for ZmpSpec {
     fn default() -> Self {
         ZmpSpec::Fixed(0.0, 0.0)
     }
-}
-
-/// A joint's desired value over a step.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub enum JointTarget {
-    /// The same value at the end of every step \[rad\].
-    Constant(f64),
-    /// From a start value to an end value over the step \[rad\] (Case III's k0, kf).
-    Ramp(f64, f64),
-}
-
-/// Settings of the periodic search and the integration.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SolverSpec {
-    /// Relative tolerance of the ODE integrator.
-    #[serde(default = "defaults::rtol")]
-    pub rtol: f64,
-    /// Absolute tolerance of the ODE integrator.
-    #[serde(default = "defaults::atol")]
-    pub atol: f64,
-    /// Periodicity residual to reach (max norm).
-    #[serde(default = "defaults::tolerance")]
-    pub tolerance: f64,
-    /// Newton iterations allowed.
-    #[serde(default = "defaults::max_iterations")]
-    pub max_iterations: usize,
-    /// Shooting segments per step.
-    #[serde(default = "defaults::segments")]
-    pub segments: usize,
-    /// How periodicity is imposed.
-    #[serde(default)]
-    pub symmetry: SymmetryMethod,
-    /// Wall-clock budget of the periodic search, continuation included \[s\]: a search
-    /// that has not converged by then fails, saying so.
-    #[serde(default = "defaults::time_budget")]
-    pub time_budget: f64,
-}
-
-impl Default for SolverSpec {
-    fn default() -> Self {
-        SolverSpec {
-            rtol: defaults::rtol(),
-            atol: defaults::atol(),
-            tolerance: defaults::tolerance(),
-            max_iterations: defaults::max_iterations(),
-            segments: defaults::segments(),
-            symmetry: SymmetryMethod::default(),
-            time_budget: defaults::time_budget(),
-        }
-    }
-}
-
-/// How a periodic orbit is defined.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum SymmetryMethod {
-    /// One step and its mirror image (approximate when the URDF is not exactly symmetric).
-    Mirror,
-    /// The mirror search, then a two-step search on the real left and right models from it:
-    /// the exact periodic gait.
-    #[default]
-    MirrorThenTwoStep,
-    /// Two steps on the real left and right models (required for two different steps).
-    TwoStep,
-}
-
-/// Feasibility violations that make the run fail.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FailOn {
-    /// ZMP outside the sole polygon (with its margin).
-    #[serde(default)]
-    pub zmp_outside: bool,
-    /// Fz <= 0 or |F_tan| > mu Fz, or an unphysical impulse.
-    #[serde(default)]
-    pub contact: bool,
-    /// Joint outside its URDF position limits.
-    #[serde(default)]
-    pub joint_limits: bool,
-    /// Torque above its URDF effort limit.
-    #[serde(default)]
-    pub torque_limits: bool,
 }
 
 /// Which plots and pages to write.
@@ -319,18 +205,22 @@ impl Default for Draw {
     }
 }
 
-/// Default values of the spec's fields.
+/// Default values of the spec's fields: the defaults of the problem API
+/// ([`crate::robot::RobotSetup::romeo`], [`crate::problem::Contact`],
+/// [`crate::problem::Sampling`]), in the spec's shapes.
 pub mod defaults {
+    use crate::problem::{Contact, Sampling};
     use crate::result::Stance;
+    use crate::robot::RobotSetup;
 
     /// ROMEO's pelvis link.
     pub fn pelvis() -> String {
-        "body".into()
+        RobotSetup::romeo().pelvis
     }
     /// ROMEO's sole: from its force-sensor frames (x from -0.04 to 0.13 m, y +-0.0337 m
     /// around the sole origin, wider on the outer side).
     pub fn sole_polygon() -> Vec<(f64, f64)> {
-        vec![(-0.04, -0.0337), (0.13, -0.0337), (0.13, 0.0337), (-0.04, 0.0337)]
+        Contact::default().sole_polygon.iter().map(|&[x, y]| (x, y)).collect()
     }
     /// The paper's first stance.
     pub fn first_stance() -> Stance {
@@ -338,43 +228,19 @@ pub mod defaults {
     }
     /// The paper's mu.
     pub fn friction() -> f64 {
-        0.7
+        Contact::default().friction
     }
     /// Standard gravity.
     pub fn gravity() -> f64 {
-        9.81
+        egait_rbd::STANDARD_GRAVITY
     }
     /// 1 ms.
     pub fn sample_period() -> f64 {
-        1e-3
+        Sampling::default().period
     }
     /// Four steps.
     pub fn output_steps() -> usize {
-        4
-    }
-    /// Integrator relative tolerance.
-    pub fn rtol() -> f64 {
-        1e-11
-    }
-    /// Integrator absolute tolerance.
-    pub fn atol() -> f64 {
-        1e-12
-    }
-    /// Periodicity residual.
-    pub fn tolerance() -> f64 {
-        1e-10
-    }
-    /// Newton iterations.
-    pub fn max_iterations() -> usize {
-        30
-    }
-    /// Shooting segments per step.
-    pub fn segments() -> usize {
-        4
-    }
-    /// Search budget: 10 s.
-    pub fn time_budget() -> f64 {
-        10.0
+        Sampling::default().steps
     }
     /// `true`.
     pub fn yes() -> bool {

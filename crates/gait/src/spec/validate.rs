@@ -4,17 +4,14 @@
 use super::error::{NameKind, SpecError, SpecWarning, closest};
 use super::fields::accepted;
 use super::source::{LineCol, SourceMap, strip_bom};
-use super::types::{
-    GaitSpec, JointTarget, ModelKind, Phase, SoleFrame, StepSpec, SwingShape, SymmetryMethod, ZmpSpec,
+use super::types::{GaitSpec, SoleFrame, StepSpec, ZmpSpec};
+use crate::problem::{
+    JointTarget, MAX_OUTPUT_STEPS, MAX_SEGMENTS, Phase, PolygonDefect, ReducedModel, SwingShape,
+    SymmetryMethod, polygon_defect,
 };
 use crate::tree_path::{parent_joints, path};
 use egait_rbd::urdf::{JointType, UrdfRobot};
 use std::path::Path;
-
-/// Most output steps.
-pub const MAX_OUTPUT_STEPS: usize = 10_000;
-/// Most shooting segments per step.
-pub const MAX_SEGMENTS: usize = 1000;
 
 /// Validates a parsed spec against `robot`, the URDF it names. `file` and `text` (the spec
 /// as written) place each error on its field: the line and column of the field's key, or
@@ -285,69 +282,41 @@ impl Check<'_> {
         Ok(())
     }
 
-    /// Convex, counter-clockwise, at least 3 vertices, the origin strictly inside.
+    /// Convex, counter-clockwise, at least 3 vertices, the origin strictly inside (the
+    /// rules of [`polygon_defect`], placed on the spec's field).
     fn polygon(&self, spec: &GaitSpec) -> Result<(), SpecError> {
-        let poly = &spec.sole_polygon;
-        let n = poly.len();
+        let poly: Vec<[f64; 2]> = spec.sole_polygon.iter().map(|&(x, y)| [x, y]).collect();
+        let Some(defect) = polygon_defect(&poly) else { return Ok(()) };
         let show = || {
-            let v: Vec<String> = poly.iter().map(|(x, y)| format!("({}, {})", num(*x), num(*y))).collect();
+            let v: Vec<String> = poly.iter().map(|[x, y]| format!("({}, {})", num(*x), num(*y))).collect();
             format!("[{}]", v.join(", "))
         };
-        if n < 3 {
-            return Err(self.bad("sole_polygon", show(), format!("{n} vertices do not make a polygon")));
-        }
-        let vertex = |k: usize| poly.get(k % n).copied().unwrap_or((0.0, 0.0));
-        let cross = |a: (f64, f64), b: (f64, f64), c: (f64, f64)| {
-            (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0)
-        };
-        let area2: f64 = (0..n).map(|k| cross((0.0, 0.0), vertex(k), vertex(k + 1))).sum();
-        if area2.is_nan() || area2 <= 0.0 {
-            return Err(self.bad(
-                "sole_polygon",
-                show(),
-                "the vertices run clockwise (or enclose no area); list them counter-clockwise",
-            ));
-        }
-        for k in 0..n {
-            let turn = cross(vertex(k), vertex(k + 1), vertex(k + 2));
-            if turn.is_nan() || turn <= 0.0 {
-                let path = format!("sole_polygon[{}]", (k + 1) % n);
-                let (x, y) = vertex(k + 1);
-                return Err(self.error(
-                    &path,
+        let n = poly.len();
+        Err(match defect {
+            PolygonDefect::TooFewVertices(_) | PolygonDefect::NotFinite(_) | PolygonDefect::Clockwise => {
+                self.bad("sole_polygon", show(), defect.to_string())
+            }
+            PolygonDefect::NotConvexAt(k) => {
+                let [x, y] = poly[k];
+                self.error(
+                    &format!("sole_polygon[{k}]"),
                     format!("({}, {})", num(x), num(y)),
                     "the polygon is not strictly convex at this vertex (a right turn, or three vertices in line)",
                     accepted("sole_polygon"),
-                ));
+                )
             }
-        }
-        // Every edge leaves the origin on its left and the vertices wind once around it.
-        let mut winding = 0.0;
-        for k in 0..n {
-            let (a, b) = (vertex(k), vertex(k + 1));
-            let c = a.0 * b.1 - a.1 * b.0;
-            if c <= 0.0 {
-                return Err(self.error(
-                    "sole_polygon",
-                    show(),
-                    format!("the origin (the sole frame's origin) is not inside the polygon: the edge from vertex {k} to vertex {} leaves it out", (k + 1) % n),
-                    accepted("sole_polygon"),
-                ));
-            }
-            winding += c.atan2(a.0 * b.0 + a.1 * b.1);
-        }
-        if (winding - std::f64::consts::TAU).abs() > 1e-6 {
-            return Err(self.bad(
+            PolygonDefect::OriginOutside(k) => self.error(
                 "sole_polygon",
                 show(),
-                "the vertices wind more than once around the origin",
-            ));
-        }
-        Ok(())
+                format!("the origin (the sole frame's origin) is not inside the polygon: the edge from vertex {k} to vertex {} leaves it out", (k + 1) % n),
+                accepted("sole_polygon"),
+            ),
+            PolygonDefect::WindsMoreThanOnce => self.bad("sole_polygon", show(), defect.to_string()),
+        })
     }
 
     fn options(&mut self, spec: &GaitSpec) -> Result<(), SpecError> {
-        if spec.model == ModelKind::Lip && spec.phase != Phase::Time {
+        if spec.model == ReducedModel::Lip && spec.phase != Phase::Time {
             return Err(self.error(
                 "phase",
                 "Com".into(),
@@ -400,7 +369,7 @@ impl Check<'_> {
                     ),
                 );
             }
-            if spec.model == ModelKind::Lip && step.com_bump != 0.0 && !cycloid {
+            if spec.model == ReducedModel::Lip && step.com_bump != 0.0 && !cycloid {
                 self.warn(
                     &format!("steps[{i}].com_bump"),
                     "the 3D LIP assumes a constant CoM height: with a CoM bump, the LIP's CoM no longer puts the complete model's ZMP where asked".into(),

@@ -3,7 +3,8 @@
 //! a property runner that records and prints the worst value of every check.
 #![allow(dead_code)]
 
-use egait_gait::robot::WalkingRobot;
+use egait_gait::problem::GaitProblem;
+use egait_gait::robot::{RobotSetup, WalkingRobot};
 use egait_gait::spec::GaitSpec;
 use egait_rbd::urdf::UrdfRobot;
 use proptest::strategy::Strategy;
@@ -72,10 +73,23 @@ pub fn spec(text: &str) -> GaitSpec {
     ron::from_str(text).unwrap_or_else(|e| panic!("test spec does not parse: {e}"))
 }
 
-/// ROMEO set up for walking as Case I describes it (soles `l_sole`/`r_sole`, pelvis `body`).
-pub fn case1_robot() -> &'static WalkingRobot {
-    static ROBOT: OnceLock<WalkingRobot> = OnceLock::new();
-    ROBOT.get_or_init(|| WalkingRobot::new(romeo(), &spec(CASE1)).expect("ROMEO walks"))
+/// ROMEO set up for walking as every test spec here describes it (soles `l_sole`/`r_sole`,
+/// pelvis `body`), shared.
+pub fn case1_robot() -> &'static std::sync::Arc<WalkingRobot> {
+    static ROBOT: OnceLock<std::sync::Arc<WalkingRobot>> = OnceLock::new();
+    ROBOT.get_or_init(|| WalkingRobot::new(romeo(), &RobotSetup::romeo()).expect("ROMEO walks").into())
+}
+
+/// The problem of a spec on the shared ROMEO ([`case1_robot`]; the spec must keep ROMEO's
+/// default set-up).
+pub fn problem_of(spec: &GaitSpec) -> GaitProblem {
+    assert_eq!(spec.robot_setup(), RobotSetup::romeo(), "problem_of shares the default ROMEO set-up");
+    spec.problem_on(case1_robot().clone()).unwrap_or_else(|e| panic!("test spec is not a problem: {e}"))
+}
+
+/// The problem of RON text on the shared ROMEO.
+pub fn problem(text: &str) -> GaitProblem {
+    problem_of(&spec(text))
 }
 
 // ---------------------------------------------------------------------------------------

@@ -1,0 +1,30 @@
+//! A periodic gait problem, typed: what the algorithms ([`crate::search`], [`crate::run`])
+//! take. Build one in code with [`GaitProblem::builder`], or from a RON spec with
+//! [`crate::spec::GaitSpec::to_problem`] (feature `spec`).
+//!
+//! ```
+//! use egait_gait::problem::{DesiredZmp, GaitProblem, Step};
+//! use egait_gait::robot::{RobotSetup, WalkingRobot};
+//! use egait_rbd::urdf::UrdfRobot;
+//! use egait_rbd::robots::ROMEO_URDF;
+//!
+//! let urdf = UrdfRobot::from_str(ROMEO_URDF)?;
+//! let robot = WalkingRobot::new(&urdf, &RobotSetup::romeo())?;
+//! let problem = GaitProblem::builder(robot)
+//!     .step(Step::new(0.3, 0.15, 0.5, 0.65, 0.05).with_zmp(DesiredZmp::Fixed { x: 0.02, y: 0.0 }))
+//!     .build()?;
+//! assert_eq!(problem.steps().len(), 1);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+mod builder;
+mod check;
+mod options;
+mod step;
+
+pub use builder::{GaitProblem, GaitProblemBuilder};
+pub use check::{Inconsistency, MAX_OUTPUT_STEPS, MAX_SEGMENTS, PolygonDefect, ProblemError, polygon_defect};
+pub use options::{
+    Contact, Enforce, ImpactModel, Phase, ReducedModel, Sampling, SearchMethod, SolverOptions, SymmetryMethod,
+};
+pub use step::{DesiredZmp, JointTarget, PelvisTarget, Step, Swing, SwingShape};

@@ -1,0 +1,94 @@
+//! From a spec to the typed problem the algorithms take: the one place that turns spec
+//! shapes (RON tuples, `impact: bool`, `ZmpSpec`) into [`crate::problem`] types.
+
+use super::types::{GaitSpec, SoleFrame as SpecSole, StepSpec, ZmpSpec};
+use crate::problem::{
+    Contact, DesiredZmp, GaitProblem, ImpactModel, PelvisTarget, ProblemError, Sampling, Step, Swing,
+};
+use crate::robot::{RobotError, RobotSetup, SoleFrame, WalkingRobot};
+use egait_rbd::urdf::UrdfRobot;
+
+/// Why a spec could not become a problem (exit code 2 in the CLI: the input is at fault).
+#[derive(Debug, thiserror::Error)]
+pub enum BuildError {
+    /// The robot does not suit walking as the spec describes it.
+    #[error(transparent)]
+    Robot(#[from] RobotError),
+    /// The problem's own checks refused it (a spec that passed [`super::validate`] does not
+    /// get here).
+    #[error(transparent)]
+    Problem(#[from] ProblemError),
+}
+
+impl GaitSpec {
+    /// How the spec sets the robot up: pelvis, soles, gravity, mirror pairs.
+    pub fn robot_setup(&self) -> RobotSetup {
+        let sole = |s: &SpecSole| match s {
+            SpecSole::Frame(name) => SoleFrame::Frame(name.clone()),
+            SpecSole::Offset { link, xyz } => {
+                SoleFrame::Offset { link: link.clone(), xyz: [xyz.0, xyz.1, xyz.2] }
+            }
+        };
+        RobotSetup {
+            pelvis: self.pelvis.clone(),
+            left_sole: sole(&self.soles.left),
+            right_sole: sole(&self.soles.right),
+            gravity: self.gravity,
+            mirror_pairs: self.mirror_pairs.clone(),
+        }
+    }
+
+    /// The problem the spec describes, on `urdf` (the robot the spec names, loaded).
+    pub fn to_problem(&self, urdf: &UrdfRobot) -> Result<GaitProblem, BuildError> {
+        let robot = WalkingRobot::new(urdf, &self.robot_setup())?;
+        Ok(self.problem_on(robot)?)
+    }
+
+    /// The problem the spec describes, on a robot already set up (e.g. shared between the
+    /// problems of a sweep).
+    pub fn problem_on(
+        &self,
+        robot: impl Into<std::sync::Arc<WalkingRobot>>,
+    ) -> Result<GaitProblem, ProblemError> {
+        let steps: Vec<Step> = self.steps.iter().map(step).collect();
+        let builder = GaitProblem::builder(robot);
+        let builder = match steps.as_slice() {
+            [one] => builder.step(one.clone()),
+            [first, second] => builder.steps(first.clone(), second.clone()),
+            _ => return Err(ProblemError::Count { field: "steps", value: steps.len(), min: 1, max: 2 }),
+        };
+        builder
+            .first_stance(self.first_stance)
+            .phase(self.phase)
+            .model(self.model)
+            .impact(if self.impact { ImpactModel::Rigid } else { ImpactModel::KeepVelocities })
+            .solver(self.solver.clone())
+            .contact(Contact {
+                sole_polygon: self.sole_polygon.iter().map(|&(x, y)| [x, y]).collect(),
+                zmp_margin: self.zmp_margin,
+                friction: self.friction,
+            })
+            .sampling(Sampling { period: self.sample_period, steps: self.output_steps })
+            .enforce(self.fail_on)
+            .build()
+    }
+}
+
+/// A spec step as a problem step.
+fn step(s: &StepSpec) -> Step {
+    Step {
+        length: s.length,
+        width: s.width,
+        duration: s.duration,
+        com_height: s.com_height,
+        com_bump: s.com_bump,
+        swing: Swing { height: s.swing_height, shape: s.swing, landing_velocity: s.landing_velocity },
+        foot_yaw: s.foot_yaw_end,
+        zmp: match s.zmp {
+            ZmpSpec::Fixed(x, y) => DesiredZmp::Fixed { x, y },
+            ZmpSpec::Path { x, y } => DesiredZmp::Path { x: [x.0, x.1], y: [y.0, y.1, y.2] },
+        },
+        pelvis: PelvisTarget { roll: s.pelvis_end.0, pitch: s.pelvis_end.1, yaw: s.pelvis_end.2 },
+        upper_body: s.upper_body.clone(),
+    }
+}

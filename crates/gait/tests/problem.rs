@@ -1,0 +1,185 @@
+//! The typed problem API: a `GaitProblem` built in code is the problem the shipped spec
+//! describes (same orbit, to the last bit), the builder refuses what the algorithms cannot
+//! pose with typed errors, and the typed result carries exact data the CLI used to guess or
+//! difference: the CoM velocity (the ODE state), the swing-sole pose, and each joint's side
+//! and role (from the task coordinates and the mirror E, not from names).
+
+mod common;
+
+use common::case1_robot;
+use egait_gait::Side;
+use egait_gait::problem::{
+    Contact, DesiredZmp, GaitProblem, Inconsistency, JointTarget, Phase, PolygonDefect, ProblemError,
+    ReducedModel, SearchMethod, Step,
+};
+use egait_gait::result::GaitResult;
+use egait_gait::run::generate;
+use egait_gait::spec::{DEFAULT_SPEC, DEFAULT_SPEC_NAME, load_spec_str};
+use std::sync::OnceLock;
+
+/// The paper's Case I step (Tables 1-2) in code.
+fn case1_step() -> Step {
+    let mut step = Step::new(0.3, 0.15, 0.5, 0.65, 0.05);
+    for (joint, q) in [
+        ("RShoulderPitch", 1.7),
+        ("RShoulderYaw", 0.2),
+        ("RElbowYaw", 0.05),
+        ("LShoulderPitch", 1.7),
+        ("LShoulderYaw", -0.2),
+        ("LElbowYaw", -0.05),
+    ] {
+        step = step.with_joint(joint, JointTarget::Constant(q));
+    }
+    step
+}
+
+/// Case I built in code and generated once.
+fn case1_gait() -> &'static GaitResult {
+    static GAIT: OnceLock<GaitResult> = OnceLock::new();
+    GAIT.get_or_init(|| {
+        let problem = GaitProblem::builder(case1_robot().clone()).step(case1_step()).build().unwrap();
+        generate(&problem).unwrap_or_else(|e| panic!("Case I: {e}"))
+    })
+}
+
+#[test]
+fn case1_in_code_is_the_shipped_spec_to_the_last_bit() {
+    // Two routes to the same problem: the shipped spec through `GaitSpec::to_problem`, and
+    // the builder. Both searches are deterministic, so equal problems give bit-identical
+    // orbits; any field the conversion dropped or changed would show here.
+    let (spec, urdf, _) = load_spec_str(DEFAULT_SPEC, DEFAULT_SPEC_NAME).unwrap();
+    let from_spec = generate(&spec.to_problem(&urdf).unwrap()).unwrap();
+    let in_code = case1_gait();
+    assert_eq!(from_spec.periodic.end_state, in_code.periodic.end_state);
+    assert_eq!(from_spec.periodic.residual_history, in_code.periodic.residual_history);
+    assert_eq!(from_spec.samples.len(), in_code.samples.len());
+    assert_eq!(in_code.periodic.method, SearchMethod::MirrorThenTwoStep);
+    assert_eq!((in_code.model, in_code.phase), (ReducedModel::Essential, Phase::Time));
+    // The paper's x-* (section 6.1), within the 1% this URDF allows (DESIGN.md).
+    let paper = [0.147532, 0.075440, 0.663698, 0.189616];
+    for (got, want) in in_code.periodic.end_state.to_array().iter().zip(paper) {
+        assert!((got - want).abs() <= 0.01 * want, "x-* {:?}", in_code.periodic.end_state);
+    }
+}
+
+#[test]
+fn the_builder_refuses_what_the_algorithms_cannot_pose() {
+    let robot = case1_robot();
+    let build = |step: Step| GaitProblem::builder(robot.clone()).step(step).build();
+    let mut bad = case1_step();
+    bad.duration = -0.5;
+    assert_eq!(
+        build(bad).unwrap_err(),
+        ProblemError::Number {
+            field: "steps[0].duration".into(),
+            value: -0.5,
+            rule: "must be a finite number > 0"
+        }
+    );
+    let mut nan = case1_step();
+    nan.zmp = DesiredZmp::Fixed { x: f64::NAN, y: 0.0 };
+    assert!(matches!(build(nan), Err(ProblemError::Number { .. })));
+    let unknown = case1_step().with_joint("LShoulderPich", JointTarget::Constant(1.0));
+    match build(unknown).unwrap_err() {
+        ProblemError::UnknownJoint { step: 0, name, available } => {
+            assert_eq!(name, "LShoulderPich");
+            assert!(available.iter().any(|j| j == "LShoulderPitch"));
+        }
+        other => panic!("{other}"),
+    }
+    let leg = case1_step().with_joint("LKneePitch", JointTarget::Constant(0.3));
+    assert_eq!(build(leg).unwrap_err(), ProblemError::LegJoint { step: 0, name: "LKneePitch".into() });
+    let clockwise = Contact {
+        sole_polygon: vec![[-0.04, 0.03], [0.13, 0.03], [0.13, -0.03], [-0.04, -0.03]],
+        ..Contact::default()
+    };
+    let err = GaitProblem::builder(robot.clone()).step(case1_step()).contact(clockwise).build().unwrap_err();
+    assert_eq!(err, ProblemError::Polygon(PolygonDefect::Clockwise));
+    let err = GaitProblem::builder(robot.clone())
+        .step(case1_step())
+        .model(ReducedModel::Lip)
+        .phase(Phase::Com)
+        .build()
+        .unwrap_err();
+    assert_eq!(err, ProblemError::Inconsistent(Inconsistency::LipWithComPhase));
+    let err = GaitProblem::builder(robot.clone()).build().unwrap_err();
+    assert_eq!(err, ProblemError::Count { field: "steps", value: 0, min: 1, max: 2 });
+    // Every refusal reads as a sentence naming the field.
+    assert_eq!(
+        ProblemError::Number {
+            field: "steps[0].duration".into(),
+            value: -0.5,
+            rule: "must be a finite number > 0"
+        }
+        .to_string(),
+        "`steps[0].duration` = -0.5: must be a finite number > 0"
+    );
+}
+
+#[test]
+fn joint_sides_come_from_the_task_and_the_mirror() {
+    // ROMEO's names happen to tell the sides, which lets us check the geometric answer: the
+    // 12 leg joints are the left stance's task chain (six per side), the arms are on the
+    // side where they sit at the zero pose, the trunk and neck mirror onto themselves.
+    let gait = case1_gait();
+    let side = |name: &str| {
+        let j = gait.joint_names.iter().position(|n| n == name).unwrap_or_else(|| panic!("{name}"));
+        gait.joint_sides[j]
+    };
+    for joint in ["LHipYaw", "LHipRoll", "LHipPitch", "LKneePitch", "LAnklePitch", "LAnkleRoll"] {
+        assert_eq!((side(joint).side, side(joint).leg), (Side::Left, true), "{joint}");
+    }
+    for joint in ["RHipYaw", "RKneePitch", "RAnkleRoll"] {
+        assert_eq!((side(joint).side, side(joint).leg), (Side::Right, true), "{joint}");
+    }
+    assert_eq!((side("LShoulderPitch").side, side("LShoulderPitch").leg), (Side::Left, false));
+    assert_eq!((side("RWristYaw").side, side("RWristYaw").leg), (Side::Right, false));
+    assert_eq!((side("TrunkYaw").side, side("NeckPitch").side), (Side::Centre, Side::Centre));
+    let twin = gait.joint_names[side("LHipPitch").twin].as_str();
+    assert_eq!(twin, "RHipPitch");
+    assert_eq!(gait.joint_sides.iter().filter(|s| s.leg).count(), 12);
+    // Each body is on the side of the joint that moves it; the root body is central.
+    assert_eq!(gait.body_sides[0], Side::Centre);
+    assert_eq!(gait.body_sides.len(), gait.body_names.len());
+}
+
+#[test]
+fn each_sample_carries_the_exact_com_velocity_and_the_swing_sole() {
+    // The ODE state in each sample against the sampled positions: its position is the CoM
+    // (world, brought into the stance frame) to round-off, and its velocity agrees with a
+    // central difference of those positions to the difference's own O(dt^2) error. Both
+    // come from different code paths: the integrator's state, and FK of q.
+    let gait = case1_gait();
+    let s = &gait.samples;
+    let in_stance = |k: usize| {
+        let (sn, cs) = s[k].sole.yaw.sin_cos();
+        let (dx, dy) = (s[k].com[0] - s[k].sole.x, s[k].com[1] - s[k].sole.y);
+        [cs * dx + sn * dy, -sn * dx + cs * dy]
+    };
+    let mut worst_position: f64 = 0.0;
+    let mut worst_velocity: f64 = 0.0;
+    for k in 1..s.len() - 1 {
+        let p = in_stance(k);
+        let x = s[k].com_state;
+        worst_position = worst_position.max((p[0] - x.position[0]).abs().max((p[1] - x.position[1]).abs()));
+        if s[k - 1].step == s[k].step && s[k + 1].step == s[k].step {
+            let (a, b) = (in_stance(k - 1), in_stance(k + 1));
+            let h = s[k + 1].t - s[k - 1].t;
+            for c in 0..2 {
+                worst_velocity = worst_velocity.max(((b[c] - a[c]) / h - x.velocity[c]).abs());
+            }
+        }
+    }
+    println!("CoM state vs positions: position {worst_position:.2e} m, velocity {worst_velocity:.2e} m/s");
+    assert!(worst_position < 1e-9, "{worst_position:e}");
+    assert!(worst_velocity < 3e-5, "{worst_velocity:e}");
+    // The swing sole lands where the next step's stance sole is (the footprints), flat.
+    for (k, sample) in s.iter().enumerate().skip(1) {
+        if sample.step != s[k - 1].step {
+            let landed = s[k - 1].swing_sole;
+            let next = sample.sole;
+            assert!((landed.position[0] - next.x).abs() < 1e-9 && (landed.position[1] - next.y).abs() < 1e-9);
+            assert!(landed.position[2].abs() < 1e-9, "lands at z = {}", landed.position[2]);
+        }
+    }
+}
