@@ -1,5 +1,7 @@
 //! `egait`: walking gaits for humanoid robots with the essential model.
 
+#![warn(missing_docs)]
+
 mod check;
 mod exit;
 mod init;
