@@ -22,10 +22,12 @@ pub struct CoMState {
 
 impl CoMState {
     /// From `[x, y, xdot, ydot]`.
+    #[must_use]
     pub fn from_array(s: [f64; 4]) -> CoMState {
         CoMState { position: [s[0], s[1]], velocity: [s[2], s[3]] }
     }
     /// `[x, y, xdot, ydot]`.
+    #[must_use]
     pub fn to_array(self) -> [f64; 4] {
         [self.position[0], self.position[1], self.velocity[0], self.velocity[1]]
     }

@@ -68,6 +68,7 @@ pub struct Wrench {
 
 impl Wrench {
     /// `[fx, fy, fz, mx, my, mz]`: the column order of `trajectory.csv`.
+    #[must_use]
     pub fn to_array(&self) -> [f64; 6] {
         let (f, m) = (self.force, self.moment);
         [f[0], f[1], f[2], m[0], m[1], m[2]]
@@ -104,16 +105,19 @@ pub struct GroundPose {
 
 impl GroundPose {
     /// A point given in this pose's frame, in the world.
+    #[must_use]
     pub fn to_world(&self, p: [f64; 2]) -> [f64; 2] {
         let (s, c) = self.yaw.sin_cos();
         [self.x + c * p[0] - s * p[1], self.y + s * p[0] + c * p[1]]
     }
     /// A vector (no translation) given in this pose's frame, in the world.
+    #[must_use]
     pub fn rotate(&self, v: [f64; 2]) -> [f64; 2] {
         let (s, c) = self.yaw.sin_cos();
         [c * v[0] - s * v[1], s * v[0] + c * v[1]]
     }
     /// The pose `other`, given in this pose's frame, in the world.
+    #[must_use]
     pub fn compose(&self, other: &GroundPose) -> GroundPose {
         let [x, y] = self.to_world([other.x, other.y]);
         GroundPose { x, y, yaw: self.yaw + other.yaw }
@@ -198,6 +202,7 @@ pub struct PeriodicReport {
 impl PeriodicReport {
     /// How the orbit was found, in words: the method's name, and the continuation's stages
     /// when it needed them, e.g. `"mirror + two-step (continuation in 3 stages)"`.
+    #[must_use]
     pub fn method_description(&self) -> String {
         match self.continuation.len() {
             0 => self.method.name().to_owned(),

@@ -14,6 +14,7 @@ use std::convert::Infallible;
 
 /// The cycle's step definitions: `(first stance, steps[0])`, then `(other stance, steps[1]
 /// or the mirror image of steps[0])`.
+#[must_use]
 pub fn step_defs(problem: &GaitProblem) -> [StepDef; 2] {
     let robot = problem.robot();
     let model = robot.left.task.model();
@@ -106,6 +107,7 @@ impl Orbit {
 
 /// The unknowns of a two-step cycle whose second step is the mirror image of the first
 /// (mirror-cycle unknowns `z`, followed by their mirror images).
+#[must_use]
 pub fn with_mirrored_step(z: &[f64]) -> Vec<f64> {
     let mut out = z.to_vec();
     out.extend(z.chunks(4).flat_map(|b| mirror_state([b[0], b[1], b[2], b[3]])));

@@ -168,6 +168,7 @@ impl Mirror {
     }
 
     /// `E q` as a new vector.
+    #[must_use]
     pub fn mirrored(&self, q: &[f64]) -> Vec<f64> {
         let mut out = vec![0.0; q.len()];
         self.apply(q, &mut out);
@@ -176,6 +177,7 @@ impl Mirror {
 }
 
 /// The mirror of a CoM state `(x, y, xdot, ydot)` through the sagittal plane of Sigma0.
+#[must_use]
 pub fn mirror_state(s: [f64; 4]) -> [f64; 4] {
     [s[0], -s[1], s[2], -s[3]]
 }

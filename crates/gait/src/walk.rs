@@ -65,6 +65,7 @@ pub struct Walk {
 
 /// The sole polygon of `stance` in its Sigma0 (the problem gives the left one; the right one
 /// is its mirror image, reordered to stay counter-clockwise).
+#[must_use]
 pub fn stance_polygon(left: &[[f64; 2]], stance: Stance) -> Vec<[f64; 2]> {
     match stance {
         Stance::Left => left.to_vec(),

@@ -45,6 +45,7 @@ impl Step {
     /// `com_height` at both ends and the swing sole `swing_height` above the ground at
     /// mid-step; cycloidal trajectories, the ZMP at the stance sole's origin, the pelvis
     /// level and facing forward, the upper body at 0.
+    #[must_use]
     pub fn new(length: f64, width: f64, duration: f64, com_height: f64, swing_height: f64) -> Step {
         Step {
             length,
@@ -160,6 +161,7 @@ impl Default for DesiredZmp {
 
 impl DesiredZmp {
     /// Its mirror image through the sagittal plane (y -> -y), for a step on the left foot.
+    #[must_use]
     pub fn mirrored(self) -> DesiredZmp {
         match self {
             DesiredZmp::Fixed { x, y } => DesiredZmp::Fixed { x, y: -y },
@@ -168,6 +170,7 @@ impl DesiredZmp {
     }
 
     /// Every offset times `lambda`.
+    #[must_use]
     pub fn scaled(self, lambda: f64) -> DesiredZmp {
         match self {
             DesiredZmp::Fixed { x, y } => DesiredZmp::Fixed { x: lambda * x, y: lambda * y },
@@ -180,6 +183,7 @@ impl DesiredZmp {
 
     /// The points the path goes through (one for a fixed ZMP; start, end and the middle
     /// of p_y for a path): what must lie inside the sole polygon.
+    #[must_use]
     pub fn key_points(self) -> Vec<[f64; 2]> {
         match self {
             DesiredZmp::Fixed { x, y } => vec![[x, y]],
@@ -212,6 +216,7 @@ pub enum JointTarget {
 
 impl JointTarget {
     /// The value at the end of the step.
+    #[must_use]
     pub fn end(self) -> f64 {
         match self {
             JointTarget::Constant(v) | JointTarget::Ramp(_, v) => v,
