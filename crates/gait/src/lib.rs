@@ -20,7 +20,6 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-pub mod cycle;
 pub mod exchange;
 pub mod feasibility;
 pub mod guess;
@@ -30,6 +29,7 @@ pub mod robot;
 pub mod run;
 pub mod search;
 pub mod setup;
+pub mod shooting;
 pub mod spec;
 pub mod symmetry;
 mod tree_path;

@@ -1,11 +1,11 @@
 //! A whole gait from a spec: the periodic orbit (or the LIP's), the output steps sampled on
 //! the complete model, the feasibility figures, and the decision whether they pass.
 
-use crate::cycle::{Cycle, CycleKind, EvaluatedStep, Infeasible, SearchError};
 use crate::feasibility::FeasibilityAccumulator;
 use crate::result::{GaitResult, PeriodicReport};
 use crate::robot::{RobotError, WalkingRobot};
 use crate::search::{Orbit, find_orbit, lip_periodic, step_defs, with_mirrored_step};
+use crate::shooting::{CycleClosure, EvaluatedStep, Infeasible, PeriodicShooting, SearchError};
 use crate::spec::{GaitSpec, ModelKind, Phase};
 use crate::walk::{CoMSource, WalkError, sample_walk};
 use egait_essential::lip::LipParameters;
@@ -68,7 +68,7 @@ pub fn generate(spec: &GaitSpec, urdf: &UrdfRobot) -> Result<GaitResult, GaitErr
                 iterations: orbit.iterations,
                 residual_history: orbit.history.clone(),
                 start_state: steps[0].plan.start,
-                end_state: [orbit.solved.z[0], orbit.solved.z[1], orbit.solved.z[2], orbit.solved.z[3]],
+                end_state: std::array::from_fn(|i| orbit.solved.unknowns[i]),
                 method: orbit.method.clone(),
             };
             let sources = vec![CoMSource::Essential; steps.len()];
@@ -138,12 +138,11 @@ fn real_steps(
         return Ok(orbit.solved.steps.clone());
     }
     let [first, second] = step_defs(spec, robot);
-    let z = with_mirrored_step(&orbit.solved.z);
-    let mut cycle = Cycle::new(
+    let z = with_mirrored_step(&orbit.solved.unknowns);
+    let mut cycle = PeriodicShooting::new(
         robot,
         vec![first, second],
-        None,
-        CycleKind::Sequence,
+        CycleClosure::Sequence,
         spec.impact,
         spec.solver.segments,
         *ode,
@@ -164,7 +163,7 @@ fn lip_steps(
 ) -> Result<(Vec<EvaluatedStep>, PeriodicReport, Vec<CoMSource>), GaitError> {
     let defs = step_defs(spec, robot);
     let k = spec.solver.segments;
-    let mut cycle = Cycle::new(robot, defs.to_vec(), None, CycleKind::Sequence, spec.impact, k, *ode);
+    let mut cycle = PeriodicShooting::new(robot, defs.to_vec(), CycleClosure::Sequence, spec.impact, k, *ode);
     let mut z = vec![0.0; cycle.n_unknowns()];
     let mut steps = Vec::new();
     let mut sources = Vec::new();

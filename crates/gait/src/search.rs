@@ -1,10 +1,10 @@
 //! From a spec to a periodic orbit: the steps of the cycle, the LIP seed, the mirror search
 //! and its two-step refinement on the real models.
 
-use crate::cycle::{Budget, Cycle, CycleKind, SearchError, Solved};
 use crate::plan::StepDef;
 use crate::result::Stance;
 use crate::robot::WalkingRobot;
+use crate::shooting::{Budget, CycleClosure, PeriodicShooting, SearchError, Solved};
 use crate::spec::ZmpSpec;
 use crate::spec::{GaitSpec, SymmetryMethod};
 use crate::symmetry::mirror_state;
@@ -115,7 +115,7 @@ pub struct Orbit {
 impl Orbit {
     /// The orbit of one search, its iterations and history taken from it.
     fn new(solved: Solved, defs: Vec<StepDef>, method: &str) -> Orbit {
-        let (iterations, history) = (solved.iterations, solved.history.clone());
+        let (iterations, history) = (solved.iterations, solved.residual_history.clone());
         Orbit { solved, defs, method: method.to_owned(), iterations, history, continuation: Vec::new() }
     }
 }
@@ -303,7 +303,7 @@ fn continuation(
                     let method = format!("{} (continuation in {} stages)", orbit.method, lambdas.len());
                     return Ok(Orbit { method, iterations, history, continuation: lambdas, ..orbit });
                 }
-                seed = Some(orbit.solved.z);
+                seed = Some(orbit.solved.unknowns);
             }
             Err(SearchError::OutOfTime { best_residual, cause, .. }) => {
                 let last = cause.map(|c| *c).or(last_failure);
@@ -337,11 +337,10 @@ pub fn find_orbit_from(
     let two_specs = spec.steps.len() == 2;
     let method = if two_specs { SymmetryMethod::TwoStep } else { spec.solver.symmetry };
     let two_step = |seed: Option<Vec<f64>>| -> Result<Solved, SearchError> {
-        let mut cycle = Cycle::new(
+        let mut cycle = PeriodicShooting::new(
             robot,
             vec![first.clone(), second.clone()],
-            None,
-            CycleKind::Sequence,
+            CycleClosure::Sequence,
             spec.impact,
             k,
             ode,
@@ -357,11 +356,10 @@ pub fn find_orbit_from(
             Ok(Orbit::new(two_step(Some(seed))?, vec![first, second], "mirror + two-step"))
         }
         (SymmetryMethod::Mirror | SymmetryMethod::MirrorThenTwoStep, seed) => {
-            let mut cycle = Cycle::new(
+            let mut cycle = PeriodicShooting::new(
                 robot,
                 vec![first.clone()],
-                Some(second.clone()),
-                CycleKind::Mirror,
+                CycleClosure::Mirror(second.clone()),
                 spec.impact,
                 k,
                 ode,
@@ -372,10 +370,10 @@ pub fn find_orbit_from(
             if method == SymmetryMethod::Mirror {
                 return Ok(Orbit::new(mirror, vec![first], "mirror"));
             }
-            let solved = two_step(Some(with_mirrored_step(&mirror.z)))?;
+            let solved = two_step(Some(with_mirrored_step(&mirror.unknowns)))?;
             let mut orbit = Orbit::new(solved, vec![first, second], "mirror + two-step");
             orbit.iterations += mirror.iterations;
-            orbit.history.splice(0..0, mirror.history.iter().copied());
+            orbit.history.splice(0..0, mirror.residual_history.iter().copied());
             Ok(orbit)
         }
     }

@@ -2,10 +2,10 @@
 //! rooted at its own stance sole, sampled at a uniform period with both ends of every step,
 //! with the complete model's ZMP, torques and contact figures.
 
-use crate::cycle::{EvaluatedStep, Infeasible};
 use crate::feasibility::FeasibilityAccumulator;
 use crate::result::{Footprint, GroundPose, Sample, Stance};
 use crate::robot::WalkingRobot;
+use crate::shooting::{EvaluatedStep, Infeasible};
 use egait_essential::lip::{LipParameters, lip_closed_form};
 use egait_essential::{EssentialError, essential_rhs};
 use egait_rbd::spatial::rotation::{from_rpy, to_quaternion, to_rpy};
@@ -111,7 +111,7 @@ pub fn sample_walk(
         let swing_frame = model.task().swing_sole();
         let duration = step.duration;
         let m = (duration / dt).round().max(1.0) as usize;
-        let mut data = model.data(&step.warm[0]);
+        let mut data = model.data(&step.segment_warm_starts[0]);
         let mut rbd = Data::new(rbd_model);
         let world_rot = from_rpy(0.0, 0.0, sole.yaw);
         let mut landing = sole;

@@ -2,8 +2,8 @@
 //! again outside the search, a turning gait comes back rotated by its turning angle, and the
 //! generated gaits have the figures the paper and DESIGN.md give.
 //!
-//! Re-evaluating an orbit outside the search. The search solves for z = per cycle step
-//! [end state e_k, K - 1 interior node states] by multiple shooting. Two independent checks
+//! Re-evaluating an orbit outside the search. The search solves for its unknowns, per cycle
+//! step [end state e_k, K - 1 interior node states], by multiple shooting. Two independent checks
 //! that the cycle closes:
 //! - segment-wise: take each step's integrated end (the last segment's end state), rebuild
 //!   the joint state there (IK, eq. 47-48), run the exchange (eqs. 3-4) into the next stance
@@ -77,10 +77,10 @@ fn generate(text: &str) -> GaitResult {
     result
 }
 
-/// The end state e_k of cycle step k in z.
+/// The end state e_k of cycle step k in the unknowns.
 fn end_of(s: &Solved, k: usize) -> [f64; 4] {
     let o = 4 * s.spec.solver.segments * k;
-    s.orbit.solved.z[o..o + 4].try_into().unwrap()
+    s.orbit.solved.unknowns[o..o + 4].try_into().unwrap()
 }
 
 /// Joint positions and velocities of the complete model at CoM state `state`, time `t` of
@@ -118,7 +118,8 @@ fn segment_wise(s: &Solved) -> [f64; 3] {
         assert!(end_mismatch <= s.orbit.solved.residual * 1.000001 + 1e-16, "step {k}: {end_mismatch:e}");
         // EvaluatedStep::state_at gives the same end.
         assert!(abs_err(&step.state_at(t), &end) <= 1e-15);
-        let (q, qd) = joint_state(&step.model, &step.plan.external, t, end, step.warm.last().unwrap());
+        let (q, qd) =
+            joint_state(&step.model, &step.plan.external, t, end, step.segment_warm_starts.last().unwrap());
         let next = (k + 1) % n;
         let (this, other) =
             (s.robot.stance(s.orbit.defs[k].stance), s.robot.stance(s.orbit.defs[next].stance));
@@ -395,11 +396,14 @@ fn case1_mirror_orbit_is_the_two_step_orbit() {
     assert_eq!(mirror.orbit.solved.steps.len(), 1);
     let two = solve(&CASE1.replace("steps: [", "solver: (symmetry: TwoStep),\n    steps: ["));
     assert_eq!(two.orbit.method, "two-step");
-    let d0 = abs_err(&mirror.orbit.solved.z, &two.orbit.solved.z[..mirror.orbit.solved.z.len()]);
+    let d0 = abs_err(
+        &mirror.orbit.solved.unknowns,
+        &two.orbit.solved.unknowns[..mirror.orbit.solved.unknowns.len()],
+    );
     // The second step's unknowns are the mirror images of the first's.
     let mirrored: Vec<f64> =
-        mirror.orbit.solved.z.chunks(4).flat_map(|b| mirror_state([b[0], b[1], b[2], b[3]])).collect();
-    let d1 = abs_err(&mirrored, &two.orbit.solved.z[mirrored.len()..]);
+        mirror.orbit.solved.unknowns.chunks(4).flat_map(|b| mirror_state([b[0], b[1], b[2], b[3]])).collect();
+    let d1 = abs_err(&mirrored, &two.orbit.solved.unknowns[mirrored.len()..]);
     println!("[Case I] mirror vs two-step unknowns: step 0 {d0:.1e}, step 1 vs mirror image {d1:.1e}");
     // Two solutions of the same equations, each to a residual below 1e-10; the step map
     // amplifies differences by ~6, so two such solutions agree to ~1e-9 at worst (measured:
@@ -416,7 +420,7 @@ fn case1_mirror_orbit_is_the_two_step_orbit() {
 fn case2_left_first_is_the_same_cycle_one_step_later() {
     let right = solve(CASE2);
     let left = solve(&CASE2.replace("steps: [", "first_stance: left,\n    steps: ["));
-    let (a, b) = (&right.orbit.solved.z, &left.orbit.solved.z);
+    let (a, b) = (&right.orbit.solved.unknowns, &left.orbit.solved.unknowns);
     let h = a.len() / 2;
     assert_eq!(b.len(), a.len());
     let shifted = abs_err(&a[h..], &b[..h]).max(abs_err(&a[..h], &b[h..]));

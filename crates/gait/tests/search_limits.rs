@@ -5,11 +5,11 @@
 mod common;
 
 use common::{romeo, spec};
-use egait_gait::cycle::{Budget, SearchError};
 use egait_gait::plan::plan_step;
 use egait_gait::robot::WalkingRobot;
 use egait_gait::run::{GaitError, generate};
 use egait_gait::search::{LambdaSchedule, find_orbit_within, step_defs};
+use egait_gait::shooting::{Budget, SearchError};
 use egait_kinematics::IkError;
 use std::error::Error;
 use std::time::Instant;
@@ -120,10 +120,10 @@ fn a_gait_found_by_continuation_meets_the_spec_s_own_targets() {
     for (k, step) in orbit.solved.steps.iter().enumerate() {
         let task = &robot.stance(defs[k].stance).task;
         let end = [
-            orbit.solved.z[16 * k],
-            orbit.solved.z[16 * k + 1],
-            orbit.solved.z[16 * k + 2],
-            orbit.solved.z[16 * k + 3],
+            orbit.solved.unknowns[16 * k],
+            orbit.solved.unknowns[16 * k + 1],
+            orbit.solved.unknowns[16 * k + 2],
+            orbit.solved.unknowns[16 * k + 3],
         ];
         let plan = plan_step(&defs[k], task, &step.exchange.post, end).unwrap();
         assert_eq!(step.plan, plan, "step {k} was not planned from the spec's own step");
