@@ -354,7 +354,7 @@ mod tests {
         assert!(s.residual <= 1e-12 && s.residual == *s.residual_history.last().unwrap());
         assert_eq!(s.residual_history.len(), s.iterations + 1);
         // The seed's residual is max(|10 (0.5 - 0.25)|, |1 - 0.5|) = 2.5; each accepted step
-        // lowers it (the full first step to (1, 0.75) does not: it is halved).
+        // lowers it.
         assert_eq!(s.residual_history[0], 2.5);
         assert!(s.residual_history.windows(2).all(|w| w[1] < w[0]), "{:?}", s.residual_history);
     }
@@ -470,20 +470,22 @@ mod tests {
 
     #[test]
     fn a_budget_running_out_mid_search_stops_it_between_evaluations() {
-        // Each residual takes 2 ms and x^2 = 2 from 1000 needs about 14 halvings of x: the
-        // 20 ms budget runs out first.
+        // x^2 = 2 from 1e6: Newton about halves x per iteration, so it needs some 24
+        // iterations of two residuals (one Jacobian column, one trial), 2 ms each: ~100 ms.
+        // The 40 ms budget stops it after at most 20 residuals (and the one running then),
+        // but not before the first iterations lowered the residual.
         let mut p = system(1, |u: &[f64], out: &mut [f64]| {
             std::thread::sleep(std::time::Duration::from_millis(2));
             out[0] = u[0] * u[0] - 2.0;
             Ok(())
         });
-        let timed = NewtonOptions { budget: Budget::new(0.02), ..options(1e-12, 100) };
-        match solve(&mut p, vec![1000.0], &timed) {
+        let timed = NewtonOptions { budget: Budget::new(0.04), ..options(1e-12, 100) };
+        match solve(&mut p, vec![1e6], &timed) {
             Err(NewtonFailure::OutOfTime { best_residual }) => {
-                assert!(best_residual < 1e6 - 2.0 && best_residual > 1e-12, "{best_residual}")
+                assert!(best_residual < 1e12 - 2.0 && best_residual > 1e-12, "{best_residual}")
             }
             other => panic!("expected OutOfTime, got {other:?}"),
         }
-        assert!(p.evaluations < 14, "{} evaluations", p.evaluations);
+        assert!(p.evaluations <= 21, "{} evaluations", p.evaluations);
     }
 }
