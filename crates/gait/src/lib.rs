@@ -48,7 +48,6 @@
 
 #![warn(missing_docs)]
 
-pub mod cycle;
 pub mod exchange;
 pub mod feasibility;
 pub mod guess;
@@ -59,6 +58,7 @@ pub mod robot;
 pub mod run;
 pub mod search;
 pub mod setup;
+pub mod shooting;
 #[cfg(feature = "spec")]
 pub mod spec;
 pub mod symmetry;

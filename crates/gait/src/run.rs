@@ -1,12 +1,12 @@
 //! A whole gait from a problem: the periodic orbit (or the LIP's), the output steps sampled
 //! on the complete model, the feasibility figures, and the decision whether they pass.
 
-use crate::cycle::{Cycle, CycleKind, EvaluatedStep, Infeasible, SearchError};
 use crate::feasibility::FeasibilityAccumulator;
 use crate::problem::{GaitProblem, ImpactModel, ReducedModel, SearchMethod};
 use crate::result::{CoMState, GaitResult, PeriodicReport, Side};
 use crate::robot::WalkingRobot;
 use crate::search::{Orbit, find_orbit, lip_periodic, step_defs, with_mirrored_step};
+use crate::shooting::{CycleClosure, EvaluatedStep, Infeasible, PeriodicShooting, SearchError};
 use crate::walk::{CoMSource, WalkError, sample_walk};
 use egait_essential::lip::LipParameters;
 use egait_essential::ode::Options;
@@ -121,14 +121,13 @@ pub fn generate(problem: &GaitProblem) -> Result<GaitResult, GaitError> {
         ReducedModel::Essential => {
             let orbit = find_orbit(problem)?;
             let steps = real_steps(problem, &orbit, &ode)?;
-            let z = &orbit.solved.z;
             let report = PeriodicReport {
                 converged: true,
                 residual: orbit.solved.residual,
                 iterations: orbit.iterations,
                 residual_history: orbit.history.clone(),
                 start_state: CoMState::from_array(steps[0].plan.start),
-                end_state: CoMState::from_array([z[0], z[1], z[2], z[3]]),
+                end_state: CoMState::from_array(std::array::from_fn(|i| orbit.solved.unknowns[i])),
                 method: orbit.method,
                 continuation: orbit.continuation.clone(),
             };
@@ -199,12 +198,11 @@ fn real_steps(problem: &GaitProblem, orbit: &Orbit, ode: &Options) -> Result<Vec
     }
     let robot: &WalkingRobot = problem.robot();
     let [first, second] = step_defs(problem);
-    let z = with_mirrored_step(&orbit.solved.z);
-    let mut cycle = Cycle::new(
+    let z = with_mirrored_step(&orbit.solved.unknowns);
+    let mut cycle = PeriodicShooting::new(
         robot,
         vec![first, second],
-        None,
-        CycleKind::Sequence,
+        CycleClosure::Sequence,
         problem.impact() == ImpactModel::Rigid,
         problem.solver().segments,
         *ode,
@@ -227,7 +225,7 @@ fn lip_steps(
     let k = problem.solver().segments;
     let impact = problem.impact() == ImpactModel::Rigid;
     let g = problem.gravity();
-    let mut cycle = Cycle::new(robot, defs.to_vec(), None, CycleKind::Sequence, impact, k, *ode);
+    let mut cycle = PeriodicShooting::new(robot, defs.to_vec(), CycleClosure::Sequence, impact, k, *ode);
     let mut z = vec![0.0; cycle.n_unknowns()];
     let mut steps = Vec::new();
     let mut sources = Vec::new();

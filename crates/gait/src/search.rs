@@ -1,10 +1,10 @@
 //! From a gait problem to a periodic orbit: the steps of the cycle, the LIP seed, the
 //! mirror search and its two-step refinement on the real models.
 
-use crate::cycle::{Budget, Cycle, CycleKind, SearchError, Solved};
 use crate::plan::{StepDef, desired_zmp_path};
 use crate::problem::{GaitProblem, ImpactModel, SearchMethod, SymmetryMethod};
 use crate::result::Stance;
+use crate::shooting::{Budget, CycleClosure, PeriodicShooting, SearchError, Solved};
 use crate::symmetry::mirror_state;
 use egait_essential::lip::{LipError, LipParameters, lip_periodic_step, lip_rhs};
 use egait_essential::ode::{OdeError, Options, Solution, integrate};
@@ -100,7 +100,7 @@ pub struct Orbit {
 impl Orbit {
     /// The orbit of one search, its iterations and history taken from it.
     fn new(solved: Solved, defs: Vec<StepDef>, method: SearchMethod) -> Orbit {
-        let (iterations, history) = (solved.iterations, solved.history.clone());
+        let (iterations, history) = (solved.iterations, solved.residual_history.clone());
         Orbit { solved, defs, method, iterations, history, continuation: Vec::new() }
     }
 }
@@ -256,7 +256,7 @@ fn continuation(problem: &GaitProblem, budget: Budget, direct: &SearchError) -> 
                 if schedule.converged().is_none() {
                     return Ok(Orbit { iterations, history, continuation: lambdas, ..orbit });
                 }
-                seed = Some(orbit.solved.z);
+                seed = Some(orbit.solved.unknowns);
             }
             Err(SearchError::OutOfTime { best_residual, cause, .. }) => {
                 let last = cause.map(|c| *c).or(last_failure);
@@ -292,9 +292,15 @@ pub fn find_orbit_from(
     let two_steps = problem.steps().len() == 2;
     let method = if two_steps { SymmetryMethod::TwoStep } else { solver.symmetry };
     let two_step = |seed: Option<Vec<f64>>| -> Result<Solved, SearchError> {
-        let mut cycle =
-            Cycle::new(robot, vec![first.clone(), second.clone()], None, CycleKind::Sequence, impact, k, ode)
-                .with_budget(budget);
+        let mut cycle = PeriodicShooting::new(
+            robot,
+            vec![first.clone(), second.clone()],
+            CycleClosure::Sequence,
+            impact,
+            k,
+            ode,
+        )
+        .with_budget(budget);
         let seed = seed.unwrap_or_else(|| cycle.lip_seed(lip_state));
         cycle.solve(seed, tol, max_it)
     };
@@ -307,11 +313,10 @@ pub fn find_orbit_from(
             Ok(Orbit::new(two_step(Some(seed))?, vec![first, second], SearchMethod::MirrorThenTwoStep))
         }
         (SymmetryMethod::Mirror | SymmetryMethod::MirrorThenTwoStep, seed) => {
-            let mut cycle = Cycle::new(
+            let mut cycle = PeriodicShooting::new(
                 robot,
                 vec![first.clone()],
-                Some(second.clone()),
-                CycleKind::Mirror,
+                CycleClosure::Mirror(second.clone()),
                 impact,
                 k,
                 ode,
@@ -322,10 +327,10 @@ pub fn find_orbit_from(
             if method == SymmetryMethod::Mirror {
                 return Ok(Orbit::new(mirror, vec![first], SearchMethod::Mirror));
             }
-            let solved = two_step(Some(with_mirrored_step(&mirror.z)))?;
+            let solved = two_step(Some(with_mirrored_step(&mirror.unknowns)))?;
             let mut orbit = Orbit::new(solved, vec![first, second], SearchMethod::MirrorThenTwoStep);
             orbit.iterations += mirror.iterations;
-            orbit.history.splice(0..0, mirror.history.iter().copied());
+            orbit.history.splice(0..0, mirror.residual_history.iter().copied());
             Ok(orbit)
         }
     }
