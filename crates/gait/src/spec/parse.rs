@@ -16,7 +16,8 @@ use std::path::Path;
 /// [`super::validate`] checks ranges and the robot's names.
 ///
 /// ```
-/// use egait_gait::spec::{ReducedModel, parse_spec};
+/// use egait_gait::problem::ReducedModel;
+/// use egait_gait::spec::parse_spec;
 /// use std::path::Path;
 ///
 /// let text = "(steps: [(length: 0.3, width: 0.15, duration: 0.5, com_height: 0.65, swing_height: 0.05)])";
