@@ -2,6 +2,7 @@
 //! converges with the ZMP exactly in place, on humanoids the project does not special-case;
 //! `egait model URDF` prints what a spec needs; `init` never overwrites by accident.
 
+use egait_test_support::files::{scratch_dir, test_robot as robot};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -10,19 +11,8 @@ fn egait(args: &[&str], cwd: &Path) -> Output {
     Command::new(env!("CARGO_BIN_EXE_egait")).args(args).current_dir(cwd).output().expect("egait runs")
 }
 
-fn robot(path: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../tests/robots")
-        .join(path)
-        .canonicalize()
-        .expect("robot exists")
-}
-
 fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("egait-cli-init-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    scratch_dir("egait-cli-init", name)
 }
 
 fn num(v: &Value, key: &str) -> f64 {

@@ -2,6 +2,7 @@
 //! paper's cases should give (a converged orbit, the ZMP exactly in place on the complete
 //! model for the essential model, away from it for the LIP), and bad input exits with 2.
 
+use egait_test_support::files::{scratch_dir, specs_dir as specs};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -10,15 +11,8 @@ fn egait(args: &[&str], cwd: &Path) -> Output {
     Command::new(env!("CARGO_BIN_EXE_egait")).args(args).current_dir(cwd).output().expect("egait runs")
 }
 
-fn specs() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../specs").canonicalize().expect("specs/ exists")
-}
-
 fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("egait-cli-run-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    scratch_dir("egait-cli-run", name)
 }
 
 /// Runs a shipped spec into a fresh folder; returns the parsed summary and the CSV text.

@@ -118,9 +118,7 @@ fn animation_page_renders_a_robot_and_its_controls() {
         );
         return;
     };
-    let scratch = std::env::temp_dir().join(format!("egait-render-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&scratch);
-    std::fs::create_dir_all(&scratch).unwrap();
+    let scratch = egait_test_support::files::scratch_dir("egait-render", "page");
     let page = scratch.join("animation.html");
     let result = synthetic::walk(4, 0.5, 0.005);
     output::write_animation(&result, "synthetic_walk", &page).unwrap();

@@ -1,6 +1,7 @@
 //! `egait check` builds the robot and states what the run will cost; `egait run` refuses the
 //! same specs through the same checks, before any solve, with exit code 2 and the position.
 
+use egait_test_support::files::{scratch_dir, specs_dir as specs};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 use std::time::{Duration, Instant};
@@ -9,15 +10,8 @@ fn egait(args: &[&str], cwd: &Path) -> Output {
     Command::new(env!("CARGO_BIN_EXE_egait")).args(args).current_dir(cwd).output().expect("egait runs")
 }
 
-fn specs() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../specs").canonicalize().expect("specs/ exists")
-}
-
 fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("egait-check-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    scratch_dir("egait-check", name)
 }
 
 /// The check of Case I states the straight-leg CoM height, the legs, the sample count, the

@@ -9,6 +9,7 @@
 //! slow one, for "before the solve" and for the signals, is the essential-model Case I
 //! (`romeo_case1.ron`, seconds of solve).
 
+use egait_test_support::files::{scratch_dir, shipped_spec, sorted_names as names};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
@@ -18,34 +19,19 @@ fn egait(args: &[&str], cwd: &Path) -> Output {
 }
 
 fn spec(name: &str) -> String {
-    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../specs").join(format!("{name}.ron"));
-    p.canonicalize().expect("the spec exists").to_string_lossy().into_owned()
+    shipped_spec(name).to_string_lossy().into_owned()
 }
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("egait-out-dir-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    scratch_dir("egait-out-dir", name)
 }
 
 /// The staging or set-aside folders in `dir` (this version's names and egait 0.1.0's).
 fn leftovers(dir: &Path) -> Vec<String> {
-    std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+    names(dir)
+        .into_iter()
         .filter(|n| n.starts_with(".egait-tmp-") || n.starts_with(".egait-old-") || n.contains(".tmp-"))
         .collect()
-}
-
-/// Sorted names in `dir`.
-fn names(dir: &Path) -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    v.sort();
-    v
 }
 
 /// What a complete output folder holds.

@@ -8,25 +8,14 @@
 #[path = "../src/output/mod.rs"]
 mod output;
 
+use egait_test_support::files::{scratch_dir, sorted_names as names};
 use output::folder::{
     MARKER, OutputFolder, aside_into_place, faults, leftover_pid, remove_leftovers, replaceable,
 };
 use std::path::{Path, PathBuf};
 
 fn scratch(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("egait-out-swap-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn names(dir: &Path) -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    v.sort();
-    v
+    scratch_dir("egait-out-swap", tag)
 }
 
 /// A summary.json as egait writes it (the fields the legacy rule looks for).

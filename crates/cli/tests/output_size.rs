@@ -11,6 +11,7 @@ mod output;
 mod synthetic;
 
 use egait_gait::spec::Draw;
+use egait_test_support::files::scratch_path;
 use output::animation::frame_budget;
 use output::write_outputs;
 use std::path::PathBuf;
@@ -21,9 +22,7 @@ const MAX_SVG: u64 = 1_000_000;
 const MAX_PAGE: u64 = 2_500_000;
 
 fn scratch(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("egait-output-size-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    d
+    scratch_path("egait-output-size", tag)
 }
 
 /// Writes the outputs of `r` and returns (file name, size) of the plots and the page.

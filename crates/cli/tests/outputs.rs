@@ -22,19 +22,14 @@ use std::path::{Path, PathBuf};
 mod folder {
     use super::*;
 
+    use egait_test_support::files::{scratch_dir, sorted_names};
+
     fn scratch(tag: &str) -> PathBuf {
-        let d = std::env::temp_dir().join(format!("egait-output-{tag}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&d);
-        std::fs::create_dir_all(&d).unwrap();
-        d
+        scratch_dir("egait-output", tag)
     }
 
     fn leftovers(parent: &Path) -> Vec<String> {
-        std::fs::read_dir(parent)
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .filter(|n| n.starts_with('.'))
-            .collect()
+        sorted_names(parent).into_iter().filter(|n| n.starts_with('.')).collect()
     }
 
     /// A run of the size of the paper's Case III output (12 steps of 0.5 s at 1 ms); with

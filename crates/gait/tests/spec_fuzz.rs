@@ -4,15 +4,10 @@
 //! those too.
 
 use egait_gait::spec::{SpecError, parse_spec, validate};
-use egait_rbd::urdf::UrdfRobot;
+use egait_test_support::romeo;
 use proptest::prelude::*;
 use std::path::Path;
 use std::sync::OnceLock;
-
-fn romeo() -> &'static UrdfRobot {
-    static ROBOT: OnceLock<UrdfRobot> = OnceLock::new();
-    ROBOT.get_or_init(|| UrdfRobot::from_str(egait_rbd::robots::ROMEO_URDF).expect("ROMEO"))
-}
 
 fn shipped() -> &'static [String] {
     static TEXTS: OnceLock<Vec<String>> = OnceLock::new();

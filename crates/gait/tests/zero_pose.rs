@@ -6,30 +6,7 @@ mod common;
 
 use common::{CASE1, romeo, spec};
 use egait_gait::run::generate;
-use egait_rbd::spatial::rotation::from_rpy;
-use egait_rbd::{Se3, UrdfRobot, Vec3};
-use std::f64::consts::PI;
-
-/// ROMEO with its pelvis link `body` re-expressed in axes turned by 180 degrees about z,
-/// the robot itself unchanged: at the zero pose the pelvis's x points backward, as iCub's
-/// `root_link` does.
-fn romeo_with_backward_pelvis() -> UrdfRobot {
-    let mut urdf = romeo().clone();
-    let body = urdf.link_index("body").unwrap();
-    // New axes B' = B Rz(pi): a pose in B is Rz(pi)^T * (the pose) in B'.
-    let turn = Se3 { rot: from_rpy(0.0, 0.0, PI), trans: Vec3::ZERO };
-    let new_from_old = turn.inverse();
-    for joint in urdf.joints.iter_mut() {
-        if joint.parent == body {
-            joint.origin = new_from_old * joint.origin;
-        }
-        if joint.child == body {
-            joint.origin = joint.origin * turn;
-        }
-    }
-    urdf.links[body].inertia = urdf.links[body].inertia.transformed(&new_from_old);
-    urdf
-}
+use egait_test_support::romeo_with_backward_pelvis;
 
 #[test]
 fn a_pelvis_with_x_backward_walks_like_romeo() {

@@ -203,26 +203,10 @@ fn frame_placements_enter_the_coordinates() {
     assert!((xi[PELVIS_YAW].abs() - 0.3).abs() < 1e-12, "pelvis yaw {}", xi[PELVIS_YAW]);
 }
 
-/// ROMEO with its pelvis link `body` re-expressed in axes turned by 180 degrees about z,
-/// the robot itself unchanged: like iCub's `root_link`, x points backward.
+/// ROMEO with its pelvis axes turned by pi (`egait_test_support::romeo_with_backward_pelvis`:
+/// like iCub's `root_link`, x points backward), rooted at `stance`, swinging `swing`.
 fn romeo_with_backward_pelvis_axes(stance: &str, swing: &str) -> TaskModel {
-    let mut urdf = egait_rbd::UrdfRobot::from_str(ROMEO_URDF).unwrap();
-    let body = urdf.link_index("body").unwrap();
-    // New axes B' = B Rz(pi): poses in B become Rz(pi)^T * pose in B'.
-    let turn = Se3 {
-        rot: egait_rbd::spatial::rotation::from_rpy(0.0, 0.0, std::f64::consts::PI),
-        trans: Vec3::ZERO,
-    };
-    let new_from_old = turn.inverse();
-    for joint in urdf.joints.iter_mut() {
-        if joint.parent == body {
-            joint.origin = new_from_old * joint.origin;
-        }
-        if joint.child == body {
-            joint.origin = joint.origin * turn;
-        }
-    }
-    urdf.links[body].inertia = urdf.links[body].inertia.transformed(&new_from_old);
+    let urdf = egait_test_support::romeo_with_backward_pelvis();
     let model = Model::new(&urdf, &Rooting::fixed(stance)).unwrap();
     TaskModel::new(&model, "body", swing).unwrap()
 }

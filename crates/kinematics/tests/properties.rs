@@ -10,6 +10,7 @@
 mod common;
 
 use common::{romeo, walking_posture};
+// A deterministic runner: the same cases on every run.
 use egait_kinematics::{
     FIRST_JOINT, IkOptions, LinearSolver, N_TASK, SWING_ROLL, TaskData, TaskModel, inverse_kinematics,
     joint_accelerations, joint_velocities, task_coordinates, task_drift, task_jacobian,
@@ -17,19 +18,13 @@ use egait_kinematics::{
 };
 use egait_rbd::spatial::rotation::from_rpy;
 use egait_rbd::{Data, Mat3, Model, Rooting, Se3, Vec3, forward_kinematics, frame_pose, robots::ROMEO_URDF};
+use egait_test_support::deterministic_runner as runner;
 use faer::Mat;
 use faer::linalg::solvers::DenseSolveCore;
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 use std::cell::{Cell, RefCell};
 
 const N: usize = 31;
-
-/// A deterministic runner with `cases` cases.
-fn runner(cases: u32) -> TestRunner {
-    let config = Config { cases, failure_persistence: None, ..Config::default() };
-    TestRunner::new_with_rng(config, TestRng::deterministic_rng(RngAlgorithm::ChaCha))
-}
 
 /// Knee angles and one number in [-1, 1] per joint: a walking posture.
 fn posture() -> impl Strategy<Value = ([f64; 2], Vec<f64>)> {

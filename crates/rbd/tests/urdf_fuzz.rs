@@ -6,7 +6,6 @@
 
 use egait_rbd::{Data, Model, Rooting, UrdfRobot, center_of_mass, rnea, robots::ROMEO_URDF};
 use proptest::prelude::*;
-use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
 use std::cell::Cell;
 
 const ARM: &str = r#"<?xml version="1.0"?>
@@ -130,8 +129,7 @@ fn exercise(text: &str) -> bool {
 
 fn campaign(base: &str, cases: u32, rounds: usize) {
     // A fixed seed: CI runs the same cases every time, and a failure is reproducible.
-    let config = Config { cases, failure_persistence: None, ..Config::default() };
-    let mut runner = TestRunner::new_with_rng(config, TestRng::deterministic_rng(RngAlgorithm::ChaCha));
+    let mut runner = egait_test_support::deterministic_runner(cases);
     let ops = proptest::collection::vec((any::<u8>(), any::<usize>(), any::<usize>()), 1..=rounds);
     let (robots, errors) = (Cell::new(0), Cell::new(0));
     runner

@@ -5,7 +5,6 @@
 use egait_essential::trajectory::{Constant, CycloidAdvance, CycloidLift, Polynomial, Profile};
 use egait_essential::{Abscissa, ControlledVariable, DesiredMotion, EssentialModel, ZmpPath};
 use egait_kinematics::*;
-use egait_rbd::{Model, Rooting, robots::ROMEO_URDF};
 
 /// The paper's Case I parameters (Table 1).
 pub const S: f64 = 0.3;
@@ -35,8 +34,7 @@ pub const CASE1_UPPER_BODY: [(&str, f64); 6] = [
 
 /// ROMEO rooted at its right sole, swing left: the paper's stance.
 pub fn romeo_right_stance() -> TaskModel {
-    let model = Model::from_urdf_str(ROMEO_URDF, &Rooting::fixed("r_sole")).expect("ROMEO loads");
-    TaskModel::new(&model, "body", "l_sole").expect("ROMEO's legs make xi square")
+    egait_test_support::romeo_task("r_sole", "l_sole")
 }
 
 /// A bent-knee warm start near the walking posture.

@@ -5,23 +5,15 @@
 
 use egait_gait::robot::WalkingRobot;
 use egait_gait::spec::GaitSpec;
-use egait_rbd::urdf::UrdfRobot;
-use proptest::strategy::Strategy;
-use proptest::test_runner::{Config, TestCaseError, TestRunner};
-use std::cell::RefCell;
-use std::collections::BTreeMap;
-use std::fmt::Write;
 use std::sync::OnceLock;
 
 // ---------------------------------------------------------------------------------------
 // Robot and specs
 // ---------------------------------------------------------------------------------------
 
-/// ROMEO, parsed once.
-pub fn romeo() -> &'static UrdfRobot {
-    static ROBOT: OnceLock<UrdfRobot> = OnceLock::new();
-    ROBOT.get_or_init(|| UrdfRobot::from_str(egait_rbd::robots::ROMEO_URDF).expect("ROMEO parses"))
-}
+/// ROMEO, parsed once (the workspace's fixture).
+#[allow(unused_imports)]
+pub use egait_test_support::romeo;
 
 /// The paper's Case I (section 6.1, Tables 1-2): time phase, cycloids, no impact, ZMP fixed
 /// at the stance origin, constant CoM height, fixed upper body.
@@ -78,84 +70,8 @@ pub fn case1_robot() -> &'static WalkingRobot {
     ROBOT.get_or_init(|| WalkingRobot::new(romeo(), &spec(CASE1)).expect("ROMEO walks"))
 }
 
-// ---------------------------------------------------------------------------------------
-// Property runner
-// ---------------------------------------------------------------------------------------
-
-/// Worst value of every named check of one property: (worst, bound, true for a lower bound).
-#[derive(Default)]
-pub struct Worst(RefCell<BTreeMap<&'static str, (f64, f64, bool)>>);
-
-impl Worst {
-    /// Records `err` for check `what`; fails the case when it exceeds `tol` (or is NaN).
-    pub fn check(&self, what: &'static str, err: f64, tol: f64, context: &str) -> Result<(), TestCaseError> {
-        {
-            let mut map = self.0.borrow_mut();
-            let entry = map.entry(what).or_insert((0.0, tol, false));
-            if err > entry.0 || err.is_nan() {
-                entry.0 = err;
-            }
-        }
-        if err <= tol {
-            Ok(())
-        } else {
-            Err(TestCaseError::fail(format!("{what}: {err:e} > tolerance {tol:e} ({context})")))
-        }
-    }
-
-    /// Records `value` for check `what` (a report only, no bound).
-    pub fn record(&self, what: &'static str, value: f64) {
-        let mut map = self.0.borrow_mut();
-        let entry = map.entry(what).or_insert((0.0, f64::NAN, false));
-        if value > entry.0 || value.is_nan() {
-            entry.0 = value;
-        }
-    }
-}
-
-/// Runs `body` on `cases` values of `strategy`, then prints the worst value of every check
-/// (visible with `--nocapture`) and fails with the first failing case, shrunk.
-pub fn run_property<S: Strategy>(
-    name: &str,
-    cases: u32,
-    strategy: S,
-    body: impl Fn(S::Value, &Worst) -> Result<(), TestCaseError>,
-) {
-    let mut runner = TestRunner::new(Config { cases, failure_persistence: None, ..Config::default() });
-    let worst = Worst::default();
-    let result = runner.run(&strategy, |value| body(value, &worst));
-    let mut report = format!("[{name}] {cases} cases");
-    for (what, (value, bound, _)) in worst.0.borrow().iter() {
-        if bound.is_nan() {
-            write!(report, "\n    {what:<58} max {value:.3e}").unwrap();
-        } else {
-            write!(report, "\n    {what:<58} worst {value:.3e}  (tolerance {bound:.1e})").unwrap();
-        }
-    }
-    println!("{report}");
-    if let Err(e) = result {
-        panic!("{name}: {e}");
-    }
-}
-
-// ---------------------------------------------------------------------------------------
-// Numerics
-// ---------------------------------------------------------------------------------------
-
-/// max |a - b| / max(1, max |a|, max |b|): relative, with an absolute floor of one unit.
-pub fn rel_err(a: &[f64], b: &[f64]) -> f64 {
-    assert_eq!(a.len(), b.len());
-    let scale = a.iter().chain(b).fold(1.0_f64, |s, x| s.max(x.abs()));
-    abs_err(a, b) / scale
-}
-
-/// max |a - b|.
-pub fn abs_err(a: &[f64], b: &[f64]) -> f64 {
-    assert_eq!(a.len(), b.len());
-    a.iter().zip(b).fold(0.0_f64, |e, (x, y)| e.max((x - y).abs()))
-}
-
-/// max |a|.
-pub fn max_abs(a: &[f64]) -> f64 {
-    a.iter().fold(0.0_f64, |s, x| s.max(x.abs()))
-}
+// The property runner, [`Worst`] and the error measures are the workspace's
+// (`egait-test-support`).
+// Not every test file uses every helper.
+#[allow(unused_imports)]
+pub use egait_test_support::{Worst, abs_err, max_abs, rel_err, run_property};

@@ -1,14 +1,11 @@
 //! Shared test fixtures: ROMEO rooted at either sole and random walking postures.
 #![allow(dead_code)]
 
-use egait_kinematics::TaskModel;
-use egait_rbd::{Model, Rooting, robots::ROMEO_URDF};
+use egait_rbd::Model;
 
-/// ROMEO rooted at `stance`, with the task swinging `swing`.
-pub fn romeo(stance: &str, swing: &str) -> TaskModel {
-    let model = Model::from_urdf_str(ROMEO_URDF, &Rooting::fixed(stance)).expect("ROMEO loads");
-    TaskModel::new(&model, "body", swing).expect("ROMEO's legs make xi square")
-}
+/// ROMEO rooted at `stance`, with the task swinging `swing` (the workspace's fixture).
+#[allow(unused_imports)]
+pub use egait_test_support::romeo_task as romeo;
 
 /// A walking posture of ROMEO from `knees` in [0.3, 0.8] (left, right) and `u`, one number
 /// in [-1, 1] per joint: knees bent, hips and ankles pitched to keep the trunk near upright,

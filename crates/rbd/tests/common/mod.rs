@@ -7,27 +7,17 @@
 use egait_rbd::{
     Data, FrameId, Model, Motion, RootState, Rooting, Se3, UrdfRobot, Vec3, forward_kinematics,
     forward_kinematics_velocity, frame_jacobian, frame_pose,
-    robots::ROMEO_URDF,
     spatial::{Mat3, rotation},
 };
 use faer::Mat;
 use proptest::prelude::*;
-use proptest::test_runner::{Config, TestCaseError, TestRunner};
-use std::cell::RefCell;
-use std::collections::BTreeMap;
+use proptest::test_runner::TestCaseError;
 use std::f64::consts::PI;
 use std::fmt::Write;
-use std::sync::OnceLock;
 
 // ---------------------------------------------------------------------------------------
 // Robots
 // ---------------------------------------------------------------------------------------
-
-/// ROMEO, parsed once.
-pub fn romeo() -> &'static UrdfRobot {
-    static ROBOT: OnceLock<UrdfRobot> = OnceLock::new();
-    ROBOT.get_or_init(|| UrdfRobot::from_str(ROMEO_URDF).expect("ROMEO parses"))
-}
 
 /// The roots the ROMEO cases pick from: both soles, the URDF root link, the pelvis and the
 /// hands (a wrist link and a massless gripper frame).
@@ -365,94 +355,14 @@ impl Case {
 // Running properties and recording their worst errors
 // ---------------------------------------------------------------------------------------
 
-/// Worst value of every named check of one property: (worst, bound, true for a lower bound).
-#[derive(Default)]
-pub struct Worst(RefCell<BTreeMap<&'static str, (f64, f64, bool)>>);
-
-impl Worst {
-    /// Records `err` for check `what` and fails the case when it exceeds `tol` (or is NaN).
-    pub fn check(&self, what: &'static str, err: f64, tol: f64, context: &str) -> Result<(), TestCaseError> {
-        {
-            let mut map = self.0.borrow_mut();
-            let entry = map.entry(what).or_insert((0.0, tol, false));
-            if err > entry.0 || err.is_nan() {
-                entry.0 = err;
-            }
-        }
-        if err <= tol {
-            Ok(())
-        } else {
-            Err(TestCaseError::fail(format!("{what}: error {err:e} > tolerance {tol:e} ({context})")))
-        }
-    }
-
-    /// Records `value` for check `what` and fails the case when it is below `min` (or NaN).
-    pub fn check_min(
-        &self,
-        what: &'static str,
-        value: f64,
-        min: f64,
-        context: &str,
-    ) -> Result<(), TestCaseError> {
-        {
-            let mut map = self.0.borrow_mut();
-            let entry = map.entry(what).or_insert((f64::INFINITY, min, true));
-            if value < entry.0 || value.is_nan() {
-                entry.0 = value;
-            }
-        }
-        if value >= min {
-            Ok(())
-        } else {
-            Err(TestCaseError::fail(format!("{what}: {value:e} < lower bound {min:e} ({context})")))
-        }
-    }
-}
-
-/// Runs `body` on `cases` values of `strategy`, then prints the worst error of every check
-/// (see them with `cargo test --release -- --nocapture`) and panics on a failure.
-pub fn run_property<S: Strategy>(
-    name: &str,
-    cases: u32,
-    strategy: S,
-    body: impl Fn(S::Value, &Worst) -> Result<(), TestCaseError>,
-) {
-    let mut runner = TestRunner::new(Config { cases, failure_persistence: None, ..Config::default() });
-    let worst = Worst::default();
-    let result = runner.run(&strategy, |value| body(value, &worst));
-    let mut report = format!("[{name}] {cases} cases");
-    for (what, (value, bound, lower)) in worst.0.borrow().iter() {
-        let kind = if *lower { "smallest" } else { "worst" };
-        let bound_kind = if *lower { "lower bound" } else { "tolerance" };
-        write!(report, "\n    {what:<52} {kind} {value:.3e}  ({bound_kind} {bound:.1e})").unwrap();
-    }
-    println!("{report}");
-    if let Err(e) = result {
-        panic!("{name}: {e}");
-    }
-}
+// The runner, [`Worst`] and the error measures are the workspace's (`egait-test-support`).
+// Not every test file uses every helper.
+#[allow(unused_imports)]
+pub use egait_test_support::{Worst, abs_err, max_abs, rel_err, romeo, run_property};
 
 // ---------------------------------------------------------------------------------------
 // Numerics
 // ---------------------------------------------------------------------------------------
-
-/// max |a - b| / max(1, max |a|, max |b|): a relative error with an absolute floor of one unit
-/// (N, N m, m, rad/s ...) so that near-zero quantities are compared absolutely.
-pub fn rel_err(a: &[f64], b: &[f64]) -> f64 {
-    assert_eq!(a.len(), b.len());
-    let scale = a.iter().chain(b).fold(1.0_f64, |s, x| s.max(x.abs()));
-    a.iter().zip(b).fold(0.0_f64, |e, (x, y)| e.max((x - y).abs())) / scale
-}
-
-/// max |a - b|.
-pub fn abs_err(a: &[f64], b: &[f64]) -> f64 {
-    assert_eq!(a.len(), b.len());
-    a.iter().zip(b).fold(0.0_f64, |e, (x, y)| e.max((x - y).abs()))
-}
-
-pub fn max_abs(a: &[f64]) -> f64 {
-    a.iter().fold(0.0_f64, |s, x| s.max(x.abs()))
-}
 
 pub fn v3(v: Vec3) -> [f64; 3] {
     v.0
