@@ -99,6 +99,6 @@ pub mod zmp_path;
 
 pub use desired::{Abscissa, ControlledVariable, DesiredMotion, DesiredSample};
 pub use error::EssentialError;
-pub use model::{EssentialData, EssentialModel, WrenchMethod};
+pub use model::{EssentialData, EssentialModel, WrenchMethod, joint_accelerations_from_theta};
 pub use step::{External, StepEnd, StepSolution, essential_rhs, integrate_step};
 pub use zmp_path::ZmpPath;

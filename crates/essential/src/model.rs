@@ -200,7 +200,7 @@ impl EssentialModel {
         data.theta_ddot[0] = free[0];
         data.theta_ddot[1] = free[1];
         data.theta_ddot[2..].copy_from_slice(phi_ddot);
-        joint_accelerations_from_theta(data);
+        joint_accelerations_of_needed_columns(data);
         Ok(free)
     }
 
@@ -297,18 +297,34 @@ pub fn solve_free_accelerations(c: &ZmpConditions) -> Option<[f64; 2]> {
     Some([(c.a_f[1][1] * r[0] - c.a_f[0][1] * r[1]) / det, (-c.a_f[1][0] * r[0] + c.a_f[0][0] * r[1]) / det])
 }
 
-/// Eq. (25): `qdd = J_theta thetaddot + Jdot_theta thetadot` (unneeded columns have a zero
-/// thetaddot).
-fn joint_accelerations_from_theta(data: &mut EssentialData) {
-    data.qdd.copy_from_slice(&data.j_theta_dot_theta_dot);
-    for (c, column) in data.j_theta.iter().enumerate() {
-        if data.needed[c] {
-            let a = data.theta_ddot[c];
-            for (qdd, j) in data.qdd.iter_mut().zip(column) {
-                *qdd += j * a;
-            }
+/// Eq. (25): `qdd = Jdot_theta thetadot + J_theta thetaddot`, from `Jdot_theta thetadot` and
+/// the columns of `J_theta` paired with their thetaddot (a column left out has a zero
+/// thetaddot). The essential model's accelerations use it, and so does a replay of other
+/// CoM accelerations (the LIP's) on the same joint motion.
+pub fn joint_accelerations_from_theta<'a>(
+    qdd: &mut [f64],
+    j_theta_dot_theta_dot: &[f64],
+    columns: impl IntoIterator<Item = (&'a [f64], f64)>,
+) {
+    qdd.copy_from_slice(j_theta_dot_theta_dot);
+    for (column, theta_ddot) in columns {
+        for (qdd, j) in qdd.iter_mut().zip(column) {
+            *qdd += j * theta_ddot;
         }
     }
+}
+
+/// Eq. (25) on the columns of `J_theta` the desired motion needs (the others are not
+/// current and have a zero thetaddot).
+fn joint_accelerations_of_needed_columns(data: &mut EssentialData) {
+    let EssentialData { qdd, j_theta_dot_theta_dot, j_theta, theta_ddot, needed, .. } = data;
+    let needed_columns = j_theta
+        .iter()
+        .zip(theta_ddot.iter())
+        .zip(needed.iter())
+        .filter(|(_, needed)| **needed)
+        .map(|((column, a), _)| (column.as_slice(), *a));
+    joint_accelerations_from_theta(qdd, j_theta_dot_theta_dot, needed_columns);
 }
 
 #[cfg(test)]

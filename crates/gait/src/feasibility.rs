@@ -2,6 +2,7 @@
 //! friction, the swing sole above the ground, joint and torque limits.
 
 use crate::result::{Feasibility, ImpactCheck};
+use egait_rbd::position_limit_excess;
 
 /// Signed distance from `p` to the boundary of the convex counter-clockwise polygon `poly`:
 /// positive inside, negative outside.
@@ -98,13 +99,7 @@ impl FeasibilityAccumulator {
         for (j, (&t, &v)) in tau.iter().zip(q).enumerate() {
             self.torque_max[j] = self.torque_max[j].max(t.abs());
             if let Some((lo, hi)) = self.limits[j] {
-                let excess = if v < lo {
-                    v - lo
-                } else if v > hi {
-                    v - hi
-                } else {
-                    0.0
-                };
+                let excess = position_limit_excess(v, lo, hi);
                 if excess.abs() > self.joint_excursion[j].abs() {
                     self.joint_excursion[j] = excess;
                 }

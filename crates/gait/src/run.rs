@@ -7,7 +7,7 @@ use crate::result::{GaitResult, PeriodicReport};
 use crate::robot::{RobotError, WalkingRobot};
 use crate::search::{Orbit, find_orbit, lip_periodic, step_defs, with_mirrored_step};
 use crate::spec::{GaitSpec, ModelKind, Phase};
-use crate::walk::{CoMSource, WalkError, sample_walk};
+use crate::walk::{CoMSource, WalkError, WalkSampling, sample_walk};
 use egait_essential::lip::LipParameters;
 use egait_essential::ode::Options;
 use egait_rbd::urdf::UrdfRobot;
@@ -88,16 +88,15 @@ pub fn generate(spec: &GaitSpec, urdf: &UrdfRobot) -> Result<GaitResult, GaitErr
         }
     }
     let root_link = urdf.links[urdf.root_link].name.clone();
-    let walk = sample_walk(
-        &robot,
-        &steps,
-        spec.output_steps,
-        spec.sample_period,
-        &spec.sole_polygon,
-        &sources,
-        feasibility,
-        &root_link,
-    )?;
+    let sampling = WalkSampling {
+        steps: &steps,
+        output_steps: spec.output_steps,
+        sample_period: spec.sample_period,
+        sole_polygon: &spec.sole_polygon,
+        sources: &sources,
+        root_link: &root_link,
+    };
+    let walk = sample_walk(&robot, &sampling, feasibility)?;
     let feasibility = walk.feasibility.finish();
     let result = GaitResult {
         robot: urdf.name.clone(),

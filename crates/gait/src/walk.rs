@@ -7,9 +7,9 @@ use crate::feasibility::FeasibilityAccumulator;
 use crate::result::{Footprint, GroundPose, Sample, Stance};
 use crate::robot::WalkingRobot;
 use egait_essential::lip::{LipParameters, lip_closed_form};
-use egait_essential::{EssentialError, essential_rhs};
+use egait_essential::{EssentialData, EssentialError, essential_rhs, joint_accelerations_from_theta};
 use egait_rbd::spatial::rotation::{from_rpy, to_quaternion, to_rpy};
-use egait_rbd::{Data, Mat3, forward_kinematics, frame_pose, rnea, subtree_moments, zmp};
+use egait_rbd::{Data, FrameId, Mat3, Se3, forward_kinematics, frame_pose, rnea, subtree_moments, zmp};
 
 /// How the CoM motion of each sampled state is obtained.
 #[derive(Clone, Copy, Debug)]
@@ -72,120 +72,197 @@ pub fn stance_polygon(left: &[(f64, f64)], stance: Stance) -> Vec<[f64; 2]> {
     }
 }
 
-/// Samples `n_steps` steps; step `i` is `cycle_steps[i % len]` (each evaluated on its real
-/// stance model), placed after the previous one's landing pose.
-#[allow(clippy::too_many_arguments)]
+/// What [`sample_walk`] samples, and how.
+#[derive(Clone, Copy)]
+pub struct WalkSampling<'a> {
+    /// The evaluated steps of one cycle: output step `i` is `steps[i % steps.len()]`.
+    pub steps: &'a [EvaluatedStep],
+    /// How many steps to sample.
+    pub output_steps: usize,
+    /// Sampling period \[s\] (both ends of every step are sampled too).
+    pub sample_period: f64,
+    /// The left sole polygon in its Sigma0 (the right one is its mirror image).
+    pub sole_polygon: &'a [(f64, f64)],
+    /// How the CoM motion of each cycle step is obtained (one per step of `steps`).
+    pub sources: &'a [CoMSource],
+    /// The URDF root link, whose pose is the samples' base pose.
+    pub root_link: &'a str,
+}
+
+/// Samples `sampling.output_steps` steps, each evaluated on its real stance model and placed
+/// after the previous one's landing pose.
 pub fn sample_walk(
     robot: &WalkingRobot,
-    cycle_steps: &[EvaluatedStep],
-    n_steps: usize,
-    dt: f64,
-    sole_polygon: &[(f64, f64)],
-    com_source: &[CoMSource],
+    sampling: &WalkSampling,
     mut feasibility: FeasibilityAccumulator,
-    root_link: &str,
 ) -> Result<Walk, WalkError> {
     let mut samples = Vec::new();
     let mut footprints = Vec::new();
     let mut sole = GroundPose::default();
-    let mut t_global = 0.0;
-    for i in 0..n_steps {
-        let k = i % cycle_steps.len();
-        let step = &cycle_steps[k];
-        let stance_model = robot.stance(step_stance(robot, step));
-        let stance = stance_model.stance;
-        let model = &step.model;
-        let rbd_model = model.model();
-        let polygon = stance_polygon(sole_polygon, stance);
+    let mut t_start = 0.0;
+    for index in 0..sampling.output_steps {
+        let k = index % sampling.steps.len();
+        let step = &sampling.steps[k];
+        let stance = robot.stance(step_stance(robot, step)).stance;
+        let polygon = stance_polygon(sampling.sole_polygon, stance);
         footprints.push(Footprint {
-            step: i,
+            step: index,
             stance,
             sole,
             polygon: polygon.iter().map(|&p| sole.to_world(p)).collect(),
         });
-        let root_frame = rbd_model.frame_id(root_link).map_err(|_| WalkError::Sample {
-            step: i,
-            t: 0.0,
-            source: EssentialError::Setup(format!("no frame {root_link}")),
-        })?;
-        let swing_frame = model.task().swing_sole();
-        let duration = step.duration;
-        let m = (duration / dt).round().max(1.0) as usize;
-        let mut data = model.data(&step.warm[0]);
-        let mut rbd = Data::new(rbd_model);
-        let world_rot = from_rpy(0.0, 0.0, sole.yaw);
-        let mut landing = sole;
-        for s in 0..=m {
-            let t = if s == m { duration } else { s as f64 * dt };
-            let state = step.state_at(t);
-            let (state, lip_acc) = match &com_source[k] {
-                CoMSource::Essential => (state, None),
-                CoMSource::Lip { start, lip } => {
-                    let s = lip_closed_form(lip, start, [0.0, 0.0], t);
-                    (s.state, Some(s.acceleration))
-                }
-            };
-            essential_rhs(model, &mut data, &step.plan.external, t, &state)
-                .map_err(|source| WalkError::Sample { step: i, t, source })?;
-            if let Some(acc) = lip_acc {
-                // Replay the LIP's own accelerations on the complete model.
-                data.qdd.copy_from_slice(&data.j_theta_dot_theta_dot);
-                for (c, a) in acc.iter().enumerate() {
-                    for (v, j) in data.qdd.iter_mut().zip(&data.j_theta[c]) {
-                        *v += j * a;
-                    }
-                }
-            }
-            let tau = rnea(rbd_model, &mut rbd, &data.q, &data.qd, &data.qdd).to_vec();
-            let w = rbd.root_wrench;
-            let wrench =
-                [w.linear.x(), w.linear.y(), w.linear.z(), w.angular.x(), w.angular.y(), w.angular.z()];
-            let p = zmp(&w).map_err(|source| WalkError::NoContact { step: i, t, source })?;
-            forward_kinematics(rbd_model, &mut rbd, &data.q);
-            let com = subtree_moments(rbd_model, &mut rbd);
-            let base = frame_pose(rbd_model, &rbd, root_frame);
-            let swing = frame_pose(rbd_model, &rbd, swing_frame);
-            let interior = t > 0.1 * duration && t < 0.9 * duration;
-            feasibility.add(
-                p,
-                data.zmp_desired,
-                &polygon,
-                &wrench,
-                &data.q,
-                &tau,
-                interior.then_some(swing.trans.z()),
-            );
-            if s == m {
-                let yaw = to_rpy(&swing.rot).z();
-                landing = sole.compose(&GroundPose { x: swing.trans.x(), y: swing.trans.y(), yaw });
-            }
-            let to_world = |v: egait_rbd::Vec3| {
-                let [x, y] = sole.to_world([v.x(), v.y()]);
-                [x, y, v.z()]
-            };
-            let base_rot: Mat3 = world_rot * base.rot;
-            samples.push(Sample {
-                t: t_global + t,
-                step: i,
-                stance,
-                sole,
-                base_position: to_world(base.trans),
-                base_quaternion: to_quaternion(&base_rot),
-                com: to_world(com),
-                zmp: sole.to_world(p),
-                zmp_desired: sole.to_world(data.zmp_desired),
-                wrench,
-                q: data.q.clone(),
-                dq: data.qd.clone(),
-                ddq: data.qdd.clone(),
-                tau,
-                body_positions: rbd.o_m_i.iter().map(|x| to_world(x.trans)).collect(),
-            });
-        }
-        t_global += duration;
-        sole = landing;
+        let placed = PlacedStep { index, step, source: &sampling.sources[k], stance, sole, polygon, t_start };
+        sole = sample_step(&placed, sampling, &mut feasibility, &mut samples)?;
+        t_start += step.duration;
     }
     Ok(Walk { samples, footprints, feasibility })
+}
+
+/// One output step where it stands in the world.
+struct PlacedStep<'a> {
+    /// Output step.
+    index: usize,
+    /// The cycle step it repeats.
+    step: &'a EvaluatedStep,
+    /// Its CoM motion.
+    source: &'a CoMSource,
+    stance: Stance,
+    /// The stance sole on the ground.
+    sole: GroundPose,
+    /// The stance sole polygon in the step's Sigma0.
+    polygon: Vec<[f64; 2]>,
+    /// Time of its start in the walk \[s\].
+    t_start: f64,
+}
+
+/// Samples one step into `samples` (feasibility figures added); returns where the swing sole
+/// lands, the next step's stance sole.
+fn sample_step(
+    placed: &PlacedStep,
+    sampling: &WalkSampling,
+    feasibility: &mut FeasibilityAccumulator,
+    samples: &mut Vec<Sample>,
+) -> Result<GroundPose, WalkError> {
+    let step = placed.step;
+    let model = &step.model;
+    let rbd_model = model.model();
+    let root_link = sampling.root_link;
+    let root_frame = rbd_model.frame_id(root_link).map_err(|_| WalkError::Sample {
+        step: placed.index,
+        t: 0.0,
+        source: EssentialError::Setup(format!("no frame {root_link}")),
+    })?;
+    let frames = SampledFrames { root: root_frame, swing: model.task().swing_sole() };
+    let duration = step.duration;
+    let m = (duration / sampling.sample_period).round().max(1.0) as usize;
+    let mut data = model.data(&step.warm[0]);
+    let mut rbd = Data::new(rbd_model);
+    let world_rot = from_rpy(0.0, 0.0, placed.sole.yaw);
+    let mut landing = placed.sole;
+    for s in 0..=m {
+        let t = if s == m { duration } else { s as f64 * sampling.sample_period };
+        step_motion_at(placed, &mut data, t)?;
+        let (sample, swing) =
+            complete_model_sample(placed, &data, &mut rbd, frames, &world_rot, t, feasibility)?;
+        if s == m {
+            let yaw = to_rpy(&swing.rot).z();
+            landing = placed.sole.compose(&GroundPose { x: swing.trans.x(), y: swing.trans.y(), yaw });
+        }
+        samples.push(sample);
+    }
+    Ok(landing)
+}
+
+/// The frames every sample reads the pose of.
+#[derive(Clone, Copy)]
+struct SampledFrames {
+    /// The URDF root link (the base pose).
+    root: FrameId,
+    /// The swing sole (its height, and the landing pose).
+    swing: FrameId,
+}
+
+/// The joint motion `q, qd, qdd` of the step at time `t` into `data`: the essential model's,
+/// or its joint motion with the LIP's CoM accelerations.
+fn step_motion_at(placed: &PlacedStep, data: &mut EssentialData, t: f64) -> Result<(), WalkError> {
+    let step = placed.step;
+    let state = step.state_at(t);
+    let (state, lip_acc) = match placed.source {
+        CoMSource::Essential => (state, None),
+        CoMSource::Lip { start, lip } => {
+            let s = lip_closed_form(lip, start, [0.0, 0.0], t);
+            (s.state, Some(s.acceleration))
+        }
+    };
+    essential_rhs(&step.model, data, &step.plan.external, t, &state).map_err(|source| WalkError::Sample {
+        step: placed.index,
+        t,
+        source,
+    })?;
+    if let Some(acc) = lip_acc {
+        // Replay the LIP's own accelerations on the complete model.
+        let EssentialData { qdd, j_theta_dot_theta_dot, j_theta, .. } = data;
+        let com_columns = j_theta.iter().map(Vec::as_slice).zip(acc);
+        joint_accelerations_from_theta(qdd, j_theta_dot_theta_dot, com_columns);
+    }
+    Ok(())
+}
+
+/// The complete model at the joint motion in `data` (time `t` of the step): torques, ground
+/// wrench and ZMP, CoM, base and body positions in the world; its figures added to
+/// `feasibility`. Returns the sample and the swing sole's pose in the step's Sigma0.
+fn complete_model_sample(
+    placed: &PlacedStep,
+    data: &EssentialData,
+    rbd: &mut Data,
+    frames: SampledFrames,
+    world_rot: &Mat3,
+    t: f64,
+    feasibility: &mut FeasibilityAccumulator,
+) -> Result<(Sample, Se3), WalkError> {
+    let rbd_model = placed.step.model.model();
+    let (sole, duration) = (placed.sole, placed.step.duration);
+    let tau = rnea(rbd_model, rbd, &data.q, &data.qd, &data.qdd).to_vec();
+    let w = rbd.root_wrench;
+    let wrench = [w.linear.x(), w.linear.y(), w.linear.z(), w.angular.x(), w.angular.y(), w.angular.z()];
+    let p = zmp(&w).map_err(|source| WalkError::NoContact { step: placed.index, t, source })?;
+    forward_kinematics(rbd_model, rbd, &data.q);
+    let com = subtree_moments(rbd_model, rbd);
+    let base = frame_pose(rbd_model, rbd, frames.root);
+    let swing = frame_pose(rbd_model, rbd, frames.swing);
+    let interior = t > 0.1 * duration && t < 0.9 * duration;
+    feasibility.add(
+        p,
+        data.zmp_desired,
+        &placed.polygon,
+        &wrench,
+        &data.q,
+        &tau,
+        interior.then_some(swing.trans.z()),
+    );
+    let to_world = |v: egait_rbd::Vec3| {
+        let [x, y] = sole.to_world([v.x(), v.y()]);
+        [x, y, v.z()]
+    };
+    let base_rot: Mat3 = *world_rot * base.rot;
+    let sample = Sample {
+        t: placed.t_start + t,
+        step: placed.index,
+        stance: placed.stance,
+        sole,
+        base_position: to_world(base.trans),
+        base_quaternion: to_quaternion(&base_rot),
+        com: to_world(com),
+        zmp: sole.to_world(p),
+        zmp_desired: sole.to_world(data.zmp_desired),
+        wrench,
+        q: data.q.clone(),
+        dq: data.qd.clone(),
+        ddq: data.qdd.clone(),
+        tau,
+        body_positions: rbd.o_m_i.iter().map(|x| to_world(x.trans)).collect(),
+    };
+    Ok((sample, swing))
 }
 
 /// Which stance an evaluated step stands on.

@@ -255,6 +255,59 @@ pub fn inverse_kinematics(
     q: &mut [f64],
     options: &IkOptions,
 ) -> Result<IkReport, IkError> {
+    check_arguments(task, xi_d, q, options);
+    // Warm start from the previous solution: when `q` is exactly where J_xi was last
+    // factored, that factorisation is J_xi at q and the first Newton step reuses it.
+    let mut factored_at_q = data.jac.state == JacobianState::Factored && data.jac.q == q;
+    data.limit_violations.clear();
+    let (mut worst, mut norm) = start_residual(task, data, xi_d, q, !factored_at_q)?;
+    let (mut iterations, mut damped_steps) = (0, 0);
+    loop {
+        if !factored_at_q {
+            factor(task, data);
+        }
+        factored_at_q = false;
+        if data.residual[worst].abs() <= options.tolerance {
+            break;
+        }
+        let step = if iterations == options.max_iterations {
+            Err(max_iterations_failure(task, data, options))
+        } else {
+            newton_iteration(task, data, xi_d, q, norm, options, &mut damped_steps)
+        };
+        match step {
+            Ok(next) => (worst, norm) = next,
+            Err(reason) => return Err(ik_error(task, data, reason, worst, norm, iterations)),
+        }
+        iterations += 1;
+    }
+    data.jac.q.copy_from_slice(q);
+    let condition = if options.estimate_condition { condition_estimate(task, data) } else { f64::NAN };
+    let worst_violation = list_limit_violations(task, data, q);
+    if let (JointLimitPolicy::Error, Some(v)) = (options.joint_limits, worst_violation) {
+        let reason = IkFailure::JointLimit {
+            joint: task.joint_name(v.joint).to_owned(),
+            value: v.value,
+            lower: v.lower,
+            upper: v.upper,
+            excess: v.excess,
+        };
+        return Err(ik_error(task, data, reason, worst, norm, iterations));
+    }
+    Ok(IkReport {
+        iterations,
+        residual: data.residual[worst].abs(),
+        worst_coordinate: worst,
+        condition,
+        damped_steps,
+        limit_violations: data.limit_violations.len(),
+        worst_limit_violation: worst_violation,
+    })
+}
+
+/// The panics of [`inverse_kinematics`]: one entry per joint in `xi_d` and `q`, usable
+/// options.
+fn check_arguments(task: &TaskModel, xi_d: &[f64], q: &[f64], options: &IkOptions) {
     let n = task.n();
     assert_eq!(xi_d.len(), n, "xi_d has {} entries; the task has {n} coordinates", xi_d.len());
     assert_eq!(q.len(), n, "q has {} entries; the model has {n} joints", q.len());
@@ -266,124 +319,128 @@ pub fn inverse_kinematics(
             && options.damping >= 0.0,
         "unusable IK options {options:?}: tolerance and max_step must be positive, min_step_fraction in (0, 1], damping >= 0"
     );
-    // Warm start from the previous solution: when `q` is exactly where J_xi was last
-    // factored, that factorisation is J_xi at q and the first Newton step reuses it.
-    let mut factored_at_q = data.jac.state == JacobianState::Factored && data.jac.q == q;
-    data.limit_violations.clear();
-    let fail =
-        |task: &TaskModel, data: &TaskData, reason, coordinate: usize, norm: f64, iterations| IkError {
-            reason,
-            coordinate,
-            coordinate_name: task.coordinate_name(coordinate).to_owned(),
-            residual: data.residual[coordinate],
-            residual_norm: norm,
-            iterations,
-        };
+}
+
+/// The error of a failed solve: `reason`, and the residual of `coordinate` as it stands in
+/// `data`.
+fn ik_error(
+    task: &TaskModel,
+    data: &TaskData,
+    reason: IkFailure,
+    coordinate: usize,
+    norm: f64,
+    iterations: usize,
+) -> IkError {
+    IkError {
+        reason,
+        coordinate,
+        coordinate_name: task.coordinate_name(coordinate).to_owned(),
+        residual: data.residual[coordinate],
+        residual_norm: norm,
+        iterations,
+    }
+}
+
+/// The residual at the start, `xi(q)` evaluated (with its Jacobian blocks when
+/// `with_jacobian`): (worst index, norm). A non-finite `xi_d`, `q` or `xi(q)` is an error.
+fn start_residual(
+    task: &TaskModel,
+    data: &mut TaskData,
+    xi_d: &[f64],
+    q: &[f64],
+    with_jacobian: bool,
+) -> Result<(usize, f64), IkError> {
     if let Some(i) = xi_d.iter().position(|v| !v.is_finite()) {
         data.jac.state = JacobianState::Stale;
         data.residual[i] = xi_d[i];
-        return Err(fail(task, data, IkFailure::NonFinite { what: "xi_d" }, i, f64::NAN, 0));
+        return Err(ik_error(task, data, IkFailure::NonFinite { what: "xi_d" }, i, f64::NAN, 0));
     }
     if q.iter().any(|v| !v.is_finite()) {
         data.jac.state = JacobianState::Stale;
         data.residual.fill(f64::NAN);
-        return Err(fail(task, data, IkFailure::NonFinite { what: "the initial q" }, 0, f64::NAN, 0));
+        return Err(ik_error(task, data, IkFailure::NonFinite { what: "the initial q" }, 0, f64::NAN, 0));
     }
-    evaluate(task, data, q, !factored_at_q);
-    let (mut worst, mut norm) = residual(xi_d, &data.xi, &mut data.residual);
+    evaluate(task, data, q, with_jacobian);
+    let (worst, norm) = residual(xi_d, &data.xi, &mut data.residual);
     if !norm.is_finite() {
         data.jac.state = JacobianState::Stale;
-        return Err(fail(task, data, IkFailure::NonFinite { what: "xi(q) at the start" }, worst, norm, 0));
+        let reason = IkFailure::NonFinite { what: "xi(q) at the start" };
+        return Err(ik_error(task, data, reason, worst, norm, 0));
     }
-    let (mut iterations, mut damped_steps) = (0, 0);
-    loop {
-        if !factored_at_q {
-            factor(task, data);
-        }
-        factored_at_q = false;
-        if data.residual[worst].abs() <= options.tolerance {
-            break;
-        }
-        if iterations == options.max_iterations {
-            let condition = condition_estimate(task, data);
-            data.jac.state = JacobianState::Stale;
-            let reason = IkFailure::MaxIterations {
-                max_iterations: options.max_iterations,
-                tolerance: options.tolerance,
-                condition,
-            };
-            return Err(fail(task, data, reason, worst, norm, iterations));
-        }
-        let mut accepted = None;
-        if data.jac.state == JacobianState::Factored {
-            let TaskData { jac, residual, step, .. } = data;
-            jac.solve(task, residual, step);
-            accepted = line_search(task, data, xi_d, q, norm, options);
-            if accepted.is_none() {
-                // Back to the blocks at q for the damped step.
-                evaluate(task, data, q, true);
-                factor(task, data);
-            }
-        }
-        if accepted.is_none() {
-            damped_steps += 1;
-            damped_direction(task, data, options.damping);
-            accepted = line_search(task, data, xi_d, q, norm, options);
-        }
-        match accepted {
-            Some((w, r)) => (worst, norm) = (w, r),
-            None => {
-                evaluate(task, data, q, true);
-                factor(task, data);
-                let near_null = near_null_motion(task, &data.jac);
-                let reason = if data.jac.state == JacobianState::Singular {
-                    IkFailure::SingularJacobian { relative_pivot: relative_pivot(&data.jac), near_null }
-                } else {
-                    IkFailure::Unreachable { condition: condition_estimate(task, data), near_null }
-                };
-                data.jac.state = JacobianState::Stale;
-                return Err(fail(task, data, reason, worst, norm, iterations));
-            }
-        }
-        iterations += 1;
+    Ok((worst, norm))
+}
+
+/// The iteration budget is spent: the failure, with the condition of `J_xi` at the last
+/// iterate.
+fn max_iterations_failure(task: &TaskModel, data: &mut TaskData, options: &IkOptions) -> IkFailure {
+    let condition = condition_estimate(task, data);
+    data.jac.state = JacobianState::Stale;
+    IkFailure::MaxIterations {
+        max_iterations: options.max_iterations,
+        tolerance: options.tolerance,
+        condition,
     }
-    data.jac.q.copy_from_slice(q);
-    let condition = if options.estimate_condition { condition_estimate(task, data) } else { f64::NAN };
+}
+
+/// One iteration from `q` (where `J_xi` is evaluated and factored, or found singular): the
+/// Newton step with backtracking, else the damped step (counted in `damped_steps`). Returns
+/// the new (worst index, norm), `q` moved; or why neither step lowers the residual.
+fn newton_iteration(
+    task: &TaskModel,
+    data: &mut TaskData,
+    xi_d: &[f64],
+    q: &mut [f64],
+    norm: f64,
+    options: &IkOptions,
+    damped_steps: &mut usize,
+) -> Result<(usize, f64), IkFailure> {
+    if data.jac.state == JacobianState::Factored {
+        let TaskData { jac, residual, step, .. } = data;
+        jac.solve(task, residual, step);
+        if let Some(accepted) = line_search(task, data, xi_d, q, norm, options) {
+            return Ok(accepted);
+        }
+        // Back to the blocks at q for the damped step.
+        evaluate(task, data, q, true);
+        factor(task, data);
+    }
+    *damped_steps += 1;
+    damped_direction(task, data, options.damping);
+    line_search(task, data, xi_d, q, norm, options).ok_or_else(|| stuck_failure(task, data, q))
+}
+
+/// Neither step lowers the residual at `q`: a singular `J_xi`, or a target out of reach,
+/// with the joint motion closest to the null space of `J_xi`.
+fn stuck_failure(task: &TaskModel, data: &mut TaskData, q: &[f64]) -> IkFailure {
+    evaluate(task, data, q, true);
+    factor(task, data);
+    let near_null = near_null_motion(task, &data.jac);
+    let reason = if data.jac.state == JacobianState::Singular {
+        IkFailure::SingularJacobian { relative_pivot: relative_pivot(&data.jac), near_null }
+    } else {
+        IkFailure::Unreachable { condition: condition_estimate(task, data), near_null }
+    };
+    data.jac.state = JacobianState::Stale;
+    reason
+}
+
+/// Lists the joints of `q` outside their URDF limits in `data.limit_violations` (continuous
+/// joints have none); returns the largest excursion.
+fn list_limit_violations(task: &TaskModel, data: &mut TaskData, q: &[f64]) -> Option<LimitViolation> {
     let mut worst_violation: Option<LimitViolation> = None;
     for (j, joint) in task.model.joints.iter().enumerate() {
         let Some(limits) = joint.limits.filter(|_| !joint.continuous) else { continue };
-        let excess = if q[j] < limits.lower {
-            q[j] - limits.lower
-        } else if q[j] > limits.upper {
-            q[j] - limits.upper
-        } else {
+        let excess = limits.position_excess(q[j]);
+        if excess == 0.0 {
             continue;
-        };
+        }
         let v = LimitViolation { joint: j, value: q[j], lower: limits.lower, upper: limits.upper, excess };
         data.limit_violations.push(v);
         if worst_violation.is_none_or(|w| excess.abs() > w.excess.abs()) {
             worst_violation = Some(v);
         }
     }
-    if let (JointLimitPolicy::Error, Some(v)) = (options.joint_limits, worst_violation) {
-        let reason = IkFailure::JointLimit {
-            joint: task.joint_name(v.joint).to_owned(),
-            value: v.value,
-            lower: v.lower,
-            upper: v.upper,
-            excess: v.excess,
-        };
-        return Err(fail(task, data, reason, worst, norm, iterations));
-    }
-    Ok(IkReport {
-        iterations,
-        residual: data.residual[worst].abs(),
-        worst_coordinate: worst,
-        condition,
-        damped_steps,
-        limit_violations: data.limit_violations.len(),
-        worst_limit_violation: worst_violation,
-    })
+    worst_violation
 }
 
 #[cfg(test)]

@@ -57,4 +57,4 @@ pub use error::RbdError;
 pub use joint::{JointKind, JointModel};
 pub use model::{Frame, FrameId, JointInfo, Model, RootJoint, Rooting, STANDARD_GRAVITY};
 pub use spatial::{Force, Inertia, Mat3, Motion, Se3, Vec3};
-pub use urdf::{JointLimits, ModelWarning, UrdfRobot};
+pub use urdf::{JointLimits, ModelWarning, UrdfRobot, position_limit_excess};

@@ -14,14 +14,19 @@ pub fn center_of_mass(model: &Model, data: &mut Data, q: &[f64]) -> Vec3 {
     subtree_moments(model, data)
 }
 
+/// The first moment of mass `m c` of body `i` about the world origin, world axes, given its
+/// pose in `data.o_m_i`: the CoM and the potential energy both sum it.
+pub(crate) fn body_first_moment(model: &Model, data: &Data, i: usize) -> Vec3 {
+    let inertia = &model.inertia[i];
+    data.o_m_i[i].rot * inertia.first_moment + data.o_m_i[i].trans * inertia.mass
+}
+
 /// The CoM given the body poses already in `data.o_m_i`.
 pub fn subtree_moments(model: &Model, data: &mut Data) -> Vec3 {
     let nb = model.n_bodies();
     for i in 0..nb {
-        let inertia = &model.inertia[i];
-        data.subtree_mass[i] = inertia.mass;
-        data.subtree_first_moment[i] =
-            data.o_m_i[i].rot * inertia.first_moment + data.o_m_i[i].trans * inertia.mass;
+        data.subtree_mass[i] = model.inertia[i].mass;
+        data.subtree_first_moment[i] = body_first_moment(model, data, i);
     }
     for i in (1..nb).rev() {
         let p = model.parent[i];

@@ -1,5 +1,6 @@
 //! Spatial momentum, its rate, and the robot's energies.
 
+use crate::algorithms::com::body_first_moment;
 use crate::data::Data;
 use crate::model::Model;
 use crate::spatial::{Force, Vec3};
@@ -38,8 +39,7 @@ pub fn kinetic_energy(model: &Model, data: &Data) -> f64 {
 pub fn potential_energy(model: &Model, data: &Data) -> f64 {
     let mut first_moment = Vec3::ZERO;
     for i in 0..model.n_bodies() {
-        let inertia = &model.inertia[i];
-        first_moment += data.o_m_i[i].rot * inertia.first_moment + data.o_m_i[i].trans * inertia.mass;
+        first_moment += body_first_moment(model, data, i);
     }
     -model.gravity.dot(first_moment)
 }

@@ -53,6 +53,25 @@ pub struct JointLimits {
     pub velocity: f64,
 }
 
+impl JointLimits {
+    /// How far `value` lies outside the position limits ([`position_limit_excess`]).
+    pub fn position_excess(&self, value: f64) -> f64 {
+        position_limit_excess(value, self.lower, self.upper)
+    }
+}
+
+/// How far `value` lies outside `[lower, upper]`, signed: `value - lower` (negative) below,
+/// `value - upper` (positive) above, 0 inside, on a bound, or for NaN.
+pub fn position_limit_excess(value: f64, lower: f64, upper: f64) -> f64 {
+    if value < lower {
+        value - lower
+    } else if value > upper {
+        value - upper
+    } else {
+        0.0
+    }
+}
+
 /// A URDF link: name, inertia and collision geometry in the link frame.
 #[derive(Clone, Debug)]
 pub struct UrdfLink {
@@ -253,5 +272,21 @@ fn find_root(
     match reached.iter().position(|r| !r) {
         Some(l) => Err(cycle_at(l)),
         None => Ok(root_link),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_limit_excess_is_signed_and_zero_inside() {
+        assert_eq!(position_limit_excess(-1.5, -1.0, 2.0), -0.5);
+        assert_eq!(position_limit_excess(2.25, -1.0, 2.0), 0.25);
+        for inside in [-1.0, 0.0, 2.0, f64::NAN] {
+            assert_eq!(position_limit_excess(inside, -1.0, 2.0), 0.0, "{inside}");
+        }
+        let limits = JointLimits { lower: 0.0, upper: 1.0, effort: 1.0, velocity: 1.0 };
+        assert_eq!(limits.position_excess(1.5), 0.5);
     }
 }
