@@ -29,17 +29,26 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 24, .. ProptestConfig::default() })]
 
     /// The two constructions of the ground wrench (appendix NE by parts, momentum rate)
-    /// give the same A_theta and d_theta, so the same accelerations.
+    /// give the same A_theta and d_theta, so the same accelerations; with the external
+    /// variable accelerating (a warped clock: phidot and phiddot random, phiddot != 0), so
+    /// that its column of A_theta enters too.
     #[test]
-    fn momentum_form_equals_newton_euler_by_parts((theta, vel) in reachable_state()) {
+    fn momentum_form_equals_newton_euler_by_parts(
+        (theta, vel) in reachable_state(),
+        phid in 0.5..1.5f64,
+        phidd in prop_oneof![-3.0..-0.1f64, 0.1..3.0f64],
+    ) {
         let mut model = case1_model(ZmpPath::fixed(0.0, 0.0));
-        let theta_dot = [vel[0], vel[1], 1.0];
+        let theta_dot = [vel[0], vel[1], phid];
         let mut data = data_near(&model, &theta);
-        let by_momentum = model.accelerations(&mut data, &theta, &theta_dot, &[0.0]).unwrap();
+        let by_momentum = model.accelerations(&mut data, &theta, &theta_dot, &[phidd]).unwrap();
         let w_momentum = data.wrench.clone();
         model.method = WrenchMethod::NewtonEulerByParts;
-        let by_ne = model.accelerations(&mut data, &theta, &theta_dot, &[0.0]).unwrap();
-        for c in 0..2 {
+        let by_ne = model.accelerations(&mut data, &theta, &theta_dot, &[phidd]).unwrap();
+        prop_assert_eq!(w_momentum.columns.len(), 3, "x, y and phi columns");
+        let phi_column = w_momentum.columns[2].to_array();
+        prop_assert!(phi_column.iter().any(|v| v.abs() > 1e-3), "the phi column enters: {:?}", phi_column);
+        for c in 0..3 {
             let (a, b) = (w_momentum.columns[c].to_array(), data.wrench.columns[c].to_array());
             for k in 0..6 { prop_assert!((a[k] - b[k]).abs() < 1e-9 * (1.0 + a[k].abs()), "column {c} row {k}: {} vs {}", a[k], b[k]); }
         }

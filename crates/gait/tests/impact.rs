@@ -254,18 +254,82 @@ fn impact_map_on_an_independent_rooting() {
     });
 }
 
-/// Without impact the exchange keeps the velocities; it only re-expresses the state in the
-/// new stance frame.
+/// Joint rates near `qd` that leave the landing sole (`land`, on the fixed-rooted `model`) at
+/// rest at `q`: `qd - J^T (J J^T)^-1 J qd`, with `J` its 6 x n Jacobian (one step of
+/// iterative refinement on the 6 x 6 solve).
+fn landing_at_rest(model: &egait_rbd::Model, land: egait_rbd::FrameId, q: &[f64], qd: &[f64]) -> Vec<f64> {
+    let n = qd.len();
+    let mut d = Data::new(model);
+    forward_kinematics(model, &mut d, q);
+    let mut j = Mat::<f64>::zeros(6, n);
+    frame_jacobian(model, &d, land, j.as_mut());
+    let jjt = Mat::<f64>::from_fn(6, 6, |a, b| (0..n).map(|k| j[(a, k)] * j[(b, k)]).sum());
+    let lu = jjt.partial_piv_lu();
+    let project = |v: &[f64]| -> Vec<f64> {
+        let jv = Mat::<f64>::from_fn(6, 1, |a, _| (0..n).map(|k| j[(a, k)] * v[k]).sum());
+        let lambda = lu.solve(&jv);
+        (0..n).map(|k| v[k] - (0..6).map(|a| j[(a, k)] * lambda[(a, 0)]).sum::<f64>()).collect()
+    };
+    let once = project(qd);
+    project(&once)
+}
+
+/// Without impact the exchange keeps the joint velocities (eq. 4 with Delta = E; the joints
+/// keep their URDF labels across the two rootings, so E is the identity on `q` and `qd`) and
+/// only re-expresses the state in the new stance frame. When the swing sole lands at rest,
+/// the impact-free landing of the paper's section 2, that is the same motion of the same
+/// robot (section 6.3.1: "without impact, the velocities of the CoM before and after the
+/// transition are the same", in the new frame): the old stance sole, now the swing sole, is
+/// at rest in the new frame too, and the CoM position and velocity the exchange reports are
+/// the old frame's seen from the landing sole, computed on the old rooting.
 #[test]
-fn exchange_without_impact_keeps_velocities() {
+fn exchange_without_impact_is_the_same_motion_seen_from_the_landing_sole() {
     let robot = case1_robot();
-    let posture = bent_knee_guess(&robot.right.task, &vec![0.0; 31]);
-    run_property("exchange without impact", 32, pre_impact(), |(dq, qd), _| {
+    let (old, new) = (&robot.right, &robot.left);
+    let fixed = old.task.model();
+    let land = old.task.swing_sole();
+    let posture = bent_knee_guess(&old.task, &vec![0.0; 31]);
+    run_property("exchange without impact", 32, pre_impact(), |(dq, qd), worst| {
         let q: Vec<f64> = posture.iter().zip(&dq).map(|(a, b)| a + b).collect();
-        let ex = exchange(&robot.right, &robot.left, &q, &qd, false)
-            .map_err(|e| TestCaseError::fail(e.to_string()))?;
-        prop_assert_eq!(&ex.post.qd, &qd);
+        let qd = landing_at_rest(fixed, land, &q, &qd);
+        let mut d = Data::new(fixed);
+        forward_kinematics_velocity(fixed, &mut d, &q, &qd);
+        let landing = frame_velocity(fixed, &d, land);
+        worst.check("landing sole twist before the exchange", max_abs(&landing.to_array()), AT_REST, "")?;
+        worst.record("joint rates kept, max |qd| [rad/s]", max_abs(&qd));
+
+        let ex = exchange(old, new, &q, &qd, false).map_err(|e| TestCaseError::fail(e.to_string()))?;
         prop_assert!(ex.impact.is_none());
+        prop_assert_eq!(&ex.post.q, &q);
+        prop_assert_eq!(&ex.post.qd, &qd);
+
+        // The old stance sole is at rest in the new frame: the two soles keep their relative
+        // pose whichever one the robot is rooted at.
+        let new_model = new.task.model();
+        let mut dn = Data::new(new_model);
+        forward_kinematics_velocity(new_model, &mut dn, &q, &qd);
+        let lifting = frame_velocity(new_model, &dn, new.task.swing_sole());
+        worst.check("old stance sole twist after the exchange", max_abs(&lifting.to_array()), AT_REST, "")?;
+
+        // The CoM in the new Sigma0, from the old-rooted robot.
+        let pose: Se3 = frame_pose(fixed, &d, land);
+        let v_old = com_velocity(fixed, &d);
+        let c_old = egait_rbd::subtree_moments(fixed, &mut d);
+        let c_new = pose.rot.transpose_mul(c_old - pose.trans);
+        let v_new = pose.rot.transpose_mul(v_old);
+        let state = [c_new.x(), c_new.y(), v_new.x(), v_new.y()];
+        worst.check(
+            "CoM (x, y, xdot, ydot): new frame vs old seen from the landing sole",
+            rel_err(&ex.post.state, &state),
+            VELOCITY,
+            "",
+        )?;
+        worst.check(
+            "CoM (z, zdot): new frame vs old seen from the landing sole",
+            rel_err(&ex.post.com_z, &[c_new.z(), v_new.z()]),
+            VELOCITY,
+            "",
+        )?;
         Ok(())
     });
 }
