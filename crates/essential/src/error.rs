@@ -37,7 +37,38 @@ pub enum EssentialError {
         /// Desired ZMP y.
         zmp_y: f64,
     },
-    /// The model was built with inconsistent pieces.
-    #[error("essential model set-up: {0}")]
-    Setup(String),
+    /// The desired motion does not give one controlled variable per task coordinate
+    /// besides the CoM's x and y.
+    #[error(
+        "essential model set-up: the desired motion has {given} controlled variables but the task needs {needed}"
+    )]
+    ControlledVariableCount {
+        /// Controlled variables of the desired motion.
+        given: usize,
+        /// What the task needs (its coordinates less the CoM's x and y).
+        needed: usize,
+    },
+    /// The desired motion uses more external variables than the model supports.
+    #[error("essential model set-up: {given} external variables; at most {max} are supported")]
+    TooManyExternalVariables {
+        /// External variables of the desired motion.
+        given: usize,
+        /// The most supported.
+        max: usize,
+    },
+    /// The robot is not rooted, fixed with identity placement, at its stance sole (the
+    /// momentum form takes moments about the world origin, which must be Sigma0).
+    #[error(
+        "essential model set-up: the robot must be rooted (fixed, identity placement) at its stance sole"
+    )]
+    NotRootedAtStanceSole,
+    /// A step is integrated with another number of external profiles than the desired
+    /// motion uses.
+    #[error("essential model set-up: {given} external variables given, the desired motion uses {used}")]
+    ExternalProfileCount {
+        /// External profiles given.
+        given: usize,
+        /// External variables the desired motion uses.
+        used: usize,
+    },
 }

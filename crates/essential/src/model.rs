@@ -82,26 +82,22 @@ impl EssentialModel {
         zmp: ZmpPath,
     ) -> Result<EssentialModel, EssentialError> {
         if desired.n_task() != task.n() {
-            return Err(EssentialError::Setup(format!(
-                "the desired motion has {} controlled variables but the task needs {}",
-                desired.variables.len(),
-                task.n() - 2
-            )));
+            return Err(EssentialError::ControlledVariableCount {
+                given: desired.variables.len(),
+                needed: task.n() - 2,
+            });
         }
         if desired.n_theta() > MAX_THETA {
-            return Err(EssentialError::Setup(format!(
-                "{} external variables; at most {} are supported",
-                desired.n_external,
-                MAX_THETA - 2
-            )));
+            return Err(EssentialError::TooManyExternalVariables {
+                given: desired.n_external,
+                max: MAX_THETA - 2,
+            });
         }
         // The momentum form takes moments about the world origin: it must be Sigma0.
         let fixed_at_identity =
             matches!(task.model().root, RootJoint::Fixed { placement } if placement == Se3::IDENTITY);
         if !fixed_at_identity {
-            return Err(EssentialError::Setup(
-                "the robot must be rooted (fixed, identity placement) at its stance sole".to_owned(),
-            ));
+            return Err(EssentialError::NotRootedAtStanceSole);
         }
         Ok(EssentialModel { task, desired, zmp, method: WrenchMethod::default(), ik: IkOptions::default() })
     }

@@ -117,11 +117,10 @@ pub fn integrate_step(
         return Err(OdeError::Rhs {
             t: t0,
             state: start.to_vec(),
-            source: EssentialError::Setup(format!(
-                "{} external variables given, the desired motion uses {}",
-                external.profiles.len(),
-                model.desired.n_external
-            )),
+            source: EssentialError::ExternalProfileCount {
+                given: external.profiles.len(),
+                used: model.desired.n_external,
+            },
         });
     }
     let rhs = |t: f64, s: &[f64; 4]| essential_rhs(model, data, external, t, s);

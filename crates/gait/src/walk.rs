@@ -38,6 +38,14 @@ pub enum WalkError {
         /// Why.
         source: EssentialError,
     },
+    /// The URDF root link (the base pose of the samples) is not a frame of the stance model.
+    #[error("step {step}: the URDF root link `{link}` is not a frame of the stance model")]
+    NoRootFrame {
+        /// Output step.
+        step: usize,
+        /// The root link's name.
+        link: String,
+    },
     /// The complete model's ZMP does not exist (the foot is not pressed on the ground).
     #[error("step {step}, t = {t:.4} s: {source}")]
     NoContact {
@@ -147,11 +155,9 @@ fn sample_step(
     let model = &step.model;
     let rbd_model = model.model();
     let root_link = sampling.root_link;
-    let root_frame = rbd_model.frame_id(root_link).map_err(|_| WalkError::Sample {
-        step: placed.index,
-        t: 0.0,
-        source: EssentialError::Setup(format!("no frame {root_link}")),
-    })?;
+    let root_frame = rbd_model
+        .frame_id(root_link)
+        .map_err(|_| WalkError::NoRootFrame { step: placed.index, link: root_link.to_owned() })?;
     let frames = SampledFrames { root: root_frame, swing: model.task().swing_sole() };
     let duration = step.duration;
     let m = (duration / sampling.sample_period).round().max(1.0) as usize;

@@ -1,5 +1,7 @@
 //! Errors of task-model construction, of the Jacobian maps and of the inverse kinematics.
 
+use std::fmt;
+
 /// Why a [`crate::TaskModel`] cannot be built for a model and a choice of frames.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum TaskModelError {
@@ -58,6 +60,54 @@ pub enum TaskModelError {
     },
 }
 
+/// One joint's part in a joint motion.
+#[derive(Debug, Clone, PartialEq)]
+pub struct JointWeight {
+    /// Index of the joint in `q`.
+    pub joint: usize,
+    /// Its name.
+    pub name: String,
+    /// Its component in the unit joint motion.
+    pub weight: f64,
+}
+
+/// The joint motion closest to the null space of `J_xi` (the direction `J_xi` nearly loses):
+/// what makes it singular, e.g. a stance knee at full stretch.
+#[derive(Debug, Clone, PartialEq)]
+pub enum NearNullMotion {
+    /// The leg joints that move most in it: up to three with a weight of at least 0.1 in
+    /// the unit motion, largest first, the sign chosen so that the largest is positive.
+    Joints(Vec<JointWeight>),
+    /// It could not be computed (a non-finite Jacobian).
+    Unknown,
+}
+
+impl NearNullMotion {
+    /// The joints that move most, largest first (none when unknown).
+    pub fn joints(&self) -> &[JointWeight] {
+        match self {
+            NearNullMotion::Joints(joints) => joints,
+            NearNullMotion::Unknown => &[],
+        }
+    }
+}
+
+impl fmt::Display for NearNullMotion {
+    /// `LKneePitch +0.82, LHipPitch -0.41`, or `unknown (non-finite Jacobian)`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            NearNullMotion::Unknown => f.write_str("unknown (non-finite Jacobian)"),
+            NearNullMotion::Joints(joints) => {
+                for (k, j) in joints.iter().enumerate() {
+                    let separator = if k == 0 { "" } else { ", " };
+                    write!(f, "{separator}{} {:+.2}", j.name, j.weight)?;
+                }
+                Ok(())
+            }
+        }
+    }
+}
+
 /// Why `J_xi` cannot be used to map task velocities or accelerations to joint ones.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum KinematicsError {
@@ -69,7 +119,7 @@ pub enum KinematicsError {
         /// Smallest pivot of the LU factorisation over the largest entry of the matrix.
         relative_pivot: f64,
         /// The joints that move most in the near-null motion, with their weights.
-        near_null: String,
+        near_null: NearNullMotion,
     },
     /// No Jacobian was factored yet.
     #[error("J_xi has not been evaluated: call task_jacobian or inverse_kinematics first")]
@@ -88,7 +138,7 @@ pub enum IkFailure {
         /// Smallest pivot of the LU factorisation over the largest entry of `A`.
         relative_pivot: f64,
         /// The joints that move most in the near-null motion.
-        near_null: String,
+        near_null: NearNullMotion,
     },
     /// Neither the Newton step nor a damped step lowers the residual: the target is out of
     /// reach from here (typically a leg at full stretch).
@@ -99,7 +149,7 @@ pub enum IkFailure {
         /// The condition-number estimate of `J_xi` at the last iterate.
         condition: f64,
         /// The joints that move most in the near-null motion.
-        near_null: String,
+        near_null: NearNullMotion,
     },
     /// The residual still exceeds the tolerance after the maximum number of iterations
     /// (a large condition number says the iterates crawl along a singularity: out of reach).
@@ -158,4 +208,20 @@ pub struct IkError {
     pub residual_norm: f64,
     /// Newton iterations performed.
     pub iterations: usize,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_near_null_motion_reads_as_joint_weights() {
+        let knee = JointWeight { joint: 3, name: "LKneePitch".to_owned(), weight: 0.8213 };
+        let hip = JointWeight { joint: 2, name: "LHipPitch".to_owned(), weight: -0.4109 };
+        let motion = NearNullMotion::Joints(vec![knee, hip]);
+        assert_eq!(motion.to_string(), "LKneePitch +0.82, LHipPitch -0.41");
+        assert_eq!(motion.joints()[1].joint, 2);
+        assert_eq!(NearNullMotion::Unknown.to_string(), "unknown (non-finite Jacobian)");
+        assert!(NearNullMotion::Unknown.joints().is_empty());
+    }
 }

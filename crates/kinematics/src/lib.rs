@@ -70,7 +70,7 @@ pub use coordinates::{
     COM_X, COM_Y, COM_Z, Coordinate, FIRST_JOINT, N_TASK, PELVIS_PITCH, PELVIS_ROLL, PELVIS_YAW, SWING_PITCH,
     SWING_ROLL, SWING_X, SWING_Y, SWING_YAW, SWING_Z, TaskModel,
 };
-pub use error::{IkError, IkFailure, KinematicsError, TaskModelError};
+pub use error::{IkError, IkFailure, JointWeight, KinematicsError, NearNullMotion, TaskModelError};
 pub use ik::{IkOptions, IkReport, JointLimitPolicy, LimitViolation, inverse_kinematics, wrap_angle};
 pub use jacobian::{
     angular_velocity_to_rpy_rate, rpy_rate_map_drift, task_coordinates, task_drift, task_jacobian,

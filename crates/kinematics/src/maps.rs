@@ -8,7 +8,7 @@
 //! with faer instead.
 
 use crate::coordinates::{FIRST_JOINT, N_TASK, TaskModel};
-use crate::error::KinematicsError;
+use crate::error::{JointWeight, KinematicsError, NearNullMotion};
 use crate::workspace::{Jacobian, JacobianState, LinearSolver, TaskData};
 use faer::Par;
 use faer::dyn_stack::MemStack;
@@ -223,9 +223,9 @@ pub(crate) fn condition_estimate(task: &TaskModel, data: &mut TaskData) -> f64 {
 }
 
 /// The leg joints that move most in the near-null motion of `A` (inverse iteration on
-/// `A^T A` through a regularised LU), e.g. `"LKneePitch 0.82, LHipPitch -0.41"`. For
-/// messages only (it allocates).
-pub(crate) fn near_null_motion(task: &TaskModel, jac: &Jacobian) -> String {
+/// `A^T A` through a regularised LU), e.g. `LKneePitch +0.82, LHipPitch -0.41`. For
+/// errors only (it allocates).
+pub(crate) fn near_null_motion(task: &TaskModel, jac: &Jacobian) -> NearNullMotion {
     let lu = jac.lu.regularised(1e-15);
     let mut v = [1.0 / (N_TASK as f64).sqrt(); N_TASK];
     for _ in 0..4 {
@@ -233,20 +233,23 @@ pub(crate) fn near_null_motion(task: &TaskModel, jac: &Jacobian) -> String {
         lu.solve(&mut v);
         let norm = v.iter().map(|e| e * e).sum::<f64>().sqrt();
         if !(norm.is_finite() && norm > 0.0) {
-            return "unknown (non-finite Jacobian)".to_owned();
+            return NearNullMotion::Unknown;
         }
         v.iter_mut().for_each(|e| *e /= norm);
     }
     let mut order: Vec<usize> = (0..N_TASK).collect();
     order.sort_by(|&i, &j| v[j].abs().total_cmp(&v[i].abs()));
     let sign = if v[order[0]] < 0.0 { -1.0 } else { 1.0 };
-    order
+    let joints = order
         .iter()
         .take(3)
         .filter(|&&k| v[k].abs() >= 0.1)
-        .map(|&k| format!("{} {:+.2}", task.joint_name(task.leg_joints[k]), sign * v[k]))
-        .collect::<Vec<_>>()
-        .join(", ")
+        .map(|&k| {
+            let joint = task.leg_joints[k];
+            JointWeight { joint, name: task.joint_name(joint).to_owned(), weight: sign * v[k] }
+        })
+        .collect();
+    NearNullMotion::Joints(joints)
 }
 
 fn check_len(task: &TaskModel, what: &str, v: &[f64]) {

@@ -83,7 +83,12 @@ fn straight_knees_make_the_jacobian_singular() {
     match &err {
         KinematicsError::SingularJacobian { relative_pivot, near_null } => {
             assert!(*relative_pivot < 1e-13);
-            assert!(near_null.contains("KneePitch"), "{near_null}");
+            assert!(near_null.joints().iter().any(|j| j.name.contains("KneePitch")), "{near_null}");
+            for j in near_null.joints() {
+                assert_eq!(task.joint_name(j.joint), j.name);
+                assert!(j.weight.abs() >= 0.1 && j.weight.abs() <= 1.0, "{near_null}");
+            }
+            assert!(err.to_string().contains("KneePitch"), "the message names the knee: {err}");
         }
         other => panic!("expected SingularJacobian, got {other:?}"),
     }
@@ -120,7 +125,7 @@ fn a_target_in_the_left_null_space_of_a_singular_start_fails_as_singular() {
     let err = inverse_kinematics(&task, &mut data, &xi_d, &mut q, &IkOptions::default()).unwrap_err();
     match &err.reason {
         IkFailure::SingularJacobian { near_null, .. } => {
-            assert!(near_null.contains("KneePitch"), "{near_null}")
+            assert!(near_null.joints().iter().any(|j| j.name.contains("KneePitch")), "{near_null}")
         }
         other => panic!("expected a singular-Jacobian failure, got {other:?}"),
     }
@@ -148,7 +153,8 @@ fn an_unreachable_com_height_fails_naming_com_z_and_the_knee() {
     match &err.reason {
         IkFailure::Unreachable { condition, near_null } => {
             assert!(*condition > 1e4, "{err}");
-            assert!(near_null.starts_with("LKneePitch"), "{err}");
+            assert!(near_null.joints().first().is_some_and(|j| j.name == "LKneePitch"), "{err}");
+            assert!(near_null.joints()[0].weight > 0.0, "the largest is positive: {err}");
         }
         IkFailure::MaxIterations { .. } | IkFailure::SingularJacobian { .. } => {}
         other => panic!("unexpected failure {other:?}"),
