@@ -13,7 +13,7 @@ fn a_desired_motion_short_of_a_variable_is_refused_with_both_counts() {
     let mut desired = case1_desired(&task);
     desired.variables.pop();
     let needed = task.n() - 2;
-    let err = EssentialModel::new(task, desired, ZmpPath::fixed(0.0, 0.0)).err().expect("refused");
+    let err = EssentialModel::new(task, desired, ZmpPath::fixed(0.0, 0.0)).expect_err("refused");
     assert_eq!(err, EssentialError::ControlledVariableCount { given: needed - 1, needed });
     assert!(
         err.to_string().contains(&format!("{} controlled variables but the task needs {needed}", needed - 1))
@@ -25,7 +25,7 @@ fn too_many_external_variables_are_refused_with_the_limit() {
     let task = romeo_right_stance();
     let mut desired = case1_desired(&task);
     desired.n_external = 7;
-    let err = EssentialModel::new(task, desired, ZmpPath::fixed(0.0, 0.0)).err().expect("refused");
+    let err = EssentialModel::new(task, desired, ZmpPath::fixed(0.0, 0.0)).expect_err("refused");
     assert_eq!(err, EssentialError::TooManyExternalVariables { given: 7, max: 6 });
     assert!(err.to_string().contains("7 external variables; at most 6"), "{err}");
 }
@@ -45,8 +45,7 @@ fn a_step_without_the_external_profile_its_motion_uses_is_refused() {
         StepEnd::Time(T),
         &Options::default(),
     )
-    .err()
-    .expect("refused");
+    .expect_err("refused");
     match err {
         OdeError::Rhs { source, .. } => {
             assert_eq!(source, EssentialError::ExternalProfileCount { given: 0, used: 1 });
