@@ -3,11 +3,8 @@
 
 use egait_gait::Stance;
 use egait_gait::spec::*;
-use std::path::{Path, PathBuf};
-
-fn specs_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../specs")
-}
+use egait_test_support::files::{scratch_dir, specs_dir};
+use std::path::Path;
 
 fn shipped(name: &str) -> String {
     std::fs::read_to_string(specs_dir().join(name)).expect("shipped spec")
@@ -455,8 +452,7 @@ fn io_and_robot_failures_name_the_files() {
     );
 
     // A URDF next to the spec is found relative to the spec's folder.
-    let dir = std::env::temp_dir().join(format!("egait_spec_test_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("egait-spec-errors", "urdf-next-to-spec");
     std::fs::write(dir.join("robot.urdf"), egait_rbd::robots::ROMEO_URDF).unwrap();
     std::fs::write(dir.join("bad.urdf"), "<robot name='x'><link name='a'/><joint name='j' type='floating'><parent link='a'/><child link='b'/></joint><link name='b'/></robot>").unwrap();
     let spec = shipped("romeo_case1.ron").replacen("robot: Romeo", "robot: Urdf(\"robot.urdf\")", 1);

@@ -12,7 +12,7 @@ use std::sync::OnceLock;
 fn shipped() -> &'static [String] {
     static TEXTS: OnceLock<Vec<String>> = OnceLock::new();
     TEXTS.get_or_init(|| {
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../specs");
+        let dir = egait_test_support::files::specs_dir();
         ["romeo_case1.ron", "romeo_case1_lip.ron", "romeo_case2.ron", "romeo_case3.ron"]
             .iter()
             .map(|f| std::fs::read_to_string(dir.join(f)).expect("shipped spec"))

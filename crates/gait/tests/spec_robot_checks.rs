@@ -4,11 +4,11 @@
 //! threshold or what is accepted.
 
 use egait_gait::spec::*;
+use egait_test_support::files::{scratch_dir, specs_dir};
 use std::path::{Path, PathBuf};
 
 fn shipped(name: &str) -> String {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../specs");
-    std::fs::read_to_string(dir.join(name)).expect("shipped spec")
+    std::fs::read_to_string(specs_dir().join(name)).expect("shipped spec")
 }
 
 /// 1-based (line, column) of the first `needle` in `text`.
@@ -48,9 +48,7 @@ fn assert_at(message: &str, text: &str, needle: &str, parts: &[&str]) {
 }
 
 fn scratch(tag: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("egait-robot-checks-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    scratch_dir("egait-robot-checks", tag)
 }
 
 /// A device and a FIFO are refused at once, with the path and what it is (a read of either

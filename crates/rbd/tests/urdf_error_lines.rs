@@ -366,8 +366,7 @@ fn every_error_names_its_line_and_element() {
 #[cfg(unix)]
 #[test]
 fn unreadable_files_name_the_path_and_why() {
-    let dir = std::env::temp_dir().join(format!("egait-rbd-urdf-file-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = egait_test_support::files::scratch_dir("egait-rbd-urdf-file", "unreadable");
     let fifo = dir.join("robot.urdf");
     let made = std::process::Command::new("mkfifo").arg(&fifo).status().map(|s| s.success()).unwrap_or(false);
     if made {
