@@ -5,6 +5,8 @@
 //! - [`robots`]: ROMEO parsed once, ROMEO with its pelvis axes turned, ROMEO's task model;
 //! - [`files`]: scratch folders, folder listings and the workspace's own folders.
 
+#![warn(missing_docs)]
+
 pub mod errors;
 pub mod files;
 pub mod property;
