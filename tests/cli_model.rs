@@ -26,8 +26,7 @@ fn model_summary_of_the_embedded_romeo_works_from_any_directory() {
 
 #[test]
 fn a_bad_urdf_is_exit_code_2_with_the_reason() {
-    let dir = std::env::temp_dir().join(format!("egait-cli-model-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = egait_test_support::files::scratch_dir("egait-cli-model", "bad-urdf");
     let path = dir.join("zero_axis.urdf");
     std::fs::write(
         &path,

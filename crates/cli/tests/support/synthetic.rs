@@ -12,7 +12,7 @@ use egait_gait::{
     Feasibility, Footprint, GaitResult, GroundPose, ImpactCheck, PeriodicReport, Sample, Stance,
 };
 use egait_rbd::spatial::rotation::{from_rpy, to_quaternion};
-use egait_rbd::{Data, Model, Rooting, UrdfRobot, center_of_mass, forward_kinematics, frame_pose, rnea};
+use egait_rbd::{Data, Model, Rooting, center_of_mass, forward_kinematics, frame_pose, rnea};
 
 use crate::output::sides::split_side;
 
@@ -37,11 +37,11 @@ struct Romeo {
 
 impl Romeo {
     fn load() -> Romeo {
-        let robot = UrdfRobot::from_str(egait_rbd::robots::ROMEO_URDF).expect("ROMEO parses");
+        let robot = egait_test_support::romeo();
         let root = robot.links[robot.root_link].name.clone();
-        let canonical = Model::new(&robot, &Rooting::fixed(&root)).unwrap();
-        let right = Model::new(&robot, &Rooting::fixed("r_sole")).unwrap();
-        let left = Model::new(&robot, &Rooting::fixed("l_sole")).unwrap();
+        let canonical = Model::new(robot, &Rooting::fixed(&root)).unwrap();
+        let right = Model::new(robot, &Rooting::fixed("r_sole")).unwrap();
+        let left = Model::new(robot, &Rooting::fixed("l_sole")).unwrap();
         let names: Vec<String> = canonical.joints.iter().map(|j| j.name.clone()).collect();
         let index: std::collections::HashMap<String, usize> =
             names.iter().enumerate().map(|(i, n)| (n.clone(), i)).collect();
