@@ -87,6 +87,8 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+#![warn(missing_docs)]
+
 mod com_state;
 pub mod desired;
 pub mod error;
@@ -101,6 +103,6 @@ pub mod zmp_path;
 pub use com_state::CoMState;
 pub use desired::{Abscissa, ControlledVariable, DesiredMotion, DesiredSample};
 pub use error::EssentialError;
-pub use model::{EssentialData, EssentialModel, WrenchMethod};
+pub use model::{EssentialData, EssentialModel, WrenchMethod, joint_accelerations_from_theta};
 pub use step::{External, StepEnd, StepSolution, essential_rhs, integrate_step};
 pub use zmp_path::ZmpPath;

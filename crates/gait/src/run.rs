@@ -7,7 +7,7 @@ use crate::result::{CoMState, GaitResult, PeriodicReport, Side};
 use crate::robot::WalkingRobot;
 use crate::search::{Orbit, find_orbit, lip_periodic, step_defs, with_mirrored_step};
 use crate::shooting::{CycleClosure, EvaluatedStep, Infeasible, PeriodicShooting, SearchError};
-use crate::walk::{CoMSource, WalkError, sample_walk};
+use crate::walk::{CoMSource, WalkError, WalkSampling, sample_walk};
 use egait_essential::lip::LipParameters;
 use egait_essential::ode::Options;
 use std::time::Instant;
@@ -149,16 +149,15 @@ pub fn generate(problem: &GaitProblem) -> Result<GaitResult, GaitError> {
             feasibility.add_impact(check);
         }
     }
-    let walk = sample_walk(
-        robot,
-        &steps,
-        sampling.steps,
-        sampling.period,
-        &contact.sole_polygon,
-        &sources,
-        feasibility,
-        &robot.root_link,
-    )?;
+    let walk_sampling = WalkSampling {
+        steps: &steps,
+        output_steps: sampling.steps,
+        sample_period: sampling.period,
+        sole_polygon: &contact.sole_polygon,
+        sources: &sources,
+        root_link: &robot.root_link,
+    };
+    let walk = sample_walk(robot, &walk_sampling, feasibility)?;
     let feasibility = walk.feasibility.finish();
     let joint_sides = robot.joint_sides().to_vec();
     let body_sides = (0..model.n_bodies())

@@ -4,20 +4,15 @@
 //! those too.
 
 use egait_gait::spec::{SpecError, parse_spec, validate};
-use egait_rbd::urdf::UrdfRobot;
+use egait_test_support::romeo;
 use proptest::prelude::*;
 use std::path::Path;
 use std::sync::OnceLock;
 
-fn romeo() -> &'static UrdfRobot {
-    static ROBOT: OnceLock<UrdfRobot> = OnceLock::new();
-    ROBOT.get_or_init(|| UrdfRobot::from_str(egait_rbd::robots::ROMEO_URDF).expect("ROMEO"))
-}
-
 fn shipped() -> &'static [String] {
     static TEXTS: OnceLock<Vec<String>> = OnceLock::new();
     TEXTS.get_or_init(|| {
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../specs");
+        let dir = egait_test_support::files::specs_dir();
         ["romeo_case1.ron", "romeo_case1_lip.ron", "romeo_case2.ron", "romeo_case3.ron"]
             .iter()
             .map(|f| std::fs::read_to_string(dir.join(f)).expect("shipped spec"))

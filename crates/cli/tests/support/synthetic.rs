@@ -14,7 +14,7 @@ use egait_gait::{
     RobotSetup, Sample, Side, Stance, WalkingRobot, Wrench,
 };
 use egait_rbd::spatial::rotation::{from_rpy, to_quaternion};
-use egait_rbd::{Data, Model, Rooting, UrdfRobot, center_of_mass, forward_kinematics, frame_pose, rnea};
+use egait_rbd::{Data, Model, Rooting, center_of_mass, forward_kinematics, frame_pose, rnea};
 
 /// Step length [m].
 const STEP: f64 = 0.2;
@@ -44,16 +44,16 @@ struct Sides {
 
 impl Romeo {
     fn load() -> Romeo {
-        let robot = UrdfRobot::from_str(egait_rbd::robots::ROMEO_URDF).expect("ROMEO parses");
+        let robot = egait_test_support::romeo();
         let root = robot.links[robot.root_link].name.clone();
-        let canonical = Model::new(&robot, &Rooting::fixed(&root)).unwrap();
-        let right = Model::new(&robot, &Rooting::fixed("r_sole")).unwrap();
-        let left = Model::new(&robot, &Rooting::fixed("l_sole")).unwrap();
+        let canonical = Model::new(robot, &Rooting::fixed(&root)).unwrap();
+        let right = Model::new(robot, &Rooting::fixed("r_sole")).unwrap();
+        let left = Model::new(robot, &Rooting::fixed("l_sole")).unwrap();
         let names: Vec<String> = canonical.joints.iter().map(|j| j.name.clone()).collect();
         let index: std::collections::HashMap<String, usize> =
             names.iter().enumerate().map(|(i, n)| (n.clone(), i)).collect();
         // The mirror E and the joint sides, as the solver derives them.
-        let walking = WalkingRobot::new(&robot, &RobotSetup::romeo()).expect("ROMEO walks");
+        let walking = WalkingRobot::new(robot, &RobotSetup::romeo()).expect("ROMEO walks");
         let mirror = walking.mirror.twin.iter().copied().zip(walking.mirror.sign.iter().copied()).collect();
         let joint_sides = walking.joint_sides().to_vec();
         Romeo { canonical, right, left, mirror, index, joint_sides }
