@@ -14,6 +14,7 @@ use egait_kinematics::{
     IkOptions, TaskData, TaskModel, inverse_kinematics, joint_accelerations, joint_velocities,
 };
 use egait_rbd::{Data, Force, Model, RootJoint, Se3};
+use std::sync::Arc;
 
 /// How the ground wrench is assembled (both give the same numbers; a test proves it).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -29,7 +30,7 @@ pub enum WrenchMethod {
 /// its controlled variables and the desired ZMP.
 #[derive(Clone, Debug)]
 pub struct EssentialModel {
-    task: TaskModel,
+    task: Arc<TaskModel>,
     /// `q_c^d(theta)` (eq. 39).
     pub desired: DesiredMotion,
     /// `(p_x,d, p_y,d)` (eqs. 21-22).
@@ -76,11 +77,16 @@ pub struct EssentialData {
 impl EssentialModel {
     /// The essential model for `task` (rooted at the stance sole: fixed root, identity
     /// placement, so the world frame is Sigma0), with the desired motion and ZMP.
+    ///
+    /// The task (and the robot model inside it) is shared, not copied: a search builds one
+    /// essential model per step and trial from the same `Arc<TaskModel>`; a `TaskModel`
+    /// given by value is moved into a new `Arc`.
     pub fn new(
-        task: TaskModel,
+        task: impl Into<Arc<TaskModel>>,
         desired: DesiredMotion,
         zmp: ZmpPath,
     ) -> Result<EssentialModel, EssentialError> {
+        let task = task.into();
         if desired.n_task() != task.n() {
             return Err(EssentialError::ControlledVariableCount {
                 given: desired.variables.len(),

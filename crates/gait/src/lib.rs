@@ -50,7 +50,7 @@
 
 pub mod exchange;
 pub mod feasibility;
-pub mod guess;
+mod guess;
 pub mod plan;
 pub mod problem;
 pub mod result;

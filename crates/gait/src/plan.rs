@@ -15,10 +15,11 @@ use egait_kinematics::{
 };
 use egait_rbd::Model;
 
-/// A step's parameters resolved for the foot it stands on: specs are written for a right
-/// stance (swing foot at +y, the paper's convention); a left stance uses their mirror image.
+/// A [`Step`] resolved for the foot it stands on: steps are written for a right stance
+/// (swing foot at +y, the paper's convention); a left stance uses their mirror image, and
+/// every target is an end value in this stance's Sigma0.
 #[derive(Clone, Debug, PartialEq)]
-pub struct StepDef {
+pub struct StanceStep {
     /// The stance foot.
     pub stance: Stance,
     /// Phase variable.
@@ -47,9 +48,9 @@ pub struct StepDef {
     pub joint_end: Vec<f64>,
 }
 
-impl StepDef {
+impl StanceStep {
     /// Resolves `step` for `stance` (mirrored through E for a left stance).
-    pub fn resolve(step: &Step, stance: Stance, phase: Phase, mirror: &Mirror, model: &Model) -> StepDef {
+    pub fn resolve(step: &Step, stance: Stance, phase: Phase, mirror: &Mirror, model: &Model) -> StanceStep {
         let m = match stance {
             Stance::Right => 1.0,
             Stance::Left => -1.0,
@@ -62,7 +63,7 @@ impl StepDef {
         }
         let joint_end = if stance == Stance::Right { written } else { mirror.mirrored(&written) };
         let zmp = if stance == Stance::Right { step.zmp } else { step.zmp.mirrored() };
-        StepDef {
+        StanceStep {
             stance,
             phase,
             shape: step.swing.shape,
@@ -141,7 +142,7 @@ pub struct StepPlan {
 /// step: for virtual constraints its x is where the step ends and its xdot turns the landing
 /// velocity into a slope (eq. 55).
 pub fn plan_step(
-    def: &StepDef,
+    def: &StanceStep,
     task: &TaskModel,
     post: &PostExchange,
     end_guess: [f64; 4],
@@ -251,7 +252,7 @@ mod tests {
             xi,
             xi_dot: vec![0.0; task.n()],
         };
-        let def = StepDef {
+        let def = StanceStep {
             stance: Stance::Right,
             phase: Phase::Time,
             shape: SwingShape::Cycloid,
@@ -295,10 +296,10 @@ mod tests {
         let mut spec = Step::new(0.3, 0.15, 0.5, 0.65, 0.05);
         spec.pelvis.yaw = std::f64::consts::PI - 0.01;
         spec.foot_yaw = 2.0 * std::f64::consts::PI + 0.2;
-        let left = StepDef::resolve(&spec, Stance::Left, Phase::Time, &mirror, &model);
+        let left = StanceStep::resolve(&spec, Stance::Left, Phase::Time, &mirror, &model);
         assert!((left.pelvis_end[2] + std::f64::consts::PI - 0.01).abs() < 1e-12, "{:?}", left.pelvis_end);
         assert!((left.landing_yaw + 0.2).abs() < 1e-12, "{}", left.landing_yaw);
-        let right = StepDef::resolve(&spec, Stance::Right, Phase::Time, &mirror, &model);
+        let right = StanceStep::resolve(&spec, Stance::Right, Phase::Time, &mirror, &model);
         assert!((right.landing_yaw - 0.2).abs() < 1e-12, "{}", right.landing_yaw);
     }
 }

@@ -7,6 +7,7 @@ use crate::symmetry::{Mirror, SymmetryError};
 use egait_kinematics::{TaskModel, TaskModelError};
 use egait_rbd::urdf::{JointType, UrdfJoint, UrdfLink, UrdfRobot};
 use egait_rbd::{Data, Inertia, Model, RbdError, Rooting, STANDARD_GRAVITY, Se3, Vec3, forward_kinematics};
+use std::sync::Arc;
 
 /// A sole frame: a URDF link or frame, or a link plus a fixed offset (many URDFs have no
 /// sole frame: the ankle link's origin sits above the ground).
@@ -84,11 +85,22 @@ pub enum RobotError {
 pub struct StanceModel {
     /// Which foot stands.
     pub stance: Stance,
-    /// Robot rooted (fixed) at the stance sole, task coordinates with the other sole swinging.
-    pub task: TaskModel,
+    /// Robot rooted (fixed) at the stance sole, task coordinates with the other sole swinging;
+    /// shared by every essential model of this stance (one per step and trial of a search).
+    pub task: Arc<TaskModel>,
     /// Robot with a free-flyer root at this stance's sole: the landing model of the impact
     /// that starts this stance.
     pub landing: Model,
+}
+
+impl StanceModel {
+    /// A posture of this stance with the knees bent and the soles level, every non-leg joint
+    /// at `others` (URDF order): away from the stretched-leg singularity of the task
+    /// Jacobian, a start for the inverse kinematics.
+    #[must_use]
+    pub fn bent_knee_posture(&self, others: &[f64]) -> Vec<f64> {
+        crate::guess::bent_knee_guess(&self.task, others)
+    }
 }
 
 /// Everything about the robot a gait needs.
@@ -155,7 +167,7 @@ impl WalkingRobot {
             fixed.gravity = gravity;
             let mut landing = Model::new(&robot, &Rooting::free_flyer(sole))?;
             landing.gravity = gravity;
-            Ok(StanceModel { stance, task: TaskModel::new(&fixed, &setup.pelvis, swing)?, landing })
+            Ok(StanceModel { stance, task: Arc::new(TaskModel::new(&fixed, &setup.pelvis, swing)?), landing })
         };
         let left = stance(Stance::Left, &left_sole, &right_sole)?;
         let mirror = Mirror::from_urdf(&robot, &setup.mirror_pairs)?;

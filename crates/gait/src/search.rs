@@ -1,7 +1,7 @@
 //! From a gait problem to a periodic orbit: the steps of the cycle, the LIP seed, the
 //! mirror search and its two-step refinement on the real models.
 
-use crate::plan::{StepDef, desired_zmp_path};
+use crate::plan::{StanceStep, desired_zmp_path};
 use crate::problem::{GaitProblem, ImpactModel, SearchMethod, SymmetryMethod};
 use crate::result::Stance;
 use crate::shooting::{Budget, CycleClosure, PeriodicShooting, SearchError, Solved};
@@ -15,21 +15,21 @@ use std::convert::Infallible;
 /// The cycle's step definitions: `(first stance, steps[0])`, then `(other stance, steps[1]
 /// or the mirror image of steps[0])`.
 #[must_use]
-pub fn step_defs(problem: &GaitProblem) -> [StepDef; 2] {
+pub fn step_defs(problem: &GaitProblem) -> [StanceStep; 2] {
     let robot = problem.robot();
     let model = robot.left.task.model();
     let (steps, first, phase) = (problem.steps(), problem.first_stance(), problem.phase());
     let second = steps.get(1).unwrap_or(&steps[0]);
     [
-        StepDef::resolve(&steps[0], first, phase, &robot.mirror, model),
-        StepDef::resolve(second, first.other(), phase, &robot.mirror, model),
+        StanceStep::resolve(&steps[0], first, phase, &robot.mirror, model),
+        StanceStep::resolve(second, first.other(), phase, &robot.mirror, model),
     ]
 }
 
 /// The 3D LIP periodic step of `def` (ZMP at the stance origin), in its stance's Sigma0:
 /// `(start, end)`.
 pub fn lip_periodic(
-    def: &StepDef,
+    def: &StanceStep,
     gravity: f64,
 ) -> Result<([f64; 4], [f64; 4]), egait_essential::lip::LipError> {
     let lip = LipParameters::new(def.com_height, gravity)?;
@@ -45,7 +45,7 @@ pub fn lip_periodic(
 /// `ydot+ = -ydot-`, D signed by the stance): the LIP is linear, so its periodic state
 /// solves two 2 x 2 systems built from the homogeneous solution and one particular solution
 /// (integrated with the ZMP path). Returns the periodic step's dense solution from t = 0.
-pub fn lip_orbit(def: &StepDef, gravity: f64, ode: &Options) -> Result<Solution<4>, SeedError> {
+pub fn lip_orbit(def: &StanceStep, gravity: f64, ode: &Options) -> Result<Solution<4>, SeedError> {
     let lip = LipParameters::new(def.com_height, gravity)?;
     // The seed uses time even for virtual constraints.
     let zmp: ZmpPath = desired_zmp_path(&def.zmp, 0.0, def.duration, Abscissa::External(0))?;
@@ -85,7 +85,7 @@ pub struct Orbit {
     /// The converged cycle: one step (mirror) or two.
     pub solved: Solved,
     /// The step definitions of the cycle.
-    pub defs: Vec<StepDef>,
+    pub defs: Vec<StanceStep>,
     /// How periodicity was imposed.
     pub method: SearchMethod,
     /// Iterations over both searches.
@@ -99,7 +99,7 @@ pub struct Orbit {
 
 impl Orbit {
     /// The orbit of one search, its iterations and history taken from it.
-    fn new(solved: Solved, defs: Vec<StepDef>, method: SearchMethod) -> Orbit {
+    fn new(solved: Solved, defs: Vec<StanceStep>, method: SearchMethod) -> Orbit {
         let (iterations, history) = (solved.iterations, solved.residual_history.clone());
         Orbit { solved, defs, method, iterations, history, continuation: Vec::new() }
     }
@@ -285,7 +285,7 @@ pub fn find_orbit_from(
     let ode = Options::with_tolerances(solver.rtol, solver.atol);
     let g = problem.gravity();
     let impact = problem.impact() == ImpactModel::Rigid;
-    let seed_of = |def: &StepDef| lip_orbit(def, g, &ode).map_err(SearchError::Seed);
+    let seed_of = |def: &StanceStep| lip_orbit(def, g, &ode).map_err(SearchError::Seed);
     let seeds = [seed_of(&first)?, seed_of(&second)?];
     let lip_state = |k: usize, t: f64| seeds[k].state_at(t).unwrap_or_else(|_| seeds[k].final_state());
     let (tol, max_it, k) = (solver.tolerance, solver.max_iterations, solver.segments);

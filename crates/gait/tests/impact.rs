@@ -28,7 +28,6 @@ mod common;
 
 use common::*;
 use egait_gait::exchange::{exchange, impact_map};
-use egait_gait::guess::bent_knee_guess;
 use egait_rbd::{
     Data, Force, Motion, Se3, Vec3, com_velocity, crba, forward_kinematics, forward_kinematics_velocity,
     frame_jacobian, frame_pose, frame_velocity, kinetic_energy, spatial_momentum,
@@ -64,7 +63,7 @@ fn impact_map_on_an_independent_rooting() {
     let ff_new = &new.landing; // free-flyer rooted at l_sole: what impact_map uses
     let land_fixed = old.task.swing_sole();
     let land_ff = ff_old.frame_id(&robot.sole_names[0]).unwrap();
-    let posture = bent_knee_guess(&old.task, &vec![0.0; 31]);
+    let posture = old.bent_knee_posture(&vec![0.0; 31]);
     let nv = ff_old.nv();
     run_property("impact map", 64, pre_impact(), |(dq, qd), worst| {
         let q: Vec<f64> = posture.iter().zip(&dq).map(|(a, b)| a + b).collect();
@@ -288,7 +287,7 @@ fn exchange_without_impact_is_the_same_motion_seen_from_the_landing_sole() {
     let (old, new) = (&robot.right, &robot.left);
     let fixed = old.task.model();
     let land = old.task.swing_sole();
-    let posture = bent_knee_guess(&old.task, &vec![0.0; 31]);
+    let posture = old.bent_knee_posture(&vec![0.0; 31]);
     run_property("exchange without impact", 32, pre_impact(), |(dq, qd), worst| {
         let q: Vec<f64> = posture.iter().zip(&dq).map(|(a, b)| a + b).collect();
         let qd = landing_at_rest(fixed, land, &q, &qd);

@@ -1,6 +1,6 @@
 //! One step of a gait as a user asks for it (Table 1 of the paper), written for a step
 //! standing on the right foot: the swing foot lands at +y, the paper's convention. A step on
-//! the left foot runs its mirror image (see [`crate::plan::StepDef::resolve`]).
+//! the left foot runs its mirror image (see [`crate::plan::StanceStep::resolve`]).
 
 /// One step's targets.
 ///

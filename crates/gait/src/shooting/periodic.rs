@@ -11,7 +11,7 @@ use super::newton::{self, Interrupt, NewtonFailure, NewtonOptions, NewtonSolutio
 use super::step::{EvaluatedStep, StepStart};
 use crate::exchange::exchange;
 use crate::guess::{bent_knee_guess, solve_with_continuation};
-use crate::plan::{StepDef, StepPlan, plan_step};
+use crate::plan::{StanceStep, StepPlan, plan_step};
 use crate::problem::Phase;
 use crate::robot::WalkingRobot;
 use crate::symmetry::mirror_state;
@@ -26,7 +26,7 @@ pub(crate) enum CycleClosure {
     /// One step, whose previous step is its mirror image: this is that mirrored step's
     /// definition (the exchange runs from the other stance's real model at the mirrored end
     /// state).
-    Mirror(StepDef),
+    Mirror(StanceStep),
     /// The steps in order, each on its real stance model; the last closes onto the first.
     Sequence,
 }
@@ -38,7 +38,7 @@ pub(crate) enum CycleClosure {
 pub(crate) struct PeriodicShooting<'a> {
     robot: &'a WalkingRobot,
     /// The steps of the cycle, resolved for their stances.
-    steps: Vec<StepDef>,
+    steps: Vec<StanceStep>,
     closure: CycleClosure,
     impact: bool,
     layout: UnknownsLayout,
@@ -57,7 +57,7 @@ impl<'a> PeriodicShooting<'a> {
     /// A cycle of `steps` (1 for a mirror cycle), each cut into `segments` shooting segments.
     pub(crate) fn new(
         robot: &'a WalkingRobot,
-        steps: Vec<StepDef>,
+        steps: Vec<StanceStep>,
         closure: CycleClosure,
         impact: bool,
         segments: usize,
@@ -108,7 +108,7 @@ impl<'a> PeriodicShooting<'a> {
     }
 
     /// The previous step of step k and its end state, in its own Sigma0.
-    fn previous(&self, unknowns: &[f64], k: usize) -> (&StepDef, [f64; 4]) {
+    fn previous(&self, unknowns: &[f64], k: usize) -> (&StanceStep, [f64; 4]) {
         match &self.closure {
             CycleClosure::Mirror(mirrored) => (mirrored, mirror_state(self.layout.end_state(unknowns, k))),
             CycleClosure::Sequence => {
