@@ -1,6 +1,11 @@
 //! A periodic gait problem, typed: what the algorithms ([`crate::search`], [`crate::run`])
 //! take. Build one in code with [`GaitProblem::builder`], or from a RON spec with
-//! [`crate::spec::GaitSpec::to_problem`] (feature `spec`).
+//! `GaitSpec::to_problem` (feature `spec`).
+//!
+//! The parts are problem-independent on purpose: a [`Step`], the [`Contact`], the
+//! [`SolverOptions`] and the robot ([`crate::robot::WalkingRobot`]) are what a walk from
+//! standing to standing along a footstep plan will be made of too, beside the periodic
+//! [`GaitProblem`].
 //!
 //! ```
 //! use egait_gait::problem::{DesiredZmp, GaitProblem, Step};
