@@ -6,8 +6,8 @@ use crate::result::Stance;
 use crate::spec::{GaitSpec, SoleFrame};
 use crate::symmetry::{Mirror, SymmetryError};
 use egait_kinematics::{TaskModel, TaskModelError};
-use egait_rbd::urdf::{JointType, UrdfJoint, UrdfLink, UrdfRobot};
-use egait_rbd::{Inertia, Model, RbdError, Rooting, Se3, Vec3};
+use egait_rbd::urdf::UrdfRobot;
+use egait_rbd::{Model, RbdError, Rooting, Se3, Vec3};
 
 /// Why the robot could not be set up for walking.
 #[derive(Debug, thiserror::Error)]
@@ -48,33 +48,52 @@ pub struct WalkingRobot {
     pub sole_names: [String; 2],
 }
 
-/// Adds a massless frame `name` to `link` at `xyz` (link axes): a sole given as link +
-/// offset becomes a frame like any other.
-fn add_frame(robot: &mut UrdfRobot, name: &str, link: &str, xyz: (f64, f64, f64)) -> Result<(), RbdError> {
-    let parent = robot.link_index(link).ok_or_else(|| RbdError::UnknownFrame {
-        name: link.to_owned(),
-        available: robot.links.iter().map(|l| l.name.clone()).collect(),
-    })?;
-    robot.links.push(UrdfLink { name: name.to_owned(), inertia: Inertia::ZERO, collisions: Vec::new() });
-    robot.joints.push(UrdfJoint {
-        name: format!("{name}_joint"),
-        kind: JointType::Fixed,
-        parent,
-        child: robot.links.len() - 1,
-        origin: Se3::from_translation(Vec3::new(xyz.0, xyz.1, xyz.2)),
-        axis: Vec3::ZERO,
-        limits: None,
-    });
-    Ok(())
+/// The names under which the soles given as link + offset become frames.
+const GENERATED_SOLE_NAMES: [&str; 2] = ["egait_left_sole", "egait_right_sole"];
+
+/// A sole as the models see it: a frame of the URDF, or a new frame at an offset from a link.
+enum Sole<'a> {
+    Frame(&'a str),
+    Offset { name: &'static str, link: &'a str, placement: Se3 },
 }
 
-fn sole_name(robot: &mut UrdfRobot, sole: &SoleFrame, generated: &str) -> Result<String, RbdError> {
-    match sole {
-        SoleFrame::Frame(name) => Ok(name.clone()),
-        SoleFrame::Offset { link, xyz } => {
-            add_frame(robot, generated, link, *xyz)?;
-            Ok(generated.to_owned())
+impl<'a> Sole<'a> {
+    fn new(sole: &'a SoleFrame, generated: &'static str) -> Sole<'a> {
+        match sole {
+            SoleFrame::Frame(name) => Sole::Frame(name),
+            SoleFrame::Offset { link, xyz } => Sole::Offset {
+                name: generated,
+                link,
+                placement: Se3::from_translation(Vec3::new(xyz.0, xyz.1, xyz.2)),
+            },
         }
+    }
+
+    fn name(&self) -> &str {
+        match self {
+            Sole::Frame(name) => name,
+            Sole::Offset { name, .. } => name,
+        }
+    }
+
+    /// The rooting at this sole (`rooting` at its frame or link, with its offset).
+    fn rooting(&self, rooting: fn(&str) -> Rooting) -> Rooting {
+        match self {
+            Sole::Frame(name) => rooting(name),
+            Sole::Offset { name, link, placement } => rooting(link).with_offset(name, *placement),
+        }
+    }
+
+    /// Adds the sole to `model` as a frame when it is not a frame of the URDF nor the root
+    /// frame the rooting made.
+    fn add_to(&self, model: &mut Model) -> Result<(), RbdError> {
+        if let Sole::Offset { name, link, placement } = self
+            && model.frames[model.root_frame].name != *name
+        {
+            let parent = model.frame_id(link)?;
+            model.add_frame(name, parent, *placement)?;
+        }
+        Ok(())
     }
 }
 
@@ -82,22 +101,27 @@ impl WalkingRobot {
     /// Builds the stance models for `robot` as the spec describes it (soles, pelvis, gravity,
     /// mirror pairs).
     pub fn new(robot: &UrdfRobot, spec: &GaitSpec) -> Result<WalkingRobot, RobotError> {
-        let mut robot = robot.clone();
-        let left_sole = sole_name(&mut robot, &spec.soles.left, "egait_left_sole")?;
-        let right_sole = sole_name(&mut robot, &spec.soles.right, "egait_right_sole")?;
+        let left_sole = Sole::new(&spec.soles.left, GENERATED_SOLE_NAMES[0]);
+        let right_sole = Sole::new(&spec.soles.right, GENERATED_SOLE_NAMES[1]);
         let gravity = Vec3::new(0.0, 0.0, -spec.gravity);
-        let stance = |stance: Stance, sole: &str, swing: &str| -> Result<StanceModel, RobotError> {
-            let mut fixed = Model::new(&robot, &Rooting::fixed(sole))?;
-            fixed.gravity = gravity;
-            let mut landing = Model::new(&robot, &Rooting::free_flyer(sole))?;
-            landing.gravity = gravity;
-            Ok(StanceModel { stance, task: TaskModel::new(&fixed, &spec.pelvis, swing)?, landing })
+        // Rooted at `sole`, with both soles as frames.
+        let rooted = |sole: &Sole, rooting: fn(&str) -> Rooting| -> Result<Model, RbdError> {
+            let mut model = Model::new(robot, &sole.rooting(rooting))?;
+            model.gravity = gravity;
+            left_sole.add_to(&mut model)?;
+            right_sole.add_to(&mut model)?;
+            Ok(model)
+        };
+        let stance = |stance: Stance, sole: &Sole, swing: &Sole| -> Result<StanceModel, RobotError> {
+            let fixed = rooted(sole, Rooting::fixed)?;
+            let landing = rooted(sole, Rooting::free_flyer)?;
+            Ok(StanceModel { stance, task: TaskModel::new(&fixed, &spec.pelvis, swing.name())?, landing })
         };
         Ok(WalkingRobot {
             left: stance(Stance::Left, &left_sole, &right_sole)?,
             right: stance(Stance::Right, &right_sole, &left_sole)?,
-            mirror: Mirror::from_urdf(&robot, &spec.mirror_pairs)?,
-            sole_names: [left_sole, right_sole],
+            mirror: Mirror::from_urdf(robot, &spec.mirror_pairs)?,
+            sole_names: [left_sole.name().to_owned(), right_sole.name().to_owned()],
         })
     }
 

@@ -292,6 +292,12 @@ pub enum RbdError {
         /// The valid names.
         available: Vec<String>,
     },
+    /// A frame to add (or a rooting's offset frame) has the name of a frame the model has.
+    #[error("the model already has a frame named `{name}`; give the new frame another name")]
+    DuplicateFrame {
+        /// The name.
+        name: String,
+    },
     /// A joint name is not in the model.
     #[error("no joint named `{name}`; the model's joints: {}", .available.join(", "))]
     UnknownJoint {

@@ -55,6 +55,6 @@ pub use algorithms::zmp::{ZmpError, wrench_at_point, zmp};
 pub use data::{Data, RootState};
 pub use error::RbdError;
 pub use joint::{JointKind, JointModel};
-pub use model::{Frame, FrameId, JointInfo, Model, RootJoint, Rooting, STANDARD_GRAVITY};
+pub use model::{Frame, FrameId, JointInfo, Model, RootJoint, RootOffset, Rooting, STANDARD_GRAVITY};
 pub use spatial::{Force, Inertia, Mat3, Motion, Se3, Vec3};
 pub use urdf::{JointLimits, ModelWarning, UrdfRobot};

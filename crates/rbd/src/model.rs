@@ -25,22 +25,48 @@ pub enum RootJoint {
 
 /// Where to root the tree and how: e.g. `Rooting::fixed("l_sole")` for a humanoid standing
 /// on its left foot, with the sole frame as the world (Sigma0).
+///
+/// A URDF whose ankle link has no sole frame is rooted at a fixed offset from the ankle:
+/// `Rooting::fixed("l_ankle").with_offset("l_sole", Se3::from_translation(..))` roots the
+/// tree at a new frame `l_sole`, that offset from `l_ankle`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Rooting {
     /// A URDF link or frame name (fixed child links are frames).
     pub frame: String,
+    /// The root frame when it is not `frame` itself but a new frame at a fixed offset from
+    /// it (None: the root frame is `frame`).
+    pub offset: Option<RootOffset>,
     /// Fixed or free-flyer root.
     pub joint: RootJoint,
+}
+
+/// A root frame that is not a URDF link: a new frame `name` at `placement` in a URDF link.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RootOffset {
+    /// Name of the new frame (it also names the root body).
+    pub name: String,
+    /// Pose of the new frame in the URDF link [`Rooting::frame`].
+    pub placement: Se3,
 }
 
 impl Rooting {
     /// Fixed root at `frame`, the root frame being the world frame.
     pub fn fixed(frame: &str) -> Rooting {
-        Rooting { frame: frame.to_owned(), joint: RootJoint::Fixed { placement: Se3::IDENTITY } }
+        Rooting {
+            frame: frame.to_owned(),
+            offset: None,
+            joint: RootJoint::Fixed { placement: Se3::IDENTITY },
+        }
     }
     /// Free-flyer root at `frame`.
     pub fn free_flyer(frame: &str) -> Rooting {
-        Rooting { frame: frame.to_owned(), joint: RootJoint::FreeFlyer }
+        Rooting { frame: frame.to_owned(), offset: None, joint: RootJoint::FreeFlyer }
+    }
+    /// Roots at a new frame `name`, at `placement` in the rooting's URDF link or frame,
+    /// instead of at that link itself (the model gets the frame, like
+    /// [`Model::add_frame`] would add it).
+    pub fn with_offset(self, name: &str, placement: Se3) -> Rooting {
+        Rooting { offset: Some(RootOffset { name: name.to_owned(), placement }), ..self }
     }
 }
 
@@ -143,7 +169,9 @@ impl Model {
             name: rooting.frame.clone(),
             available: robot.links.iter().map(|l| l.name.clone()).collect(),
         })?;
-        let t = tree::root_at(robot, root_link);
+        // The root body frame is the root frame: the URDF link sits at the offset's inverse in it.
+        let root_offset = rooting.offset.as_ref().map_or(Se3::IDENTITY, |o| o.placement.inverse());
+        let mut t = tree::root_at(robot, root_link, root_offset);
         // Without mass the CoM (and with it the ZMP and every gait quantity) is 0/0.
         let mass: f64 = t.inertia.iter().map(|i| i.mass).sum();
         if mass.is_nan() || mass <= 0.0 {
@@ -183,12 +211,21 @@ impl Model {
             let p = t.parent[i];
             subtree_end[p] = subtree_end[p].max(subtree_end[i]);
         }
-        let frames: Vec<Frame> = robot
+        let mut frames: Vec<Frame> = robot
             .links
             .iter()
             .zip(&t.link_frame)
             .map(|(l, &(body, placement))| Frame { name: l.name.clone(), body, placement })
             .collect();
+        let mut root_frame = root_link;
+        if let Some(offset) = &rooting.offset {
+            if robot.link_index(&offset.name).is_some() {
+                return Err(RbdError::DuplicateFrame { name: offset.name.clone() });
+            }
+            root_frame = frames.len();
+            frames.push(Frame { name: offset.name.clone(), body: 0, placement: Se3::IDENTITY });
+            t.body_name[0] = offset.name.clone();
+        }
         let mut depth = vec![0usize; nb];
         for i in 1..nb {
             depth[i] = depth[t.parent[i]] + 1;
@@ -208,7 +245,7 @@ impl Model {
             body_names: t.body_name,
             frames,
             root: rooting.joint,
-            root_frame: root_link,
+            root_frame,
             gravity: Vec3::new(0.0, 0.0, -STANDARD_GRAVITY),
             warnings: robot.warnings.clone(),
             frame_index,
@@ -245,6 +282,32 @@ impl Model {
             name: name.to_owned(),
             available: self.frames.iter().map(|f| f.name.clone()).collect(),
         })
+    }
+    /// Adds a named frame at `placement_in_parent` in frame `parent` (Pinocchio's
+    /// `addFrame`), on the body carrying `parent`: e.g. a sole under an ankle link. Returns
+    /// its id; refuses a name the model already has.
+    ///
+    /// # Panics
+    /// If `parent` is not a frame of this model.
+    pub fn add_frame(
+        &mut self,
+        name: &str,
+        parent: FrameId,
+        placement_in_parent: Se3,
+    ) -> Result<FrameId, RbdError> {
+        if self.frame_index.contains_key(name) {
+            return Err(RbdError::DuplicateFrame { name: name.to_owned() });
+        }
+        let parent = &self.frames[parent];
+        let frame = Frame {
+            name: name.to_owned(),
+            body: parent.body,
+            placement: parent.placement * placement_in_parent,
+        };
+        let id = self.frames.len();
+        self.frames.push(frame);
+        self.frame_index.insert(name.to_owned(), id);
+        Ok(id)
     }
     /// Index into `q` of the joint with this name.
     pub fn joint_index(&self, name: &str) -> Result<usize, RbdError> {

@@ -26,8 +26,9 @@ pub(crate) struct Tree {
     pub link_frame: Vec<(usize, Se3)>,
 }
 
-/// Builds the tree rooted at URDF link `root_link`, whose frame becomes the root body frame.
-pub(crate) fn root_at(robot: &UrdfRobot, root_link: usize) -> Tree {
+/// Builds the tree rooted at URDF link `root_link`, which sits at `root_offset` in the root
+/// body frame (the identity: the link frame is the root body frame).
+pub(crate) fn root_at(robot: &UrdfRobot, root_link: usize, root_offset: Se3) -> Tree {
     let n_links = robot.links.len();
     let incident = Incidence::new(robot);
     let mut builder = Builder {
@@ -54,7 +55,7 @@ pub(crate) fn root_at(robot: &UrdfRobot, root_link: usize) -> Tree {
         urdf_joint: usize::MAX,
         reversed: false,
         start: root_link,
-        start_offset: Se3::IDENTITY,
+        start_offset: root_offset,
     });
     builder.tree
 }

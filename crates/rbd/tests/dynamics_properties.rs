@@ -277,7 +277,7 @@ fn still_free_flyer(spec: CaseSpec, worst: &Worst) -> Result<(), TestCaseError> 
     )?;
     let placed = Model::new(
         &case.robot,
-        &Rooting { frame: case.root.clone(), joint: RootJoint::Fixed { placement: pose } },
+        &Rooting { frame: case.root.clone(), offset: None, joint: RootJoint::Fixed { placement: pose } },
     )
     .map_err(|e| TestCaseError::fail(e.to_string()))?;
     let mut dp = Data::new(&placed);

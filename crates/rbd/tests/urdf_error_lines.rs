@@ -48,9 +48,10 @@ fn line_of(e: &RbdError) -> Option<usize> {
         | NonFinite { line, .. } => Some(*line),
         MultipleRoots { lines, .. } => lines.first().copied(),
         // Not about a place in the file: a file that cannot be read, a name asked for by
-        // the caller, a property of the whole robot.
+        // the caller (or a name given twice), a property of the whole robot.
         File(_)
         | UnknownFrame { .. }
+        | DuplicateFrame { .. }
         | UnknownJoint { .. }
         | ZeroTotalMass { .. }
         | TotalMassNotFinite { .. }
