@@ -143,24 +143,25 @@ fn walking_setup(robot: &UrdfRobot) -> String {
 
 /// Soles: frames whose name says so (`*sole*`), the convention of most humanoid URDFs.
 fn sole_frames(model: &Model) -> Vec<usize> {
-    (0..model.frames.len()).filter(|&f| model.frames[f].name.to_lowercase().contains("sole")).collect()
+    (0..model.frames().len()).filter(|&f| model.frames()[f].name.to_lowercase().contains("sole")).collect()
 }
 
 fn render(model: &Model, origin: &str) -> String {
     let mut data = Data::new(model);
     let q = vec![0.0; model.nq()];
     let com = center_of_mass(model, &mut data, &q);
-    let root = &model.frames[model.root_frame].name;
+    let root = &model.frames()[model.root_frame()].name;
     let mut out = String::new();
     let w = &mut out;
-    let _ = writeln!(w, "robot: {}", model.name);
+    let _ = writeln!(w, "robot: {}", model.name());
     let _ = writeln!(w, "source: {origin}");
     let _ = writeln!(w, "dof: {}", model.nq());
     let _ = writeln!(w, "mass: {:.3} kg", model.total_mass());
     let _ = writeln!(w, "root link: {root}");
     let _ =
         writeln!(w, "com at the zero pose, in {root}: [{:.4}, {:.4}, {:.4}] m", com.x(), com.y(), com.z());
-    let _ = writeln!(w, "bodies: {} (fixed links merged), frames: {}", model.n_bodies(), model.frames.len());
+    let _ =
+        writeln!(w, "bodies: {} (fixed links merged), frames: {}", model.n_bodies(), model.frames().len());
     let soles = sole_frames(model);
     if soles.is_empty() {
         let _ = writeln!(w, "soles: none named *sole*; give sole frames as link + offset in the gait spec");
@@ -168,11 +169,11 @@ fn render(model: &Model, origin: &str) -> String {
         let _ = writeln!(w, "soles (position in {root} at the zero pose):");
         for f in soles {
             let p = frame_pose(model, &data, f).trans;
-            let body = &model.body_names[model.frames[f].body];
+            let body = &model.body_names()[model.frames()[f].body];
             let _ = writeln!(
                 w,
                 "  {:<10} on {:<12} [{:.4}, {:.4}, {:.4}] m",
-                model.frames[f].name,
+                model.frames()[f].name,
                 body,
                 p.x(),
                 p.y(),
@@ -186,7 +187,7 @@ fn render(model: &Model, origin: &str) -> String {
         "  {:>3}  {:<16} {:<10} {:>9} {:>9} {:>8} {:>8}  parent -> child",
         "#", "name", "type", "lower", "upper", "effort", "velocity"
     );
-    for (k, j) in model.joints.iter().enumerate() {
+    for (k, j) in model.joints().iter().enumerate() {
         let kind = match (j.kind, j.continuous) {
             (JointKind::Revolute, true) => "continuous",
             (JointKind::Revolute, false) => "revolute",
@@ -207,9 +208,9 @@ fn render(model: &Model, origin: &str) -> String {
             j.name, j.parent_link, j.child_link
         );
     }
-    if !model.warnings.is_empty() {
-        let _ = writeln!(w, "warnings ({}):", model.warnings.len());
-        for warning in &model.warnings {
+    if !model.warnings().is_empty() {
+        let _ = writeln!(w, "warnings ({}):", model.warnings().len());
+        for warning in model.warnings() {
             let _ = writeln!(w, "  {warning}");
         }
     }

@@ -99,6 +99,6 @@ pub fn by_parts_momentum(model: &Model, data: &mut Data, motion: &JointMotion<'_
 
 /// The wrench of gravity on the whole robot about the world origin: `[c x m g; m g]`.
 pub fn gravity_wrench(model: &Model, com: Vec3) -> Force {
-    let weight = model.gravity * model.total_mass();
+    let weight = model.gravity() * model.total_mass();
     Force::new(com.cross(weight), weight)
 }

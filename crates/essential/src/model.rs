@@ -97,7 +97,7 @@ impl EssentialModel {
         }
         // The momentum form takes moments about the world origin: it must be Sigma0.
         let fixed_at_identity =
-            matches!(task.model().root, RootJoint::Fixed { placement } if placement == Se3::IDENTITY);
+            matches!(task.model().root_joint(), RootJoint::Fixed { placement } if placement == Se3::IDENTITY);
         if !fixed_at_identity {
             return Err(EssentialError::Setup(
                 "the robot must be rooted (fixed, identity placement) at its stance sole".to_owned(),

@@ -15,15 +15,15 @@ pub fn bent_knee_guess(task: &TaskModel, others: &[f64]) -> Vec<f64> {
     let mut q = others.to_vec();
     let mut data = Data::new(model);
     forward_kinematics(model, &mut data, &vec![0.0; model.nq()]);
-    let pelvis_body = model.frames[task.pelvis()].body;
+    let pelvis_body = model.frames()[task.pelvis()].body;
     let (stance_leg, swing_leg): (Vec<usize>, Vec<usize>) =
-        task.leg_joints().iter().partition(|&&j| model.in_subtree(model.joints[j].body, pelvis_body));
+        task.leg_joints().iter().partition(|&&j| model.in_subtree(model.joints()[j].body, pelvis_body));
     for leg in [stance_leg, swing_leg] {
         let pitch: Vec<(usize, f64)> = leg
             .iter()
             .filter_map(|&j| {
-                let b = model.joints[j].body;
-                let axis_y = (data.o_m_i[b].rot * model.joint[b].axis).y();
+                let b = model.joints()[j].body;
+                let axis_y = (data.o_m_i[b].rot * model.joint_models()[b].axis).y();
                 (axis_y.abs() > 0.9).then_some((j, axis_y.signum()))
             })
             .collect();
@@ -31,7 +31,7 @@ pub fn bent_knee_guess(task: &TaskModel, others: &[f64]) -> Vec<f64> {
             continue;
         }
         let (knee, knee_sign) = pitch[pitch.len() / 2];
-        let bend = match model.joints[knee].limits {
+        let bend = match model.joints()[knee].limits {
             Some(l) if l.upper < 0.5 => -0.6,
             _ => 0.6,
         };

@@ -88,7 +88,7 @@ impl<'a> Sole<'a> {
     /// frame the rooting made.
     fn add_to(&self, model: &mut Model) -> Result<(), RbdError> {
         if let Sole::Offset { name, link, placement } = self
-            && model.frames[model.root_frame].name != *name
+            && model.frames()[model.root_frame()].name != *name
         {
             let parent = model.frame_id(link)?;
             model.add_frame(name, parent, *placement)?;
@@ -107,7 +107,7 @@ impl WalkingRobot {
         // Rooted at `sole`, with both soles as frames.
         let rooted = |sole: &Sole, rooting: fn(&str) -> Rooting| -> Result<Model, RbdError> {
             let mut model = Model::new(robot, &sole.rooting(rooting))?;
-            model.gravity = gravity;
+            model.set_gravity(gravity);
             left_sole.add_to(&mut model)?;
             right_sole.add_to(&mut model)?;
             Ok(model)

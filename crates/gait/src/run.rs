@@ -78,8 +78,8 @@ pub fn generate(spec: &GaitSpec, urdf: &UrdfRobot) -> Result<GaitResult, GaitErr
     };
     let model = robot.left.task.model();
     let names: Vec<String> = model.joint_names().map(str::to_owned).collect();
-    let effort = model.joints.iter().map(|j| j.limits.map(|l| l.effort)).collect();
-    let limits = model.joints.iter().map(|j| j.limits.map(|l| (l.lower, l.upper))).collect();
+    let effort = model.joints().iter().map(|j| j.limits.map(|l| l.effort)).collect();
+    let limits = model.joints().iter().map(|j| j.limits.map(|l| (l.lower, l.upper))).collect();
     let mut feasibility =
         FeasibilityAccumulator::new(names.clone(), effort, limits, spec.friction, spec.zmp_margin);
     for i in 0..spec.output_steps {
@@ -102,8 +102,8 @@ pub fn generate(spec: &GaitSpec, urdf: &UrdfRobot) -> Result<GaitResult, GaitErr
     let result = GaitResult {
         robot: urdf.name.clone(),
         joint_names: names,
-        body_names: model.body_names.clone(),
-        body_parents: model.parent.clone(),
+        body_names: model.body_names().to_vec(),
+        body_parents: model.parents().to_vec(),
         mass: model.total_mass(),
         model: match spec.model {
             ModelKind::Essential => "essential".into(),

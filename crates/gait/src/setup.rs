@@ -280,7 +280,7 @@ impl<'a> ZeroPose<'a> {
         let model = Model::new(robot, &Rooting::fixed(&robot.links[robot.root_link].name))?;
         let mut data = Data::new(&model);
         forward_kinematics(&model, &mut data, &vec![0.0; model.nq()]);
-        let z = (0..model.frames.len()).map(|f| frame_pose(&model, &data, f).trans.z());
+        let z = (0..model.frames().len()).map(|f| frame_pose(&model, &data, f).trans.z());
         let (lo, hi) = z.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), z| (lo.min(z), hi.max(z)));
         Ok(ZeroPose { robot, model, data, height: (hi - lo).max(1e-3) })
     }
@@ -292,7 +292,7 @@ impl<'a> ZeroPose<'a> {
 
     /// The URDF links welded into `body`.
     fn links_of(&self, body: usize) -> impl Iterator<Item = usize> + '_ {
-        (0..self.model.frames.len()).filter(move |&f| self.model.frames[f].body == body)
+        (0..self.model.frames().len()).filter(move |&f| self.model.frames()[f].body == body)
     }
 
     /// The lowest-point candidates of `body`'s collision primitives (root frame), or `None`
@@ -321,8 +321,8 @@ impl<'a> ZeroPose<'a> {
     fn origins_and_com_z(&self, body: usize) -> f64 {
         let body_pose = self.data.o_m_i[body];
         let mut z = self.links_of(body).map(|l| self.link_pose(l).trans.z()).fold(f64::INFINITY, f64::min);
-        if self.model.inertia[body].mass > 0.0 {
-            z = z.min(body_pose.act_point(self.model.inertia[body].com()).z());
+        if self.model.inertias()[body].mass > 0.0 {
+            z = z.min(body_pose.act_point(self.model.inertias()[body].com()).z());
         }
         z
     }
@@ -331,7 +331,7 @@ impl<'a> ZeroPose<'a> {
     /// plausible: every side under 30% of the robot's height (placeholder inertias give
     /// boxes of metres).
     fn plausible_inertia_box(&self, body: usize, body_m_frame: &Se3) -> Option<(Vec3, Vec3)> {
-        inertia_box(&self.model.inertia[body], body_m_frame)
+        inertia_box(&self.model.inertias()[body], body_m_frame)
             .filter(|(_, sides)| sides.max_abs() < 0.3 * self.height)
     }
 
@@ -379,7 +379,7 @@ fn named_soles(zp: &ZeroPose) -> Option<(usize, usize)> {
         let Some(b) = names.iter().position(|n| *n == twin) else { continue };
         let (pa, pb) = (zp.link_pose(a), zp.link_pose(b));
         let upright = pa.rot.column(2).z() > UPRIGHT && pb.rot.column(2).z() > UPRIGHT;
-        let apart = zp.model.frames[a].body != zp.model.frames[b].body;
+        let apart = zp.model.frames()[a].body != zp.model.frames()[b].body;
         let z = pa.trans.z().max(pb.trans.z());
         if upright && apart && best.is_none_or(|(_, _, bz)| z < bz - 1e-9) {
             best = Some((a, b, z));
@@ -403,7 +403,7 @@ fn lowest_feet(zp: &ZeroPose) -> Result<(usize, usize), SetupError> {
         return Err(SetupError::NoFeet {
             reason: format!(
                 "the lowest body `{}` is on the sagittal plane (y = 0)",
-                zp.model.body_names[first]
+                zp.model.body_names()[first]
             ),
         });
     }
@@ -412,7 +412,10 @@ fn lowest_feet(zp: &ZeroPose) -> Result<(usize, usize), SetupError> {
         .copied()
         .find(|&b| y(b) * y(first) < 0.0 && !zp.is_ancestor(b, first) && !zp.is_ancestor(first, b))
         .ok_or_else(|| SetupError::NoFeet {
-            reason: format!("no body on the other side of the lowest one, `{}`", zp.model.body_names[first]),
+            reason: format!(
+                "no body on the other side of the lowest one, `{}`",
+                zp.model.body_names()[first]
+            ),
         })?;
     Ok((first, second))
 }
@@ -421,12 +424,12 @@ fn lowest_feet(zp: &ZeroPose) -> Result<(usize, usize), SetupError> {
 fn sole_on_foot(zp: &ZeroPose, body: usize) -> Result<Sole, SetupError> {
     // The link whose axes carry the offset: the body's own link if upright, else any
     // upright link welded to it.
-    let name_link = zp.model.frames.iter().position(|f| f.name == zp.model.body_names[body]).unwrap_or(0);
+    let name_link = zp.model.frames().iter().position(|f| f.name == zp.model.body_names()[body]).unwrap_or(0);
     let link = std::iter::once(name_link)
         .chain(zp.links_of(body))
         .find(|&l| zp.link_pose(l).rot.column(2).z() > UPRIGHT)
         .ok_or_else(|| SetupError::TiltedFoot {
-            foot: zp.model.body_names[body].clone(),
+            foot: zp.model.body_names()[body].clone(),
             z_axis: zp.link_pose(name_link).rot.column(2).0,
         })?;
     let link_pose = zp.link_pose(link);
@@ -568,7 +571,7 @@ fn sole_polygon(zp: &ZeroPose, sole: &Sole, body: usize, notes: &mut Vec<SetupNo
 fn common_ancestor(model: &Model, a: usize, b: usize) -> usize {
     let mut c = a;
     while !model.in_subtree(c, b) {
-        c = model.parent[c];
+        c = model.parents()[c];
     }
     c
 }
@@ -579,12 +582,12 @@ fn leg_chain(model: &Model, pelvis: usize, foot: usize) -> LegChain {
     let mut b = foot;
     while b != pelvis && b != usize::MAX {
         bodies.push(b);
-        b = model.parent[b];
+        b = model.parents()[b];
     }
     bodies.reverse();
     LegChain {
-        joints: bodies.iter().map(|&b| model.joints[model.q_index[b]].name.clone()).collect(),
-        links: bodies.iter().map(|&b| model.body_names[b].clone()).collect(),
+        joints: bodies.iter().map(|&b| model.joints()[model.body_q_indices()[b]].name.clone()).collect(),
+        links: bodies.iter().map(|&b| model.body_names()[b].clone()).collect(),
     }
 }
 
@@ -597,8 +600,8 @@ fn geometric_pairs(zp: &ZeroPose) -> Vec<(String, String)> {
     let lonely: Vec<usize> =
         (0..names.len()).filter(|&j| mirror_name(names[j], names.iter().copied()).is_none()).collect();
     let place = |j: usize| {
-        let b = m.joints[j].body;
-        (zp.data.o_m_i[b].trans, zp.data.o_m_i[b].rot * m.joint[b].axis)
+        let b = m.joints()[j].body;
+        (zp.data.o_m_i[b].trans, zp.data.o_m_i[b].rot * m.joint_models()[b].axis)
     };
     let mut pairs = Vec::new();
     let mut taken = vec![false; names.len()];
@@ -651,10 +654,10 @@ fn held_value(lo: f64, hi: f64, twin_lo: f64, twin_hi: f64, sign: f64) -> Option
 /// target inside (twins listed together).
 fn held_joints(model: &Model, mirror: &Mirror, legs: &Sides<LegChain>) -> Vec<HeldJoint> {
     let on_leg = |name: &str| legs.left.joints.iter().chain(&legs.right.joints).any(|j| j == name);
-    let limits = |j: usize| model.joints[j].limits.map(|l| (l.lower, l.upper));
+    let limits = |j: usize| model.joints()[j].limits.map(|l| (l.lower, l.upper));
     let mut out: Vec<HeldJoint> = Vec::new();
     for j in 0..model.nq() {
-        let name = &model.joints[j].name;
+        let name = &model.joints()[j].name;
         let t = mirror.twin[j];
         let s = mirror.sign[j];
         let (Some((lo, hi)), false) = (limits(j), on_leg(name)) else { continue };
@@ -668,7 +671,7 @@ fn held_joints(model: &Model, mirror: &Mirror, legs: &Sides<LegChain>) -> Vec<He
             Some(v) if !(t == j && s < 0.0) => {
                 out.push(HeldJoint { name: name.clone(), limits: (lo, hi), target: v, alternates: false });
                 if t != j {
-                    let twin = model.joints[t].name.clone();
+                    let twin = model.joints()[t].name.clone();
                     out.push(HeldJoint { name: twin, limits: (tlo, thi), target: s * v, alternates: false });
                 }
             }
@@ -683,7 +686,7 @@ fn held_joints(model: &Model, mirror: &Mirror, legs: &Sides<LegChain>) -> Vec<He
                     alternates: true,
                 });
                 if t != j {
-                    let twin = model.joints[t].name.clone();
+                    let twin = model.joints()[t].name.clone();
                     out.push(HeldJoint {
                         name: twin,
                         limits: (tlo, thi),
@@ -702,7 +705,7 @@ pub fn analyse(robot: &UrdfRobot) -> Result<RobotSetup, SetupError> {
     let zp = ZeroPose::new(robot)?;
     let m = &zp.model;
     let mut notes = Vec::new();
-    let body_of = |frame: usize| m.frames[frame].body;
+    let body_of = |frame: usize| m.frames()[frame].body;
 
     // The soles, and the foot bodies they stand on.
     let (mut a, mut b, a_body, b_body) = match named_soles(&zp) {
@@ -747,7 +750,7 @@ pub fn analyse(robot: &UrdfRobot) -> Result<RobotSetup, SetupError> {
     let pelvis =
         heaviest(&mut zp.links_of(pelvis_body).filter(|&l| on_path.get(l).copied().unwrap_or(false)))
             .or_else(|| heaviest(&mut zp.links_of(pelvis_body)))
-            .map_or_else(|| m.body_names[pelvis_body].clone(), |l| robot.links[l].name.clone());
+            .map_or_else(|| m.body_names()[pelvis_body].clone(), |l| robot.links[l].name.clone());
     let legs =
         Sides { left: leg_chain(m, pelvis_body, left_body), right: leg_chain(m, pelvis_body, right_body) };
     for (leg, chain) in [("left", &legs.left), ("right", &legs.right)] {
@@ -766,7 +769,7 @@ pub fn analyse(robot: &UrdfRobot) -> Result<RobotSetup, SetupError> {
         notes.push(SetupNote::SolesNotLevel { height: level });
     }
     let hip = m
-        .joints
+        .joints()
         .iter()
         .find(|j| Some(&j.name) == legs.left.joints.first())
         .map(|j| zp.data.o_m_i[j.body].trans);

@@ -133,13 +133,13 @@ impl Mirror {
         let mut data = Data::new(&model);
         forward_kinematics(&model, &mut data, &vec![0.0; n]);
         let axis = |j: usize| {
-            let b = model.joints[j].body;
-            data.o_m_i[b].rot * model.joint[b].axis
+            let b = model.joints()[j].body;
+            data.o_m_i[b].rot * model.joint_models()[b].axis
         };
         let mut sign = vec![1.0; n];
         for j in 0..n {
             let a = axis(j);
-            let mirrored = match model.joints[j].kind {
+            let mirrored = match model.joints()[j].kind {
                 // A rotation axis is a pseudo-vector: it mirrors to -M a.
                 egait_rbd::JointKind::Revolute => Vec3::new(-a.x(), a.y(), -a.z()),
                 // A translation axis is a vector: it mirrors to M a.

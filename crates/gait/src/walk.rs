@@ -190,7 +190,7 @@ pub fn sample_walk(
 
 /// Which stance an evaluated step stands on.
 fn step_stance(robot: &WalkingRobot, step: &EvaluatedStep) -> Stance {
-    let root = step.model.model().root_frame;
-    let name = &step.model.model().frames[root].name;
+    let root = step.model.model().root_frame();
+    let name = &step.model.model().frames()[root].name;
     if *name == robot.sole_names[0] { Stance::Left } else { Stance::Right }
 }

@@ -315,7 +315,7 @@ fn mirror_on_romeo_as_written_is_off_by_its_inertia_asymmetry() {
         for (i, (a, b)) in real.links.iter().zip(&sym.links).enumerate() {
             assert_eq!(a.name, b.name);
             assert_eq!(a.inertia.mass, b.inertia.mass);
-            per_body[model.frames[i].body] += frobenius(&(a.inertia.rot_at_com() - b.inertia.rot_at_com()));
+            per_body[model.frames()[i].body] += frobenius(&(a.inertia.rot_at_com() - b.inertia.rot_at_com()));
         }
         per_body
     };
@@ -331,7 +331,7 @@ fn mirror_on_romeo_as_written_is_off_by_its_inertia_asymmetry() {
         (1..model.n_bodies())
             .map(|b| {
                 let (w, a) = model.support(b).fold((0.0, 0.0), |(w, a), c| {
-                    let j = model.q_index[c];
+                    let j = model.body_q_indices()[c];
                     (w + qd[j].abs(), a + qdd[j].abs())
                 });
                 delta[b] * (a + 2.0 * w * w)

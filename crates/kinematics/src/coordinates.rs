@@ -205,21 +205,21 @@ impl TaskModel {
         swing_sole: &str,
         offset: Se3,
     ) -> Result<TaskModel, TaskModelError> {
-        let stance = model.frames[model.root_frame].name.clone();
-        if matches!(model.root, RootJoint::FreeFlyer) {
+        let stance = model.frames()[model.root_frame()].name.clone();
+        if matches!(model.root_joint(), RootJoint::FreeFlyer) {
             return Err(TaskModelError::FreeFlyerRoot { root: stance });
         }
         let frame = |role: &'static str, name: &str| {
             model.frame_id(name).map_err(|_| TaskModelError::UnknownFrame {
                 role,
                 name: name.to_owned(),
-                available: model.frames.iter().map(|f| f.name.clone()).collect(),
+                available: model.frames().iter().map(|f| f.name.clone()).collect(),
             })
         };
         let pelvis_frame = frame("pelvis", pelvis)?;
         let swing_frame = frame("swing sole", swing_sole)?;
-        let pelvis_body = model.frames[pelvis_frame].body;
-        let swing_body = model.frames[swing_frame].body;
+        let pelvis_body = model.frames()[pelvis_frame].body;
+        let swing_body = model.frames()[swing_frame].body;
         // The pelvis must sit strictly between the soles on the chain, or its orientation
         // rows would repeat the stance foot's (constant) or the swing foot's.
         if pelvis_body == 0 || pelvis_body == swing_body || !model.in_subtree(pelvis_body, swing_body) {
@@ -234,7 +234,7 @@ impl TaskModel {
         // The pelvis is an ancestor of the swing sole: its support is a prefix of the swing's.
         let legs = to_swing;
         if legs.len() != N_TASK {
-            let name = |b: &usize| model.joints[model.q_index[*b]].name.clone();
+            let name = |b: &usize| model.joints()[model.body_q_indices()[*b]].name.clone();
             return Err(TaskModelError::LegsNotSquare {
                 stance,
                 pelvis: pelvis.to_owned(),
@@ -251,14 +251,14 @@ impl TaskModel {
         let mut moves_pelvis = [false; N_TASK];
         for (k, &b) in legs.iter().enumerate() {
             leg_bodies[k] = b;
-            leg_joints[k] = model.q_index[b];
+            leg_joints[k] = model.body_q_indices()[b];
             moves_swing[k] = model.in_subtree(b, swing_body);
             moves_pelvis[k] = model.in_subtree(b, pelvis_body);
         }
         let other_joints: Vec<usize> = (0..model.nq()).filter(|j| !leg_joints.contains(j)).collect();
         let mut names: Vec<String> =
             Coordinate::TASK.iter().map(|c| c.name().unwrap_or("").to_owned()).collect();
-        names.extend(other_joints.iter().map(|&j| format!("q_{}", model.joints[j].name)));
+        names.extend(other_joints.iter().map(|&j| format!("q_{}", model.joints()[j].name)));
         Ok(TaskModel {
             model: model.clone(),
             pelvis_frame,
@@ -266,7 +266,7 @@ impl TaskModel {
             pelvis_body,
             pelvis_rot: zero_pose_pelvis_axes(model, pelvis_body),
             swing_body,
-            swing_placement: model.frames[swing_frame].placement * offset,
+            swing_placement: model.frames()[swing_frame].placement * offset,
             leg_joints,
             leg_bodies,
             moves_swing,
@@ -292,7 +292,7 @@ impl TaskModel {
     }
     /// The stance sole frame (the model's root, Sigma0).
     pub fn stance_sole(&self) -> FrameId {
-        self.model.root_frame
+        self.model.root_frame()
     }
     /// The swing sole frame (the offset of [`TaskModel::with_swing_sole_offset`] applies on top).
     pub fn swing_sole(&self) -> FrameId {
@@ -323,6 +323,6 @@ impl TaskModel {
     }
     /// Name of joint `j` (index into `q`).
     pub fn joint_name(&self, j: usize) -> &str {
-        &self.model.joints[j].name
+        &self.model.joints()[j].name
     }
 }

@@ -350,7 +350,7 @@ pub fn inverse_kinematics(
     data.jac.q.copy_from_slice(q);
     let condition = if options.estimate_condition { condition_estimate(task, data) } else { f64::NAN };
     let mut worst_violation: Option<LimitViolation> = None;
-    for (j, joint) in task.model.joints.iter().enumerate() {
+    for (j, joint) in task.model.joints().iter().enumerate() {
         let Some(limits) = joint.limits.filter(|_| !joint.continuous) else { continue };
         let excess = if q[j] < limits.lower {
             q[j] - limits.lower

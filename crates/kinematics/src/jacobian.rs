@@ -68,8 +68,8 @@ pub(crate) fn evaluate(task: &TaskModel, data: &mut TaskData, q: &[f64], jacobia
     for k in 0..N_TASK {
         let (b, col) = (task.leg_bodies[k], task.leg_joints[k]);
         let pose = &rbd.o_m_i[b];
-        let w = pose.rot * model.joint[b].axis;
-        let (angular, linear) = match model.joint[b].kind {
+        let w = pose.rot * model.joint_models()[b].axis;
+        let (angular, linear) = match model.joint_models()[b].kind {
             JointKind::Revolute => (w, w.cross(swing.trans - pose.trans)),
             JointKind::Prismatic => (Vec3::ZERO, w),
         };

@@ -38,7 +38,7 @@ fn xi_is_laid_out_as_documented() {
     assert!(
         names.contains(&"q_TrunkYaw") && names.contains(&"q_NeckYaw") && names.contains(&"q_RWristPitch")
     );
-    let legs: Vec<&str> = task.leg_joints().iter().map(|&j| model.joints[j].name.as_str()).collect();
+    let legs: Vec<&str> = task.leg_joints().iter().map(|&j| model.joints()[j].name.as_str()).collect();
     // Stance leg first, from the sole up: ankle roll, ankle pitch, ..., hip yaw.
     assert_eq!(&legs[..6], &["LAnkleRoll", "LAnklePitch", "LKneePitch", "LHipPitch", "LHipRoll", "LHipYaw"]);
     assert_eq!(&legs[6..], &["RHipYaw", "RHipRoll", "RHipPitch", "RKneePitch", "RAnklePitch", "RAnkleRoll"]);
@@ -47,7 +47,7 @@ fn xi_is_laid_out_as_documented() {
     assert!(others.windows(2).all(|w| w[0] < w[1]), "remaining joints in URDF order");
     for (k, &j) in others.iter().enumerate() {
         assert_eq!(task.coordinate(FIRST_JOINT + k), Coordinate::Joint(j));
-        assert_eq!(task.coordinate_name(FIRST_JOINT + k), format!("q_{}", model.joints[j].name));
+        assert_eq!(task.coordinate_name(FIRST_JOINT + k), format!("q_{}", model.joints()[j].name));
     }
     assert_eq!(task.coordinate(SWING_YAW), Coordinate::SwingYaw);
 }

@@ -197,7 +197,7 @@ fn joint_limit_excursions_are_reported_or_refused() {
     assert_eq!(report.limit_violations, 1);
     let v = report.worst_limit_violation.unwrap();
     assert_eq!(v.joint, ankle);
-    let lower = model.joints[ankle].limits.unwrap().lower;
+    let lower = model.joints()[ankle].limits.unwrap().lower;
     assert!((v.excess - (-0.7 - lower)).abs() < 1e-9, "{v:?}");
     assert_eq!(data.limit_violations(), &[v]);
     let strict = IkOptions { joint_limits: JointLimitPolicy::Error, ..IkOptions::default() };

@@ -116,33 +116,33 @@ pub type FrameId = usize;
 #[derive(Clone, Debug)]
 pub struct Model {
     /// Robot name from the URDF.
-    pub name: String,
+    pub(crate) name: String,
     /// Moving joints in URDF order.
-    pub joints: Vec<JointInfo>,
+    pub(crate) joints: Vec<JointInfo>,
     /// Parent body of each body (`usize::MAX` for the root).
-    pub parent: Vec<usize>,
+    pub(crate) parent: Vec<usize>,
     /// Joint model of each body (meaningless for the root body).
-    pub joint: Vec<JointModel>,
+    pub(crate) joint: Vec<JointModel>,
     /// Pose of each body's joint frame in its parent body (the root's is the identity).
-    pub x_tree: Vec<Se3>,
+    pub(crate) x_tree: Vec<Se3>,
     /// Spatial inertia of each body in its frame (merged fixed links included).
-    pub inertia: Vec<Inertia>,
+    pub(crate) inertia: Vec<Inertia>,
     /// Index into `q` of the joint moving each body (`usize::MAX` for the root).
-    pub q_index: Vec<usize>,
+    pub(crate) q_index: Vec<usize>,
     /// End (exclusive) of each body's subtree: bodies `i..subtree_end[i]`.
-    pub subtree_end: Vec<usize>,
+    pub(crate) subtree_end: Vec<usize>,
     /// Name of each body (the URDF link it is entered through).
-    pub body_names: Vec<String>,
+    pub(crate) body_names: Vec<String>,
     /// Named frames: every URDF link.
-    pub frames: Vec<Frame>,
+    pub(crate) frames: Vec<Frame>,
     /// How the root is attached.
-    pub root: RootJoint,
+    pub(crate) root: RootJoint,
     /// The frame the tree is rooted at.
-    pub root_frame: FrameId,
+    pub(crate) root_frame: FrameId,
     /// Gravity in the world frame \[m/s^2\].
-    pub gravity: Vec3,
+    pub(crate) gravity: Vec3,
     /// Physically questionable properties of the URDF (loaded as written).
-    pub warnings: Vec<ModelWarning>,
+    pub(crate) warnings: Vec<ModelWarning>,
     frame_index: HashMap<String, FrameId>,
     /// The moving bodies, deepest first (then by index): an order in which every body comes
     /// after its children, and bodies of the same depth, whose updates are independent, come
@@ -253,6 +253,91 @@ impl Model {
         })
     }
 
+    /// Robot name from the URDF.
+    #[inline]
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// The moving URDF joints, in URDF order: entry `i` is the joint of `q[i]`.
+    #[inline]
+    pub fn joints(&self) -> &[JointInfo] {
+        &self.joints
+    }
+    /// Parent body of each body (`usize::MAX` for the root), bodies in topological order.
+    #[inline]
+    pub fn parents(&self) -> &[usize] {
+        &self.parent
+    }
+    /// Joint model (kind and axis, in the body frame) of the joint entering each body, by
+    /// body index (meaningless for the root body). For the URDF joints in `q` order see
+    /// [`Model::joints`].
+    #[inline]
+    pub fn joint_models(&self) -> &[JointModel] {
+        &self.joint
+    }
+    /// Pose of each body's joint frame in its parent body (the root's is the identity):
+    /// `X_tree` in Featherstone's notation.
+    #[inline]
+    pub fn joint_placements(&self) -> &[Se3] {
+        &self.x_tree
+    }
+    /// Spatial inertia of each body in its frame (merged fixed links included).
+    #[inline]
+    pub fn inertias(&self) -> &[Inertia] {
+        &self.inertia
+    }
+    /// Index into `q` of the joint moving each body (`usize::MAX` for the root).
+    #[inline]
+    pub fn body_q_indices(&self) -> &[usize] {
+        &self.q_index
+    }
+    /// End (exclusive) of each body's subtree: body `i`'s subtree is bodies
+    /// `i..subtree_ends()[i]`.
+    #[inline]
+    pub fn subtree_ends(&self) -> &[usize] {
+        &self.subtree_end
+    }
+    /// Name of each body (the URDF link it is entered through; the root body is named after
+    /// the root frame).
+    #[inline]
+    pub fn body_names(&self) -> &[String] {
+        &self.body_names
+    }
+    /// Named frames: every URDF link, then the frames of a rooting offset and of
+    /// [`Model::add_frame`].
+    #[inline]
+    pub fn frames(&self) -> &[Frame] {
+        &self.frames
+    }
+    /// How the root is attached.
+    #[inline]
+    pub fn root_joint(&self) -> RootJoint {
+        self.root
+    }
+    /// The frame the tree is rooted at (the root body frame).
+    #[inline]
+    pub fn root_frame(&self) -> FrameId {
+        self.root_frame
+    }
+    /// Gravity in the world frame \[m/s^2\] (default: [`STANDARD_GRAVITY`] along -z).
+    #[inline]
+    pub fn gravity(&self) -> Vec3 {
+        self.gravity
+    }
+    /// Sets the gravity in the world frame \[m/s^2\].
+    pub fn set_gravity(&mut self, gravity: Vec3) {
+        self.gravity = gravity;
+    }
+    /// The model with gravity `gravity` in the world frame \[m/s^2\].
+    pub fn with_gravity(mut self, gravity: Vec3) -> Model {
+        self.gravity = gravity;
+        self
+    }
+    /// Physically questionable properties of the URDF (loaded as written).
+    #[inline]
+    pub fn warnings(&self) -> &[ModelWarning] {
+        &self.warnings
+    }
     /// Number of moving joints (the length of `q`).
     pub fn nq(&self) -> usize {
         self.joints.len()

@@ -89,7 +89,7 @@ fn two_link_arm_matches_the_textbook() {
     );
     let mut model = model(&urdf, "world");
     let g = 9.81;
-    model.gravity = Vec3::new(0.0, -g, 0.0);
+    model.set_gravity(Vec3::new(0.0, -g, 0.0));
     let mut data = Data::new(&model);
     for &(q1, q2, qd1, qd2, qdd1, qdd2) in
         &[(0.3_f64, -0.8, 1.1, -0.6, 0.4, 2.2), (-1.7, 2.4, -0.9, 1.5, -1.3, 0.1)]

@@ -38,20 +38,20 @@ fn a_7000_joint_chain_roots_at_both_ends() {
     let robot = UrdfRobot::from_str(&chain(7000, "revolute")).unwrap();
     let at_base = Model::new(&robot, &Rooting::fixed("l0")).unwrap();
     assert_eq!((at_base.nq(), at_base.n_bodies()), (7000, 7001));
-    assert!(at_base.joints.iter().all(|j| !j.reversed));
-    assert_eq!(at_base.joints[6999].body, 7000);
+    assert!(at_base.joints().iter().all(|j| !j.reversed));
+    assert_eq!(at_base.joints()[6999].body, 7000);
 
     let at_tip = Model::new(&robot, &Rooting::fixed("l7000")).unwrap();
     assert_eq!(at_tip.nq(), 7000);
     // Depth-first order along the chain: body b's parent is b - 1, moved by joint 7001 - b.
-    assert!((1..7001).all(|b| at_tip.parent[b] == b - 1));
-    assert!(at_tip.joints.iter().enumerate().all(|(i, j)| j.reversed && j.body == 7000 - i));
+    assert!((1..7001).all(|b| at_tip.parents()[b] == b - 1));
+    assert!(at_tip.joints().iter().enumerate().all(|(i, j)| j.reversed && j.body == 7000 - i));
     // At the zero pose every placement is a pure translation: add them up.
     let base = at_tip.frame_id("l0").unwrap();
-    let z: f64 =
-        at_tip.x_tree.iter().map(|x| x.trans.z()).sum::<f64>() + at_tip.frames[base].placement.trans.z();
+    let z: f64 = at_tip.joint_placements().iter().map(|x| x.trans.z()).sum::<f64>()
+        + at_tip.frames()[base].placement.trans.z();
     assert!((z + 70.0).abs() < 1e-9, "base at z = {z}");
-    assert_eq!(at_tip.subtree_end[0], 7001);
+    assert_eq!(at_tip.subtree_ends()[0], 7001);
 }
 
 /// 12,300 levels of nesting (a stack overflow inside urdf-rs before) are refused, before
@@ -97,14 +97,14 @@ fn a_100k_link_fixed_chain_loads_in_linear_time() {
     let robot = UrdfRobot::from_str(&text).unwrap();
     let model = Model::new(&robot, &Rooting::fixed("l0")).unwrap();
     let elapsed = start.elapsed();
-    assert_eq!((model.frames.len(), model.nq(), model.n_bodies()), (100_000, 0, 1));
+    assert_eq!((model.frames().len(), model.nq(), model.n_bodies()), (100_000, 0, 1));
     assert!((model.total_mass() - 1e5).abs() < 1e-6);
-    let tip = &model.frames[model.frame_id("l99999").unwrap()];
+    let tip = &model.frames()[model.frame_id("l99999").unwrap()];
     assert!((tip.placement.trans.z() - 999.99).abs() < 1e-6, "{:?}", tip.placement);
     if !cfg!(debug_assertions) {
         assert!(elapsed.as_secs_f64() < 20.0, "100k-link chain took {elapsed:?}");
     }
     // Rooted at the far end too.
     let at_tip = Model::new(&robot, &Rooting::fixed("l99999")).unwrap();
-    assert_eq!(at_tip.frames[at_tip.frame_id("l99999").unwrap()].placement, egait_rbd::Se3::IDENTITY);
+    assert_eq!(at_tip.frames()[at_tip.frame_id("l99999").unwrap()].placement, egait_rbd::Se3::IDENTITY);
 }

@@ -153,7 +153,7 @@ fn root_wrench_is_momentum_rate(
     forward_kinematics_acceleration(&model, &mut data, &case.q, &case.qd, &case.qdd);
     let hdot = momentum_rate(&model, &data);
     let c = center_of_mass(&model, &mut data, &case.q);
-    let mg = model.gravity * model.total_mass();
+    let mg = model.gravity() * model.total_mass();
     let expected = hdot - Force::new(c.cross(mg), mg);
     worst.check(
         "root wrench (world) = hdot - gravity wrench",
@@ -259,8 +259,7 @@ fn still_free_flyer(spec: CaseSpec, worst: &Worst) -> Result<(), TestCaseError> 
     dff.root.pose = pose;
     let tau_free = rnea(&free, &mut dff, &case.q, &case.qd, &case.qdd).to_vec();
     let w_free = dff.root_wrench;
-    let mut rotated = fixed.clone();
-    rotated.gravity = pose.rot.transpose_mul(fixed.gravity);
+    let rotated = fixed.clone().with_gravity(pose.rot.transpose_mul(fixed.gravity()));
     let mut dr = Data::new(&rotated);
     let tau_rot = rnea(&rotated, &mut dr, &case.q, &case.qd, &case.qdd).to_vec();
     worst.check(
@@ -299,7 +298,7 @@ fn still_free_flyer(spec: CaseSpec, worst: &Worst) -> Result<(), TestCaseError> 
     let zeros = vec![0.0; fixed.nq()];
     rnea(&free, &mut dff, &case.q, &zeros, &zeros);
     let weight = pose.act_force(&dff.root_wrench).linear;
-    let expected = -fixed.gravity * fixed.total_mass();
+    let expected = -fixed.gravity() * fixed.total_mass();
     worst.check("posed, at rest: world root force = -m g", rel_err(&v3(weight), &v3(expected)), EXACT, ctx)
 }
 

@@ -51,15 +51,15 @@ fn se3_err(a: &Se3, b: &Se3) -> f64 {
 fn an_added_frame_is_its_parent_frame_times_its_placement() {
     let (placement, _) = offset();
     let mut model = Model::from_urdf_str(ROMEO_URDF, &Rooting::fixed("l_sole")).unwrap();
-    let n_frames = model.frames.len();
+    let n_frames = model.frames().len();
     for parent_name in ["r_ankle", "l_sole", "LElbowYawLink", "gaze"] {
         let parent = model.frame_id(parent_name).unwrap();
         let name = format!("{parent_name}_added");
         let id = model.add_frame(&name, parent, placement).unwrap();
         assert_eq!(model.frame_id(&name).unwrap(), id);
-        assert_eq!(model.frames[id].body, model.frames[parent].body, "{name} is on its parent's body");
+        assert_eq!(model.frames()[id].body, model.frames()[parent].body, "{name} is on its parent's body");
     }
-    assert_eq!(model.frames.len(), n_frames + 4);
+    assert_eq!(model.frames().len(), n_frames + 4);
     let mut data = Data::new(&model);
     let (q, _, _) = joint_state(model.nq());
     forward_kinematics(&model, &mut data, &q);
@@ -75,14 +75,14 @@ fn an_added_frame_is_its_parent_frame_times_its_placement() {
 fn an_added_frame_keeps_its_name_unique() {
     let mut model = Model::from_urdf_str(ROMEO_URDF, &Rooting::fixed("l_sole")).unwrap();
     let parent = model.frame_id("l_ankle").unwrap();
-    let n_frames = model.frames.len();
+    let n_frames = model.frames().len();
     let e = model.add_frame("r_sole", parent, Se3::IDENTITY).unwrap_err();
     assert!(matches!(&e, RbdError::DuplicateFrame { name } if name == "r_sole"), "{e:?}");
     assert!(e.to_string().contains("already has a frame named `r_sole`"), "{e}");
     model.add_frame("new_frame", parent, Se3::IDENTITY).unwrap();
     let e = model.add_frame("new_frame", parent, Se3::IDENTITY).unwrap_err();
     assert!(matches!(&e, RbdError::DuplicateFrame { name } if name == "new_frame"), "{e:?}");
-    assert_eq!(model.frames.len(), n_frames + 1, "a refused frame is not added");
+    assert_eq!(model.frames().len(), n_frames + 1, "a refused frame is not added");
 }
 
 #[test]
@@ -125,8 +125,12 @@ fn a_free_flyer_rooting_at_an_offset_is_a_rooting_at_a_welded_link() {
 }
 
 fn assert_same_dynamics(welded: &Model, offset: &Model, root: RootState, link: &str) {
-    assert_eq!(offset.frames[offset.root_frame].name, "test_sole", "{link}: the offset frame is the root");
-    assert_eq!(offset.body_names[0], "test_sole", "{link}: the offset frame names the root body");
+    assert_eq!(
+        offset.frames()[offset.root_frame()].name,
+        "test_sole",
+        "{link}: the offset frame is the root"
+    );
+    assert_eq!(offset.body_names()[0], "test_sole", "{link}: the offset frame names the root body");
     assert_eq!(welded.joint_names().collect::<Vec<_>>(), offset.joint_names().collect::<Vec<_>>());
     assert_eq!(welded.n_bodies(), offset.n_bodies());
     let (q, qd, qdd) = joint_state(welded.nq());
@@ -144,7 +148,7 @@ fn assert_same_dynamics(welded: &Model, offset: &Model, root: RootState, link: &
     assert!(err < EXACT, "{link}: CoMs differ by {err:e}");
     forward_kinematics(welded, &mut dw, &q);
     forward_kinematics(offset, &mut d_o, &q);
-    for (fid, frame) in welded.frames.iter().enumerate() {
+    for (fid, frame) in welded.frames().iter().enumerate() {
         let f_o = offset.frame_id(&frame.name).unwrap();
         let err = se3_err(&frame_pose(offset, &d_o, f_o), &frame_pose(welded, &dw, fid));
         assert!(err < EXACT, "{link}: frame {} differs by {err:e}", frame.name);

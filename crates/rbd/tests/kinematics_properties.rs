@@ -157,7 +157,7 @@ fn jacobians_match_finite_differences(
     worst.check("CoM acceleration = J_com vdot + drift", rel_err(&cacc, &jc_vdot_plus_drift), EXACT, &ctx)?;
 
     // The root frame sits where the rooting says, moving with the root twist.
-    let root_fid = model.root_frame;
+    let root_fid = model.root_frame();
     let root_pose = frame_pose(&model, &s.data, root_fid);
     let expected = if free { s.root.pose } else { egait_rbd::Se3::IDENTITY };
     let pose_err = (root_pose.rot - expected.rot).max_abs().max((root_pose.trans - expected.trans).max_abs());

@@ -61,7 +61,7 @@ fn same_motion_two_roots(case: &Case, a: &str, b: &str, worst: &Worst) -> Result
     let mb = case.model(b, true)?;
     let mut db = Data::new(&mb);
     db.root = root;
-    let fa_in_b = &mb.frames[mb.frame_id(a).map_err(fail)?];
+    let fa_in_b = &mb.frames()[mb.frame_id(a).map_err(fail)?];
     let mut f_ext = vec![Force::ZERO; mb.n_bodies()];
     f_ext[fa_in_b.body] = fa_in_b.placement.act_force(&w);
     let tau_b = rnea_with_external_forces(&mb, &mut db, q, qd, qdd, &f_ext).to_vec();
@@ -90,8 +90,8 @@ fn same_motion_two_roots(case: &Case, a: &str, b: &str, worst: &Worst) -> Result
     // The same kinematics from both roots: every frame's pose, velocity, acceleration.
     forward_kinematics_acceleration(&mb, &mut db, q, qd, qdd);
     let (mut pe, mut ve, mut ae) = (0.0_f64, 0.0_f64, 0.0_f64);
-    for fid in 0..ma.frames.len() {
-        let fid_b = mb.frame_id(&ma.frames[fid].name).map_err(fail)?;
+    for fid in 0..ma.frames().len() {
+        let fid_b = mb.frame_id(&ma.frames()[fid].name).map_err(fail)?;
         pe = pe.max(se3_err(&frame_pose(&ma, &da, fid), &frame_pose(&mb, &db, fid_b)));
         ve = ve.max(rel_err(&m6(&frame_velocity(&ma, &da, fid)), &m6(&frame_velocity(&mb, &db, fid_b))));
         ae = ae
@@ -112,8 +112,8 @@ fn fixed_roots_agree(case: &Case, a: &str, b: &str, worst: &Worst) -> Result<(),
     forward_kinematics(&mb, &mut db, &case.q);
     let a_b = frame_pose(&ma, &da, ma.frame_id(b).map_err(fail)?);
     let mut pe = 0.0_f64;
-    for fid in 0..ma.frames.len() {
-        let fid_b = mb.frame_id(&ma.frames[fid].name).map_err(fail)?;
+    for fid in 0..ma.frames().len() {
+        let fid_b = mb.frame_id(&ma.frames()[fid].name).map_err(fail)?;
         pe = pe.max(se3_err(&frame_pose(&ma, &da, fid), &(a_b * frame_pose(&mb, &db, fid_b))));
     }
     worst.check("frame poses: T_A(x) = T_A(b) T_B(x)", pe, EXACT, &ctx)?;
@@ -206,24 +206,24 @@ fn the_random_trees_cover_the_interesting_cases() {
         if robot.joints.iter().any(|j| j.kind == JointType::Continuous) {
             seen("continuous joint");
         }
-        if model.joints.iter().any(|j| j.reversed) {
+        if model.joints().iter().any(|j| j.reversed) {
             seen("reversed joint");
         }
-        if model.joints.iter().any(|j| j.reversed && j.kind == JointKind::Prismatic) {
+        if model.joints().iter().any(|j| j.reversed && j.kind == JointKind::Prismatic) {
             seen("reversed prismatic joint");
         }
-        if model.joints.iter().any(|j| j.urdf_axis.0.iter().filter(|c| c.abs() > 1e-3).count() > 1) {
+        if model.joints().iter().any(|j| j.urdf_axis.0.iter().filter(|c| c.abs() > 1e-3).count() > 1) {
             seen("non-coordinate axis");
         }
         if robot.links.iter().any(|l| l.inertia.mass == 0.0) {
             seen("massless link");
         }
-        if fixed_into(model.root_frame)
-            || robot.joints.iter().any(|j| j.parent == model.root_frame && j.kind == JointType::Fixed)
+        if fixed_into(model.root_frame())
+            || robot.joints.iter().any(|j| j.parent == model.root_frame() && j.kind == JointType::Fixed)
         {
             seen("root in a welded cluster");
         }
-        let tree_order: Vec<usize> = (1..model.n_bodies()).map(|b| model.q_index[b]).collect();
+        let tree_order: Vec<usize> = (1..model.n_bodies()).map(|b| model.body_q_indices()[b]).collect();
         if tree_order.windows(2).any(|w| w[0] > w[1]) {
             seen("tree order != URDF order");
         }

@@ -253,7 +253,7 @@ fn romeo_facts() {
     assert_eq!(model.nv(), 31);
     assert!((model.total_mass() - 40.529).abs() < 1e-3, "mass {}", model.total_mass());
     let soles: Vec<&str> =
-        model.frames.iter().map(|f| f.name.as_str()).filter(|n| n.ends_with("_sole")).collect();
+        model.frames().iter().map(|f| f.name.as_str()).filter(|n| n.ends_with("_sole")).collect();
     assert_eq!(soles, ["l_sole", "r_sole"]);
     let free = Model::from_urdf_str(ROMEO_URDF, &Rooting::free_flyer("base_link")).unwrap();
     assert_eq!((free.nq(), free.nv()), (31, 37));
@@ -263,7 +263,7 @@ fn romeo_facts() {
     assert_eq!(model.joint_index("LKneePitch").unwrap(), free.joint_index("LKneePitch").unwrap());
 
     let mut warned: Vec<&str> = model
-        .warnings
+        .warnings()
         .iter()
         .map(|w| match w {
             ModelWarning::ImpossibleInertia { link, .. } => link.as_str(),
@@ -271,7 +271,7 @@ fn romeo_facts() {
         .collect();
     warned.sort_unstable();
     assert_eq!(warned, ["RElbowYawLink", "RShoulderYawLink"]);
-    for w in &model.warnings {
+    for w in model.warnings() {
         let ModelWarning::ImpossibleInertia { principal_moments: [a, b, c], .. } = w;
         assert!(a + b < *c && *a > 0.0, "{w}");
         assert!(w.to_string().contains("triangle inequality"), "{w}");

@@ -42,12 +42,12 @@ impl Romeo {
         let canonical = Model::new(&robot, &Rooting::fixed(&root)).unwrap();
         let right = Model::new(&robot, &Rooting::fixed("r_sole")).unwrap();
         let left = Model::new(&robot, &Rooting::fixed("l_sole")).unwrap();
-        let names: Vec<String> = canonical.joints.iter().map(|j| j.name.clone()).collect();
+        let names: Vec<String> = canonical.joints().iter().map(|j| j.name.clone()).collect();
         let index: std::collections::HashMap<String, usize> =
             names.iter().enumerate().map(|(i, n)| (n.clone(), i)).collect();
         // The mirror: twin by name, sign flipped for roll and yaw (axis not along y).
         let mirror = canonical
-            .joints
+            .joints()
             .iter()
             .map(|j| {
                 let (side, stem) = split_side(&j.name);
@@ -148,7 +148,7 @@ fn sole_polygon(stance: Stance) -> Vec<[f64; 2]> {
 pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
     let r = Romeo::load();
     let n = (duration / dt).round().max(1.0) as usize;
-    let body_names = r.canonical.body_names.clone();
+    let body_names = r.canonical.body_names().to_vec();
     let nj = r.canonical.nq();
     let mut samples = Vec::with_capacity(steps * (n + 1));
     let mut footprints = Vec::new();
@@ -209,7 +209,7 @@ pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
             });
         }
     }
-    let joint_names: Vec<String> = r.canonical.joints.iter().map(|j| j.name.clone()).collect();
+    let joint_names: Vec<String> = r.canonical.joints().iter().map(|j| j.name.clone()).collect();
     let feasibility = feasibility(&r.canonical, &samples, steps);
     let first = &samples[0];
     let last = &samples[n.min(samples.len() - 1)];
@@ -217,10 +217,10 @@ pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
     let v0 = velocity(&samples[0], &samples[1]);
     let v1 = velocity(&samples[n - 1], &samples[n]);
     GaitResult {
-        robot: r.canonical.name.clone(),
+        robot: r.canonical.name().to_owned(),
         joint_names,
         body_names,
-        body_parents: r.canonical.parent.clone(),
+        body_parents: r.canonical.parents().to_vec(),
         mass: r.canonical.total_mass(),
         model: "essential".into(),
         phase: "time".into(),
@@ -256,7 +256,7 @@ fn feasibility(model: &Model, samples: &[Sample], steps: usize) -> Feasibility {
         friction_ratio_max = friction_ratio_max.max(s.wrench[0].hypot(s.wrench[1]) / s.wrench[2]);
         for j in 0..nj {
             torque[j] = torque[j].max(s.tau[j].abs());
-            if let Some(l) = model.joints[j].limits {
+            if let Some(l) = model.joints()[j].limits {
                 let ex = if s.q[j] < l.lower {
                     s.q[j] - l.lower
                 } else if s.q[j] > l.upper {
@@ -270,7 +270,7 @@ fn feasibility(model: &Model, samples: &[Sample], steps: usize) -> Feasibility {
             }
         }
     }
-    let names = |j: usize| model.joints[j].name.clone();
+    let names = |j: usize| model.joints()[j].name.clone();
     Feasibility {
         zmp_max_error,
         zmp_min_margin: 0.028,
@@ -281,7 +281,7 @@ fn feasibility(model: &Model, samples: &[Sample], steps: usize) -> Feasibility {
         torque_max_abs: (0..nj).map(|j| (names(j), torque[j])).collect(),
         torque_over_limit: (0..nj)
             .filter_map(|j| {
-                model.joints[j]
+                model.joints()[j]
                     .limits
                     .filter(|l| torque[j] > l.effort)
                     .map(|l| (names(j), torque[j], l.effort))

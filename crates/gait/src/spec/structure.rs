@@ -120,7 +120,7 @@ fn measure(robot: &WalkingRobot, legs: [Vec<String>; 2]) -> RobotFacts {
     let mut points = vec![[0.0; 3]];
     let chain = legs[1].iter().rev().chain(legs[0].iter());
     for joint in chain {
-        let child = right.joints.iter().find(|j| &j.name == joint).map(|j| j.child_link.clone());
+        let child = right.joints().iter().find(|j| &j.name == joint).map(|j| j.child_link.clone());
         if let Some(p) = child.and_then(|c| frame(&c)) {
             points.push([p.x(), p.y(), p.z()]);
         }
@@ -391,7 +391,7 @@ impl Check<'_> {
     ) -> Result<(), SpecError> {
         let model = robot.right.task.model();
         let q = |urdf_joint: usize| model.joint_index(&urdf.joints[urdf_joint].name).ok();
-        let name = |qi: usize| model.joints.get(qi).map_or("?", |j| j.name.as_str()).to_owned();
+        let name = |qi: usize| model.joints().get(qi).map_or("?", |j| j.name.as_str()).to_owned();
         let twin = &robot.mirror.twin;
         let in_pairs = |a: &str, b: &str| {
             spec.mirror_pairs

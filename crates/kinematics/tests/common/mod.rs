@@ -17,7 +17,7 @@ pub fn romeo(stance: &str, swing: &str) -> TaskModel {
 pub fn walking_posture(model: &Model, knees: [f64; 2], u: &[f64]) -> Vec<f64> {
     assert_eq!(u.len(), model.nq());
     let mut q = vec![0.0; model.nq()];
-    for (j, joint) in model.joints.iter().enumerate() {
+    for (j, joint) in model.joints().iter().enumerate() {
         let name = joint.name.as_str();
         let side = if name.starts_with('L') { 0 } else { 1 };
         let knee = knees[side];
