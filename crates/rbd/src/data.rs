@@ -2,6 +2,9 @@
 //! that no algorithm allocates.
 
 use crate::model::{Model, RootJoint};
+#[cfg(debug_assertions)]
+use crate::passes::PassTracker;
+use crate::passes::Passes;
 use crate::spatial::{Force, Inertia, Motion, Se3, Vec3};
 use faer::Mat;
 
@@ -25,6 +28,11 @@ impl Default for RootState {
 
 /// Buffers and results of the algorithms (Pinocchio's `Data`). Every field is sized by
 /// [`Data::new`]; algorithms only overwrite them.
+///
+/// Some algorithms read what an earlier pass left here ("Needs [`crate::forward_kinematics`]
+/// first"). Debug builds check it: `Data` records which passes ran for which `q` and `qd`,
+/// and such an algorithm panics, naming the pass to run, when its pass did not run for the
+/// joint state of the last pass. Release builds record nothing.
 #[derive(Clone, Debug)]
 pub struct Data {
     /// Free-flyer root state, set by the caller before calling an algorithm.
@@ -67,6 +75,9 @@ pub struct Data {
     /// CRBA's force columns `F_i = Ic_i S_i`, the wrench a unit acceleration of the joint of
     /// body `i` needs, in the root body's frame.
     pub(crate) ic_s_root: Vec<Force>,
+    /// Which passes filled the buffers, for which joint state (debug builds only).
+    #[cfg(debug_assertions)]
+    passes: PassTracker,
 }
 
 impl Data {
@@ -97,7 +108,38 @@ impl Data {
             zeros: vec![0.0; nq],
             root_m_i: vec![Se3::IDENTITY; nb],
             ic_s_root: vec![Force::ZERO; nb],
+            #[cfg(debug_assertions)]
+            passes: PassTracker::new(nq),
         }
+    }
+
+    /// A pass starts at joint positions `q` (and rates `qd` when it computes twists): in debug
+    /// builds, the results of passes for another joint state are forgotten.
+    #[inline]
+    pub(crate) fn start_pass(&mut self, q: &[f64], qd: Option<&[f64]>) {
+        #[cfg(debug_assertions)]
+        self.passes.start(q, qd);
+        #[cfg(not(debug_assertions))]
+        let _ = (q, qd);
+    }
+
+    /// The pass that started last has left `computed` in the buffers (debug builds).
+    #[inline]
+    pub(crate) fn finish_pass(&mut self, computed: Passes) {
+        #[cfg(debug_assertions)]
+        self.passes.finish(computed);
+        #[cfg(not(debug_assertions))]
+        let _ = computed;
+    }
+
+    /// Debug builds: panics, naming the pass to run first, unless the buffers hold `needed`
+    /// for the joint state of the last pass. `reader` names the algorithm asking.
+    #[inline]
+    pub(crate) fn require_passes(&self, needed: Passes, reader: &str) {
+        #[cfg(debug_assertions)]
+        self.passes.require(needed, reader);
+        #[cfg(not(debug_assertions))]
+        let _ = (needed, reader);
     }
 
     /// The world pose of the root frame used by the algorithms.

@@ -34,6 +34,7 @@ pub mod data;
 pub mod error;
 pub mod joint;
 pub mod model;
+mod passes;
 pub mod robots;
 pub mod spatial;
 pub mod text_file;

@@ -5,6 +5,7 @@ use crate::algorithms::kinematics::{forward_kinematics, forward_kinematics_drift
 use crate::data::Data;
 use crate::joint::JointKind;
 use crate::model::{Model, RootJoint};
+use crate::passes::Passes;
 use crate::spatial::Vec3;
 use faer::Mat;
 
@@ -16,6 +17,7 @@ pub fn center_of_mass(model: &Model, data: &mut Data, q: &[f64]) -> Vec3 {
 
 /// The CoM given the body poses already in `data.o_m_i`.
 pub fn subtree_moments(model: &Model, data: &mut Data) -> Vec3 {
+    data.require_passes(Passes::POSES, "subtree_moments");
     let nb = model.n_bodies();
     for i in 0..nb {
         let inertia = &model.inertia[i];
@@ -67,6 +69,7 @@ pub fn com_jacobian<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> &'d Mat
 
 /// CoM velocity in the world. Needs [`crate::forward_kinematics_velocity`] first.
 pub fn com_velocity(model: &Model, data: &Data) -> Vec3 {
+    data.require_passes(Passes::POSES.union(Passes::TWISTS), "com_velocity");
     let mut sum = Vec3::ZERO;
     for i in 0..model.n_bodies() {
         let inertia = &model.inertia[i];
@@ -86,6 +89,7 @@ pub fn com_drift(model: &Model, data: &mut Data, q: &[f64], qd: &[f64]) -> Vec3 
 
 /// CoM acceleration in the world from the accelerations already in `data.a`.
 pub fn com_acceleration(model: &Model, data: &Data) -> Vec3 {
+    data.require_passes(Passes::POSES.union(Passes::TWISTS).union(Passes::ACCELERATIONS), "com_acceleration");
     let mut sum = Vec3::ZERO;
     for i in 0..model.n_bodies() {
         let inertia = &model.inertia[i];

@@ -19,6 +19,8 @@ use faer::Mat;
 /// (body frames) in `data.ic`.
 pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> &'d Mat<f64> {
     assert_eq!(q.len(), model.nq(), "q needs {} entries", model.nq());
+    // Only the poses in parent and root frames change; o_m_i, v, a keep another q's values.
+    data.start_pass(q, None);
     let nb = model.n_bodies();
     // Forward: each body's pose in its parent and in the root frame.
     let root_m_i = &mut data.root_m_i;

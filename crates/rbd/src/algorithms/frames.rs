@@ -4,11 +4,13 @@
 use crate::data::Data;
 use crate::joint::JointKind;
 use crate::model::{FrameId, Model, RootJoint};
+use crate::passes::Passes;
 use crate::spatial::{Motion, Se3, Vec3};
 use faer::MatMut;
 
 /// Pose of a frame in the world. Needs [`crate::forward_kinematics`] first.
 pub fn frame_pose(model: &Model, data: &Data, frame: FrameId) -> Se3 {
+    data.require_passes(Passes::POSES, "frame_pose");
     let f = &model.frames[frame];
     data.o_m_i[f.body] * f.placement
 }
@@ -16,6 +18,7 @@ pub fn frame_pose(model: &Model, data: &Data, frame: FrameId) -> Se3 {
 /// Velocity of a frame: `[angular; linear velocity of its origin]`, in world axes. Needs
 /// [`crate::forward_kinematics_velocity`] first.
 pub fn frame_velocity(model: &Model, data: &Data, frame: FrameId) -> Motion {
+    data.require_passes(Passes::POSES.union(Passes::TWISTS), "frame_velocity");
     let f = &model.frames[frame];
     let (v, rot) = (&data.v[f.body], &data.o_m_i[f.body].rot);
     let p = f.placement.trans;
@@ -26,6 +29,10 @@ pub fn frame_velocity(model: &Model, data: &Data, frame: FrameId) -> Motion {
 /// in world axes. Needs [`crate::forward_kinematics_acceleration`] first; after
 /// [`crate::forward_kinematics_drift`] it is the drift `Jdot qd` of [`frame_jacobian`].
 pub fn frame_acceleration(model: &Model, data: &Data, frame: FrameId) -> Motion {
+    data.require_passes(
+        Passes::POSES.union(Passes::TWISTS).union(Passes::ACCELERATIONS),
+        "frame_acceleration",
+    );
     let f = &model.frames[frame];
     let p = f.placement.trans;
     point_acceleration(data, f.body, p)
@@ -44,6 +51,7 @@ pub(crate) fn point_acceleration(data: &Data, body: usize, p: Vec3) -> Motion {
 /// [`crate::forward_kinematics`] first. Columns of joints not supporting the frame are zeroed.
 pub fn frame_jacobian(model: &Model, data: &Data, frame: FrameId, mut out: MatMut<'_, f64>) {
     assert!(out.nrows() == 6 && out.ncols() == model.nv(), "the frame Jacobian is 6 x {}", model.nv());
+    data.require_passes(Passes::POSES, "frame_jacobian");
     out.fill(0.0);
     let p = frame_pose(model, data, frame).trans;
     let mut b = model.frames[frame].body;

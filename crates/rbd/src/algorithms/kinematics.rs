@@ -2,6 +2,7 @@
 
 use crate::data::Data;
 use crate::model::{Model, RootJoint};
+use crate::passes::Passes;
 use crate::spatial::Motion;
 
 fn check_len(model: &Model, what: &str, v: &[f64]) {
@@ -11,6 +12,7 @@ fn check_len(model: &Model, what: &str, v: &[f64]) {
 /// Poses of every body in its parent (`data.li_m_i`) and in the world (`data.o_m_i`).
 pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) {
     check_len(model, "q", q);
+    data.start_pass(q, None);
     data.o_m_i[0] = data.root_pose(model);
     data.li_m_i[0] = data.o_m_i[0];
     for i in 1..model.n_bodies() {
@@ -18,17 +20,20 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) {
         data.li_m_i[i] = x;
         data.o_m_i[i] = data.o_m_i[model.parent[i]] * x;
     }
+    data.finish_pass(Passes::POSES);
 }
 
 /// Poses and body twists (`data.v`, body frames).
 pub fn forward_kinematics_velocity(model: &Model, data: &mut Data, q: &[f64], qd: &[f64]) {
     check_len(model, "qd", qd);
     forward_kinematics(model, data, q);
+    data.start_pass(q, Some(qd));
     data.v[0] = root_velocity(model, data);
     for i in 1..model.n_bodies() {
         let vj = model.joint[i].twist(qd[model.q_index[i]]);
         data.v[i] = data.li_m_i[i].act_inv_motion(&data.v[model.parent[i]]) + vj;
     }
+    data.finish_pass(Passes::TWISTS);
 }
 
 /// Poses, twists and spatial accelerations (`data.a`, body frames, without gravity).
@@ -60,6 +65,7 @@ fn acceleration_pass(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], qdd:
             + jm.twist(qdd[k])
             + data.v[i].cross_motion(&vj);
     }
+    data.finish_pass(Passes::ACCELERATIONS);
 }
 
 pub(crate) fn root_velocity(model: &Model, data: &Data) -> Motion {

@@ -2,11 +2,13 @@
 
 use crate::data::Data;
 use crate::model::Model;
+use crate::passes::Passes;
 use crate::spatial::{Force, Vec3};
 
 /// Total spatial momentum `[angular about the world origin; linear]`, world axes. Needs
 /// [`crate::forward_kinematics_velocity`] first. Use [`Force::moment_about`] for another point.
 pub fn spatial_momentum(model: &Model, data: &Data) -> Force {
+    data.require_passes(Passes::POSES.union(Passes::TWISTS), "spatial_momentum");
     let mut h = Force::ZERO;
     for i in 0..model.n_bodies() {
         h += data.o_m_i[i].act_force(&model.inertia[i].mul_motion(&data.v[i]));
@@ -19,6 +21,7 @@ pub fn spatial_momentum(model: &Model, data: &Data) -> Force {
 /// [`crate::forward_kinematics_acceleration`] first. By Newton-Euler for the whole robot it
 /// equals the external wrench plus gravity (the centroidal model, eqs. 10-11).
 pub fn momentum_rate(model: &Model, data: &Data) -> Force {
+    data.require_passes(Passes::POSES.union(Passes::TWISTS).union(Passes::ACCELERATIONS), "momentum_rate");
     let mut hdot = Force::ZERO;
     for i in 0..model.n_bodies() {
         let (inertia, v) = (&model.inertia[i], &data.v[i]);
@@ -30,12 +33,14 @@ pub fn momentum_rate(model: &Model, data: &Data) -> Force {
 
 /// Kinetic energy. Needs [`crate::forward_kinematics_velocity`] first.
 pub fn kinetic_energy(model: &Model, data: &Data) -> f64 {
+    data.require_passes(Passes::TWISTS, "kinetic_energy");
     (0..model.n_bodies()).map(|i| model.inertia[i].kinetic_energy(&data.v[i])).sum()
 }
 
 /// Potential energy `-m g . c` relative to the world origin. Needs
 /// [`crate::forward_kinematics`] first.
 pub fn potential_energy(model: &Model, data: &Data) -> f64 {
+    data.require_passes(Passes::POSES, "potential_energy");
     let mut first_moment = Vec3::ZERO;
     for i in 0..model.n_bodies() {
         let inertia = &model.inertia[i];

@@ -3,6 +3,7 @@
 use crate::algorithms::kinematics::root_velocity;
 use crate::data::Data;
 use crate::model::{Model, RootJoint};
+use crate::passes::Passes;
 use crate::spatial::{Force, Motion};
 
 /// Inverse dynamics: joint torques `data.tau` (returned) and the root wrench
@@ -47,6 +48,7 @@ pub fn bias_forces<'d>(model: &Model, data: &'d mut Data, q: &[f64], qd: &[f64])
 fn rnea_impl(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], qdd: &[f64], f_ext: Option<&[Force]>) {
     let n = model.nq();
     assert!(q.len() == n && qd.len() == n && qdd.len() == n, "q, qd, qdd need {n} entries each");
+    data.start_pass(q, Some(qd));
     let root_pose = data.root_pose(model);
     // Gravity as a fictitious upward acceleration of the root (Featherstone), in root axes.
     let g_root = root_pose.rot.transpose_mul(model.gravity);
@@ -85,4 +87,6 @@ fn rnea_impl(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], qdd: &[f64],
         data.f[model.parent[i]] += to_parent;
     }
     data.root_wrench = data.f[0];
+    // The forward pass computed the body twists as forward_kinematics_velocity does.
+    data.finish_pass(Passes::TWISTS);
 }
