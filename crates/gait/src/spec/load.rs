@@ -15,7 +15,9 @@ pub const MAX_SPEC_BYTES: u64 = 1 << 20;
 
 /// The shipped default gait (`specs/romeo_case1.ron`: the paper's Case I on ROMEO), run by
 /// `egait run` without a spec.
-pub const DEFAULT_SPEC: &str = include_str!("../../../../specs/romeo_case1.ron");
+// `specs/romeo_case1.ron` in this crate is a symlink to the repository's, so that
+// `cargo package` ships it.
+pub const DEFAULT_SPEC: &str = include_str!("../../specs/romeo_case1.ron");
 
 /// The name [`DEFAULT_SPEC`] is known by in messages and outputs.
 pub const DEFAULT_SPEC_NAME: &str = "romeo_case1.ron";
