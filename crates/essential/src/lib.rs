@@ -87,6 +87,8 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod desired;
 pub mod error;
 pub mod ground_wrench;

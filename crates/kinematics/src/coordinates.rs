@@ -110,6 +110,7 @@ impl Coordinate {
 
     /// The name of a leg-controlled coordinate (`"com_x"`, ..., `"pelvis_yaw"`); `None` for a
     /// joint, whose name is [`TaskModel::coordinate_name`]'s `q_<joint>`.
+    #[must_use]
     pub fn name(self) -> Option<&'static str> {
         const NAMES: [&str; N_TASK] = [
             "com_x",
@@ -129,6 +130,7 @@ impl Coordinate {
     }
 
     /// True for the roll/pitch/yaw coordinates, whose errors are wrapped to (-pi, pi].
+    #[must_use]
     pub fn is_angle(self) -> bool {
         matches!(
             self,
@@ -278,50 +280,61 @@ impl TaskModel {
 
     /// The pelvis orientation at the zero pose, in Sigma0 (the rotation its roll, pitch
     /// and yaw are measured from): `R_pelvis(q) = R_pelvis_body(q) R_zero^T`.
+    #[must_use]
     pub fn pelvis_zero_pose(&self) -> Mat3 {
         self.pelvis_rot.transpose()
     }
 
     /// The rbd model the task evaluates (rooted at the stance sole).
+    #[must_use]
     pub fn model(&self) -> &Model {
         &self.model
     }
     /// The number of coordinates (= joints = the length of xi and of q).
+    #[must_use]
     pub fn n(&self) -> usize {
         self.model.nq()
     }
     /// The stance sole frame (the model's root, Sigma0).
+    #[must_use]
     pub fn stance_sole(&self) -> FrameId {
         self.model.root_frame()
     }
     /// The swing sole frame (the offset of [`TaskModel::with_swing_sole_offset`] applies on top).
+    #[must_use]
     pub fn swing_sole(&self) -> FrameId {
         self.swing_frame
     }
     /// The pelvis frame.
+    #[must_use]
     pub fn pelvis(&self) -> FrameId {
         self.pelvis_frame
     }
     /// Indices into `q` of the leg joints, the columns of the 12 x 12 block `A` of `J_xi`:
     /// the chain from the stance sole to the pelvis, then on to the swing sole.
+    #[must_use]
     pub fn leg_joints(&self) -> &[usize; N_TASK] {
         &self.leg_joints
     }
     /// Indices into `q` of the remaining joints, in URDF order: `xi[N_TASK + k]` is
     /// `q[other_joints()[k]]`.
+    #[must_use]
     pub fn other_joints(&self) -> &[usize] {
         &self.other_joints
     }
     /// What coordinate `i` of xi is.
+    #[must_use]
     pub fn coordinate(&self, i: usize) -> Coordinate {
         if i < N_TASK { Coordinate::TASK[i] } else { Coordinate::Joint(self.other_joints[i - N_TASK]) }
     }
     /// Name of coordinate `i` of xi, for messages: `"com_x"`, ..., `"pelvis_yaw"`, then
     /// `"q_<joint>"` (e.g. `"q_TrunkYaw"`).
+    #[must_use]
     pub fn coordinate_name(&self, i: usize) -> &str {
         &self.names[i]
     }
     /// Name of joint `j` (index into `q`).
+    #[must_use]
     pub fn joint_name(&self, j: usize) -> &str {
         &self.model.joints()[j].name
     }

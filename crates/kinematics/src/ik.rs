@@ -104,6 +104,7 @@ pub struct IkReport {
 
 /// Wraps an angle to (-pi, pi].
 #[inline]
+#[must_use]
 pub fn wrap_angle(a: f64) -> f64 {
     let w = a - 2.0 * PI * (a / (2.0 * PI)).round();
     if w <= -PI { w + 2.0 * PI } else { w }

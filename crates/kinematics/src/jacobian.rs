@@ -12,6 +12,7 @@ use faer::MatRef;
 /// The inverse of the rpy rate map: `d/dt [roll, pitch, yaw] = E(rpy)^-1 omega` for
 /// `R = Rz(yaw) Ry(pitch) Rx(roll)` and `omega` in the fixed frame (the inverse of
 /// [`egait_rbd::spatial::rotation::rpy_rate_to_angular_velocity`]). Singular at pitch = +-pi/2.
+#[must_use]
 pub fn angular_velocity_to_rpy_rate(rpy: Vec3) -> Mat3 {
     let (sp, cp) = rpy[1].sin_cos();
     let (sy, cy) = rpy[2].sin_cos();
@@ -21,6 +22,7 @@ pub fn angular_velocity_to_rpy_rate(rpy: Vec3) -> Mat3 {
 
 /// `Edot(rpy, rpy_dot) rpy_dot`, the velocity-product term of `omega_dot = E rpy_ddot + Edot
 /// rpy_dot` (the time derivative of the rpy rate map along the motion).
+#[must_use]
 pub fn rpy_rate_map_drift(rpy: Vec3, rate: Vec3) -> Vec3 {
     let (sp, cp) = rpy[1].sin_cos();
     let (sy, cy) = rpy[2].sin_cos();

@@ -120,11 +120,13 @@ pub struct TaskData {
 
 impl TaskData {
     /// Allocates every buffer for `task`, with the [`LinearSolver::Block`] solver.
+    #[must_use]
     pub fn new(task: &TaskModel) -> TaskData {
         TaskData::with_solver(task, LinearSolver::Block)
     }
 
     /// Allocates every buffer for `task`, with the given solver.
+    #[must_use]
     pub fn with_solver(task: &TaskModel, solver: LinearSolver) -> TaskData {
         let n = task.n();
         let zeros = vec![0.0; n];
@@ -153,25 +155,30 @@ impl TaskData {
     }
 
     /// The solver used for every `J_xi^-1`.
+    #[must_use]
     pub fn solver(&self) -> LinearSolver {
         self.jac.solver
     }
     /// The rbd workspace, as left by the last evaluation (body poses, and after
     /// [`crate::task_drift`] or [`crate::joint_accelerations`] the twists and drift
     /// accelerations).
+    #[must_use]
     pub fn rbd(&self) -> &Data {
         &self.rbd
     }
     /// xi from the last evaluation.
+    #[must_use]
     pub fn xi(&self) -> &[f64] {
         &self.xi
     }
     /// The configuration at which `J_xi` was last evaluated and factored (by
     /// [`crate::task_jacobian`] or a successful [`crate::inverse_kinematics`]), if any.
+    #[must_use]
     pub fn jacobian_configuration(&self) -> Option<&[f64]> {
         (self.jac.state != JacobianState::Stale).then_some(&self.jac.q[..])
     }
     /// The joints outside their URDF limits at the last inverse-kinematics solution.
+    #[must_use]
     pub fn limit_violations(&self) -> &[LimitViolation] {
         &self.limit_violations
     }

@@ -82,6 +82,7 @@ pub struct Data {
 
 impl Data {
     /// Allocates every buffer for `model`.
+    #[must_use]
     pub fn new(model: &Model) -> Data {
         let nb = model.n_bodies();
         let (nq, nv) = (model.nq(), model.nv());

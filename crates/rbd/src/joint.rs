@@ -26,6 +26,7 @@ pub struct JointModel {
 impl JointModel {
     /// The motion subspace `S` (the body twist per unit joint rate), in the body frame.
     #[inline]
+    #[must_use]
     pub fn motion_subspace(&self) -> Motion {
         match self.kind {
             JointKind::Revolute => Motion::new(self.axis, Vec3::ZERO),
@@ -35,6 +36,7 @@ impl JointModel {
 
     /// The body twist `S qd`.
     #[inline]
+    #[must_use]
     pub fn twist(&self, qd: f64) -> Motion {
         self.motion_subspace() * qd
     }
@@ -42,6 +44,7 @@ impl JointModel {
     /// The pose of the body in its parent for joint value `q`: `x_tree * X_J(q)`, where
     /// `x_tree` is the joint frame in the parent body.
     #[inline]
+    #[must_use]
     pub fn placement(&self, x_tree: &Se3, q: f64) -> Se3 {
         match self.kind {
             JointKind::Revolute => {
@@ -78,6 +81,7 @@ impl JointModel {
 
     /// `S . f`: the generalized force of this joint for the wrench `f` acting on its body.
     #[inline]
+    #[must_use]
     pub fn project(&self, f: &Force) -> f64 {
         match self.kind {
             JointKind::Revolute => self.axis.dot(f.angular),

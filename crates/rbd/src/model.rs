@@ -51,6 +51,7 @@ pub struct RootOffset {
 
 impl Rooting {
     /// Fixed root at `frame`, the root frame being the world frame.
+    #[must_use]
     pub fn fixed(frame: &str) -> Rooting {
         Rooting {
             frame: frame.to_owned(),
@@ -59,12 +60,14 @@ impl Rooting {
         }
     }
     /// Free-flyer root at `frame`.
+    #[must_use]
     pub fn free_flyer(frame: &str) -> Rooting {
         Rooting { frame: frame.to_owned(), offset: None, joint: RootJoint::FreeFlyer }
     }
     /// Roots at a new frame `name`, at `placement` in the rooting's URDF link or frame,
     /// instead of at that link itself (the model gets the frame, like
     /// [`Model::add_frame`] would add it).
+    #[must_use]
     pub fn with_offset(self, name: &str, placement: Se3) -> Rooting {
         Rooting { offset: Some(RootOffset { name: name.to_owned(), placement }), ..self }
     }
@@ -255,16 +258,19 @@ impl Model {
 
     /// Robot name from the URDF.
     #[inline]
+    #[must_use]
     pub fn name(&self) -> &str {
         &self.name
     }
     /// The moving URDF joints, in URDF order: entry `i` is the joint of `q[i]`.
     #[inline]
+    #[must_use]
     pub fn joints(&self) -> &[JointInfo] {
         &self.joints
     }
     /// Parent body of each body (`usize::MAX` for the root), bodies in topological order.
     #[inline]
+    #[must_use]
     pub fn parents(&self) -> &[usize] {
         &self.parent
     }
@@ -272,55 +278,65 @@ impl Model {
     /// body index (meaningless for the root body). For the URDF joints in `q` order see
     /// [`Model::joints`].
     #[inline]
+    #[must_use]
     pub fn joint_models(&self) -> &[JointModel] {
         &self.joint
     }
     /// Pose of each body's joint frame in its parent body (the root's is the identity):
     /// `X_tree` in Featherstone's notation.
     #[inline]
+    #[must_use]
     pub fn joint_placements(&self) -> &[Se3] {
         &self.x_tree
     }
     /// Spatial inertia of each body in its frame (merged fixed links included).
     #[inline]
+    #[must_use]
     pub fn inertias(&self) -> &[Inertia] {
         &self.inertia
     }
     /// Index into `q` of the joint moving each body (`usize::MAX` for the root).
     #[inline]
+    #[must_use]
     pub fn body_q_indices(&self) -> &[usize] {
         &self.q_index
     }
     /// End (exclusive) of each body's subtree: body `i`'s subtree is bodies
     /// `i..subtree_ends()[i]`.
     #[inline]
+    #[must_use]
     pub fn subtree_ends(&self) -> &[usize] {
         &self.subtree_end
     }
     /// Name of each body (the URDF link it is entered through; the root body is named after
     /// the root frame).
     #[inline]
+    #[must_use]
     pub fn body_names(&self) -> &[String] {
         &self.body_names
     }
     /// Named frames: every URDF link, then the frames of a rooting offset and of
     /// [`Model::add_frame`].
     #[inline]
+    #[must_use]
     pub fn frames(&self) -> &[Frame] {
         &self.frames
     }
     /// How the root is attached.
     #[inline]
+    #[must_use]
     pub fn root_joint(&self) -> RootJoint {
         self.root
     }
     /// The frame the tree is rooted at (the root body frame).
     #[inline]
+    #[must_use]
     pub fn root_frame(&self) -> FrameId {
         self.root_frame
     }
     /// Gravity in the world frame \[m/s^2\] (default: [`STANDARD_GRAVITY`] along -z).
     #[inline]
+    #[must_use]
     pub fn gravity(&self) -> Vec3 {
         self.gravity
     }
@@ -329,24 +345,29 @@ impl Model {
         self.gravity = gravity;
     }
     /// The model with gravity `gravity` in the world frame \[m/s^2\].
+    #[must_use]
     pub fn with_gravity(mut self, gravity: Vec3) -> Model {
         self.gravity = gravity;
         self
     }
     /// Physically questionable properties of the URDF (loaded as written).
     #[inline]
+    #[must_use]
     pub fn warnings(&self) -> &[ModelWarning] {
         &self.warnings
     }
     /// Number of moving joints (the length of `q`).
+    #[must_use]
     pub fn nq(&self) -> usize {
         self.joints.len()
     }
     /// Number of velocity coordinates: `nq`, plus 6 for a free-flyer root.
+    #[must_use]
     pub fn nv(&self) -> usize {
         self.joints.len() + self.root_dofs()
     }
     /// Velocity coordinates of the root: 0 (fixed) or 6 (free-flyer).
+    #[must_use]
     pub fn root_dofs(&self) -> usize {
         match self.root {
             RootJoint::Fixed { .. } => 0,
@@ -354,10 +375,12 @@ impl Model {
         }
     }
     /// Number of bodies (moving joints + 1).
+    #[must_use]
     pub fn n_bodies(&self) -> usize {
         self.parent.len()
     }
     /// Total mass \[kg\].
+    #[must_use]
     pub fn total_mass(&self) -> f64 {
         self.inertia.iter().map(|i| i.mass).sum()
     }
@@ -407,6 +430,7 @@ impl Model {
     }
     /// Column of joint `q_index` in velocity-space matrices (Jacobians, mass matrix).
     #[inline]
+    #[must_use]
     pub fn v_index(&self, q_index: usize) -> usize {
         q_index + self.root_dofs()
     }
@@ -422,6 +446,7 @@ impl Model {
     }
     /// True when `body` is `ancestor` or in its subtree.
     #[inline]
+    #[must_use]
     pub fn in_subtree(&self, ancestor: usize, body: usize) -> bool {
         body >= ancestor && body < self.subtree_end[ancestor]
     }

@@ -1,7 +1,8 @@
 //! Debug builds check that an algorithm reading a pass's results in `Data` runs after that
 //! pass, for the same joint state; calling it out of order panics naming the pass to run.
-//! (Release builds check nothing: these tests only exist in debug builds, except the ones
-//! that run in the right order, which must pass in both.)
+//! (Release builds check nothing: these tests only exist in debug builds, except the one
+//! that runs in the right order, which must pass in both. The results are dropped: the
+//! order, not the numbers, is under test.)
 
 use egait_rbd::{
     Data, Model, Rooting, center_of_mass, com_acceleration, com_velocity, crba, forward_kinematics,
@@ -27,31 +28,31 @@ fn passes_in_order_are_accepted() {
     let n = model.nq();
     let (q, qd, qdd) = (state(n, 0.0), state(n, 1.0), state(n, 2.0));
     forward_kinematics(&model, &mut data, &q);
-    frame_pose(&model, &data, sole);
-    potential_energy(&model, &data);
+    let _ = frame_pose(&model, &data, sole);
+    let _ = potential_energy(&model, &data);
     subtree_moments(&model, &mut data);
     forward_kinematics_velocity(&model, &mut data, &q, &qd);
-    frame_velocity(&model, &data, sole);
-    com_velocity(&model, &data);
-    spatial_momentum(&model, &data);
+    let _ = frame_velocity(&model, &data, sole);
+    let _ = com_velocity(&model, &data);
+    let _ = spatial_momentum(&model, &data);
     forward_kinematics_acceleration(&model, &mut data, &q, &qd, &qdd);
-    frame_acceleration(&model, &data, sole);
-    com_acceleration(&model, &data);
-    momentum_rate(&model, &data);
+    let _ = frame_acceleration(&model, &data, sole);
+    let _ = com_acceleration(&model, &data);
+    let _ = momentum_rate(&model, &data);
     // RNEA at the same q and qd recomputes the same twists: every result above still holds.
     rnea(&model, &mut data, &q, &qd, &qdd);
-    frame_acceleration(&model, &data, sole);
+    let _ = frame_acceleration(&model, &data, sole);
     // So does the mass matrix at the same q.
     crba(&model, &mut data, &q);
-    frame_pose(&model, &data, sole);
+    let _ = frame_pose(&model, &data, sole);
     // RNEA at a new q leaves twists for it (not poses).
     rnea(&model, &mut data, &qd, &qdd, &q);
-    kinetic_energy(&model, &data);
+    let _ = kinetic_energy(&model, &data);
     // Drift terms are accelerations (for zero joint accelerations).
     forward_kinematics_drift(&model, &mut data, &q, &qd);
-    frame_acceleration(&model, &data, sole);
+    let _ = frame_acceleration(&model, &data, sole);
     center_of_mass(&model, &mut data, &qdd);
-    frame_pose(&model, &data, sole);
+    let _ = frame_pose(&model, &data, sole);
 }
 
 #[cfg(debug_assertions)]
@@ -62,7 +63,7 @@ mod out_of_order {
     #[should_panic(expected = "frame_pose needs forward_kinematics first")]
     fn a_pose_before_forward_kinematics() {
         let (model, data, sole) = romeo();
-        frame_pose(&model, &data, sole);
+        let _ = frame_pose(&model, &data, sole);
     }
 
     #[test]
@@ -73,7 +74,7 @@ mod out_of_order {
         forward_kinematics(&model, &mut data, &state(n, 0.0));
         // The mass matrix at another q: the poses in data are not for it.
         crba(&model, &mut data, &state(n, 1.0));
-        frame_pose(&model, &data, sole);
+        let _ = frame_pose(&model, &data, sole);
     }
 
     #[test]
@@ -81,7 +82,7 @@ mod out_of_order {
     fn a_velocity_after_positions_only() {
         let (model, mut data, sole) = romeo();
         forward_kinematics(&model, &mut data, &state(model.nq(), 0.0));
-        frame_velocity(&model, &data, sole);
+        let _ = frame_velocity(&model, &data, sole);
     }
 
     #[test]
@@ -92,7 +93,7 @@ mod out_of_order {
         forward_kinematics_velocity(&model, &mut data, &state(n, 0.0), &state(n, 1.0));
         // RNEA computes twists but not world poses.
         rnea(&model, &mut data, &state(n, 3.0), &state(n, 1.0), &state(n, 2.0));
-        com_velocity(&model, &data);
+        let _ = com_velocity(&model, &data);
     }
 
     #[test]
@@ -103,7 +104,7 @@ mod out_of_order {
         let (model, mut data, _) = romeo();
         let n = model.nq();
         forward_kinematics_velocity(&model, &mut data, &state(n, 0.0), &state(n, 1.0));
-        momentum_rate(&model, &data);
+        let _ = momentum_rate(&model, &data);
     }
 
     #[test]
@@ -117,7 +118,7 @@ mod out_of_order {
         forward_kinematics_acceleration(&model, &mut data, &q, &state(n, 1.0), &state(n, 2.0));
         // New rates: the accelerations in data are for the old ones.
         forward_kinematics_velocity(&model, &mut data, &q, &state(n, 4.0));
-        frame_acceleration(&model, &data, sole);
+        let _ = frame_acceleration(&model, &data, sole);
     }
 
     #[test]
@@ -125,6 +126,6 @@ mod out_of_order {
     fn an_energy_before_any_twist() {
         let (model, mut data, _) = romeo();
         forward_kinematics(&model, &mut data, &state(model.nq(), 0.0));
-        kinetic_energy(&model, &data);
+        let _ = kinetic_energy(&model, &data);
     }
 }

@@ -68,6 +68,7 @@ pub fn com_jacobian<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> &'d Mat
 }
 
 /// CoM velocity in the world. Needs [`crate::forward_kinematics_velocity`] first.
+#[must_use]
 pub fn com_velocity(model: &Model, data: &Data) -> Vec3 {
     data.require_passes(Passes::POSES.union(Passes::TWISTS), "com_velocity");
     let mut sum = Vec3::ZERO;
@@ -88,6 +89,7 @@ pub fn com_drift(model: &Model, data: &mut Data, q: &[f64], qd: &[f64]) -> Vec3 
 }
 
 /// CoM acceleration in the world from the accelerations already in `data.a`.
+#[must_use]
 pub fn com_acceleration(model: &Model, data: &Data) -> Vec3 {
     data.require_passes(Passes::POSES.union(Passes::TWISTS).union(Passes::ACCELERATIONS), "com_acceleration");
     let mut sum = Vec3::ZERO;

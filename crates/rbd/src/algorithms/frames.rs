@@ -9,6 +9,7 @@ use crate::spatial::{Motion, Se3, Vec3};
 use faer::MatMut;
 
 /// Pose of a frame in the world. Needs [`crate::forward_kinematics`] first.
+#[must_use]
 pub fn frame_pose(model: &Model, data: &Data, frame: FrameId) -> Se3 {
     data.require_passes(Passes::POSES, "frame_pose");
     let f = &model.frames[frame];
@@ -17,6 +18,7 @@ pub fn frame_pose(model: &Model, data: &Data, frame: FrameId) -> Se3 {
 
 /// Velocity of a frame: `[angular; linear velocity of its origin]`, in world axes. Needs
 /// [`crate::forward_kinematics_velocity`] first.
+#[must_use]
 pub fn frame_velocity(model: &Model, data: &Data, frame: FrameId) -> Motion {
     data.require_passes(Passes::POSES.union(Passes::TWISTS), "frame_velocity");
     let f = &model.frames[frame];
@@ -28,6 +30,7 @@ pub fn frame_velocity(model: &Model, data: &Data, frame: FrameId) -> Motion {
 /// Classical acceleration of a frame: `[angular acceleration; acceleration of its origin]`,
 /// in world axes. Needs [`crate::forward_kinematics_acceleration`] first; after
 /// [`crate::forward_kinematics_drift`] it is the drift `Jdot qd` of [`frame_jacobian`].
+#[must_use]
 pub fn frame_acceleration(model: &Model, data: &Data, frame: FrameId) -> Motion {
     data.require_passes(
         Passes::POSES.union(Passes::TWISTS).union(Passes::ACCELERATIONS),

@@ -7,6 +7,7 @@ use crate::spatial::{Force, Vec3};
 
 /// Total spatial momentum `[angular about the world origin; linear]`, world axes. Needs
 /// [`crate::forward_kinematics_velocity`] first. Use [`Force::moment_about`] for another point.
+#[must_use]
 pub fn spatial_momentum(model: &Model, data: &Data) -> Force {
     data.require_passes(Passes::POSES.union(Passes::TWISTS), "spatial_momentum");
     let mut h = Force::ZERO;
@@ -20,6 +21,7 @@ pub fn spatial_momentum(model: &Model, data: &Data) -> Force {
 /// origin: the sum of `I a + v x* I v` over bodies. Needs
 /// [`crate::forward_kinematics_acceleration`] first. By Newton-Euler for the whole robot it
 /// equals the external wrench plus gravity (the centroidal model, eqs. 10-11).
+#[must_use]
 pub fn momentum_rate(model: &Model, data: &Data) -> Force {
     data.require_passes(Passes::POSES.union(Passes::TWISTS).union(Passes::ACCELERATIONS), "momentum_rate");
     let mut hdot = Force::ZERO;
@@ -32,6 +34,7 @@ pub fn momentum_rate(model: &Model, data: &Data) -> Force {
 }
 
 /// Kinetic energy. Needs [`crate::forward_kinematics_velocity`] first.
+#[must_use]
 pub fn kinetic_energy(model: &Model, data: &Data) -> f64 {
     data.require_passes(Passes::TWISTS, "kinetic_energy");
     (0..model.n_bodies()).map(|i| model.inertia[i].kinetic_energy(&data.v[i])).sum()
@@ -39,6 +42,7 @@ pub fn kinetic_energy(model: &Model, data: &Data) -> f64 {
 
 /// Potential energy `-m g . c` relative to the world origin. Needs
 /// [`crate::forward_kinematics`] first.
+#[must_use]
 pub fn potential_energy(model: &Model, data: &Data) -> f64 {
     data.require_passes(Passes::POSES, "potential_energy");
     let mut first_moment = Vec3::ZERO;

@@ -25,6 +25,7 @@ pub fn zmp(ground_wrench: &Force) -> Result<[f64; 2], ZmpError> {
 
 /// The wrench at the ZMP point `p` on the ground: `M = M0 - p x F0` (eq. 14); its x and y
 /// moments vanish exactly when `p` is the ZMP.
+#[must_use]
 pub fn wrench_at_point(ground_wrench: &Force, p: [f64; 2]) -> Force {
     ground_wrench.moment_about(Vec3::new(p[0], p[1], 0.0))
 }

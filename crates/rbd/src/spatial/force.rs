@@ -18,15 +18,18 @@ impl Force {
     pub const ZERO: Force = Force { angular: Vec3::ZERO, linear: Vec3::ZERO };
 
     /// Builds a force from its parts.
+    #[must_use]
     pub const fn new(angular: Vec3, linear: Vec3) -> Force {
         Force { angular, linear }
     }
     /// The same wrench with its moment taken about `point` (same axes).
     #[inline]
+    #[must_use]
     pub fn moment_about(&self, point: Vec3) -> Force {
         Force { angular: self.angular - point.cross(self.linear), linear: self.linear }
     }
     /// As a 6-array `[moment, force]`.
+    #[must_use]
     pub fn to_array(&self) -> [f64; 6] {
         let (a, l) = (self.angular.0, self.linear.0);
         [a[0], a[1], a[2], l[0], l[1], l[2]]

@@ -24,21 +24,25 @@ impl Inertia {
 
     /// From mass, centre of mass and rotational inertia about the centre of mass (parallel
     /// axis theorem: `I_o = I_c + m [c]x^T [c]x`).
+    #[must_use]
     pub fn from_com(mass: f64, com: Vec3, rot_at_com: Mat3) -> Inertia {
         let parallel = (Mat3::scalar(com.dot(com)) - Mat3::outer(com, com)).scale(mass);
         Inertia { mass, first_moment: com * mass, rot_at_origin: rot_at_com + parallel }
     }
     /// Centre of mass in this frame (the origin for a massless body).
+    #[must_use]
     pub fn com(&self) -> Vec3 {
         if self.mass > 0.0 { self.first_moment * (1.0 / self.mass) } else { Vec3::ZERO }
     }
     /// Rotational inertia about the centre of mass.
+    #[must_use]
     pub fn rot_at_com(&self) -> Mat3 {
         let c = self.com();
         self.rot_at_origin - (Mat3::scalar(c.dot(c)) - Mat3::outer(c, c)).scale(self.mass)
     }
     /// The momentum `I v` of the body moving with twist `v` (same frame).
     #[inline]
+    #[must_use]
     pub fn mul_motion(&self, v: &Motion) -> Force {
         let h = self.first_moment;
         Force {
@@ -56,6 +60,7 @@ impl Inertia {
     /// composite inertias go through here once per body); `I_B` is read from its upper
     /// triangle, as the symmetric tensor it is.
     #[inline]
+    #[must_use]
     pub fn transformed(&self, a_m_b: &Se3) -> Inertia {
         let (r, t, m) = (&a_m_b.rot, a_m_b.trans, self.mass);
         let rh = *r * self.first_moment;
@@ -75,6 +80,7 @@ impl Inertia {
         Inertia { mass: m, first_moment: rh + t * m, rot_at_origin }
     }
     /// The 6x6 matrix acting on `[angular; linear]` twists, row-major.
+    #[must_use]
     pub fn to_matrix(&self) -> [[f64; 6]; 6] {
         let mut out = [[0.0; 6]; 6];
         let hx = Mat3::skew(self.first_moment);
@@ -89,6 +95,7 @@ impl Inertia {
         out
     }
     /// Kinetic energy `v . I v / 2` of the body moving with twist `v`.
+    #[must_use]
     pub fn kinetic_energy(&self, v: &Motion) -> f64 {
         0.5 * v.dot(&self.mul_motion(v))
     }

@@ -20,22 +20,27 @@ impl Mat3 {
     pub const ZERO: Mat3 = Mat3([[0.0; 3]; 3]);
 
     /// The matrix with the given columns.
+    #[must_use]
     pub fn from_columns(c0: Vec3, c1: Vec3, c2: Vec3) -> Mat3 {
         Mat3([[c0[0], c1[0], c2[0]], [c0[1], c1[1], c2[1]], [c0[2], c1[2], c2[2]]])
     }
     /// A symmetric matrix from its six distinct entries.
+    #[must_use]
     pub fn symmetric(xx: f64, xy: f64, xz: f64, yy: f64, yz: f64, zz: f64) -> Mat3 {
         Mat3([[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]])
     }
     /// `s * I`.
+    #[must_use]
     pub fn scalar(s: f64) -> Mat3 {
         Mat3([[s, 0.0, 0.0], [0.0, s, 0.0], [0.0, 0.0, s]])
     }
     /// The cross-product matrix `[v]x`, so that `[v]x w = v x w`.
+    #[must_use]
     pub fn skew(v: Vec3) -> Mat3 {
         Mat3([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
     }
     /// Outer product `a b^T`.
+    #[must_use]
     pub fn outer(a: Vec3, b: Vec3) -> Mat3 {
         let mut m = [[0.0; 3]; 3];
         for (i, row) in m.iter_mut().enumerate() {
@@ -47,22 +52,26 @@ impl Mat3 {
     }
     /// Column `j`.
     #[inline]
+    #[must_use]
     pub fn column(&self, j: usize) -> Vec3 {
         Vec3([self.0[0][j], self.0[1][j], self.0[2][j]])
     }
     /// Row `i`.
     #[inline]
+    #[must_use]
     pub fn row(&self, i: usize) -> Vec3 {
         Vec3(self.0[i])
     }
     /// Transpose.
     #[inline]
+    #[must_use]
     pub fn transpose(&self) -> Mat3 {
         let m = &self.0;
         Mat3([[m[0][0], m[1][0], m[2][0]], [m[0][1], m[1][1], m[2][1]], [m[0][2], m[1][2], m[2][2]]])
     }
     /// `self^T v`, without forming the transpose.
     #[inline]
+    #[must_use]
     pub fn transpose_mul(&self, v: Vec3) -> Vec3 {
         let m = &self.0;
         Vec3([
@@ -73,6 +82,7 @@ impl Mat3 {
     }
     /// `self^T o`.
     #[inline]
+    #[must_use]
     pub fn transpose_mul_mat(&self, o: &Mat3) -> Mat3 {
         let mut r = [[0.0; 3]; 3];
         for (i, row) in r.iter_mut().enumerate() {
@@ -83,20 +93,24 @@ impl Mat3 {
         Mat3(r)
     }
     /// Trace.
+    #[must_use]
     pub fn trace(&self) -> f64 {
         self.0[0][0] + self.0[1][1] + self.0[2][2]
     }
     /// Determinant.
+    #[must_use]
     pub fn determinant(&self) -> f64 {
         let m = &self.0;
         m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
             + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
     }
     /// Largest absolute entry.
+    #[must_use]
     pub fn max_abs(&self) -> f64 {
         self.0.iter().flatten().fold(0.0_f64, |a, e| a.max(e.abs()))
     }
     /// `self * s`.
+    #[must_use]
     pub fn scale(&self, s: f64) -> Mat3 {
         let mut r = self.0;
         r.iter_mut().flatten().for_each(|e| *e *= s);
@@ -104,6 +118,7 @@ impl Mat3 {
     }
     /// `R S R^T`: a tensor expressed in a rotated frame.
     #[inline]
+    #[must_use]
     pub fn congruence(r: &Mat3, s: &Mat3) -> Mat3 {
         *r * *s * r.transpose()
     }
@@ -134,6 +149,7 @@ impl Mat3 {
     /// are unchanged where nothing overflows): the formula squares entries, and unscaled,
     /// entries above ~1e154 overflowed the squares, which skipped the off-diagonal terms or
     /// gave NaN eigenvalues. Eigenvalues too large for `f64` come out infinite, never NaN.
+    #[must_use]
     pub fn symmetric_eigenvalues(&self) -> [f64; 3] {
         let largest = self.0.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
         if largest == 0.0 || !largest.is_finite() {

@@ -19,11 +19,13 @@ impl Motion {
     pub const ZERO: Motion = Motion { angular: Vec3::ZERO, linear: Vec3::ZERO };
 
     /// Builds a motion from its parts.
+    #[must_use]
     pub const fn new(angular: Vec3, linear: Vec3) -> Motion {
         Motion { angular, linear }
     }
     /// Motion cross product `self x m` (Featherstone's `crm(self) m`).
     #[inline]
+    #[must_use]
     pub fn cross_motion(&self, m: &Motion) -> Motion {
         Motion {
             angular: self.angular.cross(m.angular),
@@ -32,6 +34,7 @@ impl Motion {
     }
     /// Force cross product `self x* f` (Featherstone's `crf(self) f`).
     #[inline]
+    #[must_use]
     pub fn cross_force(&self, f: &Force) -> Force {
         Force {
             angular: self.angular.cross(f.angular) + self.linear.cross(f.linear),
@@ -40,10 +43,12 @@ impl Motion {
     }
     /// The power pairing `self . f`.
     #[inline]
+    #[must_use]
     pub fn dot(&self, f: &Force) -> f64 {
         self.angular.dot(f.angular) + self.linear.dot(f.linear)
     }
     /// As a 6-array `[angular, linear]`.
+    #[must_use]
     pub fn to_array(&self) -> [f64; 6] {
         let (a, l) = (self.angular.0, self.linear.0);
         [a[0], a[1], a[2], l[0], l[1], l[2]]

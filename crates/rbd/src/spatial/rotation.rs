@@ -7,6 +7,7 @@ use super::{Mat3, Vec3};
 
 /// Rotation by `angle` about the unit `axis` (Rodrigues' formula).
 #[inline]
+#[must_use]
 pub fn axis_angle(axis: Vec3, angle: f64) -> Mat3 {
     let (s, c) = angle.sin_cos();
     axis_angle_sin_cos(axis, s, c)
@@ -14,6 +15,7 @@ pub fn axis_angle(axis: Vec3, angle: f64) -> Mat3 {
 
 /// Rotation about the unit `axis` given the sine and cosine of the angle.
 #[inline]
+#[must_use]
 pub fn axis_angle_sin_cos(axis: Vec3, s: f64, c: f64) -> Mat3 {
     let [x, y, z] = axis.0;
     let t = 1.0 - c;
@@ -25,6 +27,7 @@ pub fn axis_angle_sin_cos(axis: Vec3, s: f64, c: f64) -> Mat3 {
 }
 
 /// `Rz(yaw) Ry(pitch) Rx(roll)`.
+#[must_use]
 pub fn from_rpy(roll: f64, pitch: f64, yaw: f64) -> Mat3 {
     let (sr, cr) = roll.sin_cos();
     let (sp, cp) = pitch.sin_cos();
@@ -38,6 +41,7 @@ pub fn from_rpy(roll: f64, pitch: f64, yaw: f64) -> Mat3 {
 
 /// Roll, pitch, yaw of a rotation matrix, the inverse of [`from_rpy`] for pitch in
 /// (-pi/2, pi/2). At pitch = +-pi/2 (gimbal lock) roll is set to zero.
+#[must_use]
 pub fn to_rpy(r: &Mat3) -> Vec3 {
     let m = &r.0;
     let pitch = (-m[2][0]).atan2((m[0][0] * m[0][0] + m[1][0] * m[1][0]).sqrt());
@@ -50,6 +54,7 @@ pub fn to_rpy(r: &Mat3) -> Vec3 {
 
 /// The map `E(rpy)` with `omega = E(rpy) d/dt[roll, pitch, yaw]`, for `R = Rz Ry Rx` and the
 /// angular velocity expressed in the fixed frame.
+#[must_use]
 pub fn rpy_rate_to_angular_velocity(rpy: Vec3) -> Mat3 {
     let (sp, cp) = rpy[1].sin_cos();
     let (sy, cy) = rpy[2].sin_cos();
@@ -58,6 +63,7 @@ pub fn rpy_rate_to_angular_velocity(rpy: Vec3) -> Mat3 {
 }
 
 /// Unit quaternion `[w, x, y, z]` of a rotation matrix (Shepperd's method), with `w >= 0`.
+#[must_use]
 pub fn to_quaternion(r: &Mat3) -> [f64; 4] {
     let m = &r.0;
     let tr = r.trace();
@@ -80,6 +86,7 @@ pub fn to_quaternion(r: &Mat3) -> [f64; 4] {
 }
 
 /// Rotation matrix of a unit quaternion `[w, x, y, z]` (normalised first).
+#[must_use]
 pub fn from_quaternion(q: [f64; 4]) -> Mat3 {
     let n = (q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt();
     let [w, x, y, z] = [q[0] / n, q[1] / n, q[2] / n, q[3] / n];
@@ -92,6 +99,7 @@ pub fn from_quaternion(q: [f64; 4]) -> Mat3 {
 
 /// The rotation vector (axis times angle) of `r`, the matrix logarithm; used to measure
 /// orientation errors.
+#[must_use]
 pub fn log(r: &Mat3) -> Vec3 {
     let m = &r.0;
     let cos = ((r.trace() - 1.0) / 2.0).clamp(-1.0, 1.0);

@@ -19,37 +19,44 @@ impl Se3 {
     pub const IDENTITY: Se3 = Se3 { rot: Mat3::IDENTITY, trans: Vec3::ZERO };
 
     /// Builds a transform from rotation and translation.
+    #[must_use]
     pub const fn new(rot: Mat3, trans: Vec3) -> Se3 {
         Se3 { rot, trans }
     }
     /// A pure translation.
+    #[must_use]
     pub fn from_translation(trans: Vec3) -> Se3 {
         Se3 { rot: Mat3::IDENTITY, trans }
     }
     /// The inverse transform (A in B).
     #[inline]
+    #[must_use]
     pub fn inverse(&self) -> Se3 {
         let rt = self.rot.transpose();
         Se3 { rot: rt, trans: -(rt * self.trans) }
     }
     /// A point given in B, expressed in A.
     #[inline]
+    #[must_use]
     pub fn act_point(&self, p: Vec3) -> Vec3 {
         self.rot * p + self.trans
     }
     /// A point given in A, expressed in B.
     #[inline]
+    #[must_use]
     pub fn act_inv_point(&self, p: Vec3) -> Vec3 {
         self.rot.transpose_mul(p - self.trans)
     }
     /// A motion (twist) given in B coordinates, expressed in A coordinates.
     #[inline]
+    #[must_use]
     pub fn act_motion(&self, m: &Motion) -> Motion {
         let angular = self.rot * m.angular;
         Motion { angular, linear: self.rot * m.linear + self.trans.cross(angular) }
     }
     /// A motion given in A coordinates, expressed in B coordinates.
     #[inline]
+    #[must_use]
     pub fn act_inv_motion(&self, m: &Motion) -> Motion {
         Motion {
             angular: self.rot.transpose_mul(m.angular),
@@ -58,12 +65,14 @@ impl Se3 {
     }
     /// A force (wrench) given in B coordinates, expressed in A coordinates.
     #[inline]
+    #[must_use]
     pub fn act_force(&self, f: &Force) -> Force {
         let linear = self.rot * f.linear;
         Force { angular: self.rot * f.angular + self.trans.cross(linear), linear }
     }
     /// A force given in A coordinates, expressed in B coordinates.
     #[inline]
+    #[must_use]
     pub fn act_inv_force(&self, f: &Force) -> Force {
         Force {
             angular: self.rot.transpose_mul(f.angular - self.trans.cross(f.linear)),
@@ -71,6 +80,7 @@ impl Se3 {
         }
     }
     /// True when rotation and translation are finite.
+    #[must_use]
     pub fn is_finite(&self) -> bool {
         self.trans.is_finite() && self.rot.0.iter().flatten().all(|e| e.is_finite())
     }

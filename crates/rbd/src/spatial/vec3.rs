@@ -18,31 +18,37 @@ impl Vec3 {
 
     /// Builds a vector from its components.
     #[inline]
+    #[must_use]
     pub const fn new(x: f64, y: f64, z: f64) -> Self {
         Vec3([x, y, z])
     }
     /// The x component.
     #[inline]
+    #[must_use]
     pub fn x(self) -> f64 {
         self.0[0]
     }
     /// The y component.
     #[inline]
+    #[must_use]
     pub fn y(self) -> f64 {
         self.0[1]
     }
     /// The z component.
     #[inline]
+    #[must_use]
     pub fn z(self) -> f64 {
         self.0[2]
     }
     /// Dot product.
     #[inline]
+    #[must_use]
     pub fn dot(self, o: Vec3) -> f64 {
         self.0[0] * o.0[0] + self.0[1] * o.0[1] + self.0[2] * o.0[2]
     }
     /// Cross product `self x o`.
     #[inline]
+    #[must_use]
     pub fn cross(self, o: Vec3) -> Vec3 {
         let [a, b, c] = self.0;
         let [x, y, z] = o.0;
@@ -50,15 +56,18 @@ impl Vec3 {
     }
     /// Euclidean norm.
     #[inline]
+    #[must_use]
     pub fn norm(self) -> f64 {
         self.dot(self).sqrt()
     }
     /// Largest absolute component.
     #[inline]
+    #[must_use]
     pub fn max_abs(self) -> f64 {
         self.0[0].abs().max(self.0[1].abs()).max(self.0[2].abs())
     }
     /// True when every component is finite.
+    #[must_use]
     pub fn is_finite(self) -> bool {
         self.0.iter().all(|c| c.is_finite())
     }

@@ -17,6 +17,7 @@ pub const INERTIA_TOLERANCE: f64 = 1e-9;
 /// links whose inertia is all noise (iCub's exporter writes a 1.3 kg point mass as
 /// `ixz="2.40741e-35"`, others as `ixx="-5.42101e-20"`): with it, the tolerance
 /// `1e-9 * m * (1 m)^2` is the inertia of that mass spread over 0.03 mm, physically nil.
+#[must_use]
 pub fn inertia_scale(mass: f64, rotational: &Mat3) -> f64 {
     /// (1 m)^2: the reference arm of the mass term.
     const ONE_SQUARE_METRE: f64 = 1.0;

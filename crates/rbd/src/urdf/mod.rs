@@ -139,6 +139,7 @@ impl UrdfRobot {
     }
 
     /// Index of the link with this name (a linear search: for one-off look-ups).
+    #[must_use]
     pub fn link_index(&self, name: &str) -> Option<usize> {
         self.links.iter().position(|l| l.name == name)
     }
