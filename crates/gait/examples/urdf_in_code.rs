@@ -50,7 +50,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
     // The URDF effort limit of each joint, in q order (the order of every joint vector).
     let model = problem.robot().left.task.model();
-    let limits: Vec<Option<f64>> = model.joints.iter().map(|j| j.limits.map(|l| l.effort)).collect();
+    let limits: Vec<Option<f64>> = model.joints().iter().map(|j| j.limits.map(|l| l.effort)).collect();
     let worst = gait
         .feasibility
         .torque_max_abs

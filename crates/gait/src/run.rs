@@ -138,8 +138,8 @@ pub fn generate(problem: &GaitProblem) -> Result<GaitResult, GaitError> {
     };
     let model = robot.left.task.model();
     let names: Vec<String> = model.joint_names().map(str::to_owned).collect();
-    let effort = model.joints.iter().map(|j| j.limits.map(|l| l.effort)).collect();
-    let limits = model.joints.iter().map(|j| j.limits.map(|l| (l.lower, l.upper))).collect();
+    let effort = model.joints().iter().map(|j| j.limits.map(|l| l.effort)).collect();
+    let limits = model.joints().iter().map(|j| j.limits.map(|l| (l.lower, l.upper))).collect();
     let contact = problem.contact();
     let mut feasibility =
         FeasibilityAccumulator::new(names.clone(), effort, limits, contact.friction, contact.zmp_margin);
@@ -161,7 +161,7 @@ pub fn generate(problem: &GaitProblem) -> Result<GaitResult, GaitError> {
     let feasibility = walk.feasibility.finish();
     let joint_sides = robot.joint_sides().to_vec();
     let body_sides = (0..model.n_bodies())
-        .map(|b| match model.q_index[b] {
+        .map(|b| match model.body_q_indices()[b] {
             usize::MAX => Side::Centre,
             j => joint_sides[j].side,
         })
@@ -169,8 +169,8 @@ pub fn generate(problem: &GaitProblem) -> Result<GaitResult, GaitError> {
     let result = GaitResult {
         robot: robot.name.clone(),
         joint_names: names,
-        body_names: model.body_names.clone(),
-        body_parents: model.parent.clone(),
+        body_names: model.body_names().to_vec(),
+        body_parents: model.parents().to_vec(),
         joint_sides,
         body_sides,
         mass: model.total_mass(),

@@ -110,6 +110,7 @@ impl Coordinate {
 
     /// The name of a leg-controlled coordinate (`"com_x"`, ..., `"pelvis_yaw"`); `None` for a
     /// joint, whose name is [`TaskModel::coordinate_name`]'s `q_<joint>`.
+    #[must_use]
     pub fn name(self) -> Option<&'static str> {
         const NAMES: [&str; N_TASK] = [
             "com_x",
@@ -129,6 +130,7 @@ impl Coordinate {
     }
 
     /// True for the roll/pitch/yaw coordinates, whose errors are wrapped to (-pi, pi].
+    #[must_use]
     pub fn is_angle(self) -> bool {
         matches!(
             self,
@@ -205,21 +207,21 @@ impl TaskModel {
         swing_sole: &str,
         offset: Se3,
     ) -> Result<TaskModel, TaskModelError> {
-        let stance = model.frames[model.root_frame].name.clone();
-        if matches!(model.root, RootJoint::FreeFlyer) {
+        let stance = model.frames()[model.root_frame()].name.clone();
+        if matches!(model.root_joint(), RootJoint::FreeFlyer) {
             return Err(TaskModelError::FreeFlyerRoot { root: stance });
         }
         let frame = |role: &'static str, name: &str| {
             model.frame_id(name).map_err(|_| TaskModelError::UnknownFrame {
                 role,
                 name: name.to_owned(),
-                available: model.frames.iter().map(|f| f.name.clone()).collect(),
+                available: model.frames().iter().map(|f| f.name.clone()).collect(),
             })
         };
         let pelvis_frame = frame("pelvis", pelvis)?;
         let swing_frame = frame("swing sole", swing_sole)?;
-        let pelvis_body = model.frames[pelvis_frame].body;
-        let swing_body = model.frames[swing_frame].body;
+        let pelvis_body = model.frames()[pelvis_frame].body;
+        let swing_body = model.frames()[swing_frame].body;
         // The pelvis must sit strictly between the soles on the chain, or its orientation
         // rows would repeat the stance foot's (constant) or the swing foot's.
         if pelvis_body == 0 || pelvis_body == swing_body || !model.in_subtree(pelvis_body, swing_body) {
@@ -234,7 +236,7 @@ impl TaskModel {
         // The pelvis is an ancestor of the swing sole: its support is a prefix of the swing's.
         let legs = to_swing;
         if legs.len() != N_TASK {
-            let name = |b: &usize| model.joints[model.q_index[*b]].name.clone();
+            let name = |b: &usize| model.joints()[model.body_q_indices()[*b]].name.clone();
             return Err(TaskModelError::LegsNotSquare {
                 stance,
                 pelvis: pelvis.to_owned(),
@@ -251,14 +253,14 @@ impl TaskModel {
         let mut moves_pelvis = [false; N_TASK];
         for (k, &b) in legs.iter().enumerate() {
             leg_bodies[k] = b;
-            leg_joints[k] = model.q_index[b];
+            leg_joints[k] = model.body_q_indices()[b];
             moves_swing[k] = model.in_subtree(b, swing_body);
             moves_pelvis[k] = model.in_subtree(b, pelvis_body);
         }
         let other_joints: Vec<usize> = (0..model.nq()).filter(|j| !leg_joints.contains(j)).collect();
         let mut names: Vec<String> =
             Coordinate::TASK.iter().map(|c| c.name().unwrap_or("").to_owned()).collect();
-        names.extend(other_joints.iter().map(|&j| format!("q_{}", model.joints[j].name)));
+        names.extend(other_joints.iter().map(|&j| format!("q_{}", model.joints()[j].name)));
         Ok(TaskModel {
             model: model.clone(),
             pelvis_frame,
@@ -266,7 +268,7 @@ impl TaskModel {
             pelvis_body,
             pelvis_rot: zero_pose_pelvis_axes(model, pelvis_body),
             swing_body,
-            swing_placement: model.frames[swing_frame].placement * offset,
+            swing_placement: model.frames()[swing_frame].placement * offset,
             leg_joints,
             leg_bodies,
             moves_swing,
@@ -278,51 +280,62 @@ impl TaskModel {
 
     /// The pelvis orientation at the zero pose, in Sigma0 (the rotation its roll, pitch
     /// and yaw are measured from): `R_pelvis(q) = R_pelvis_body(q) R_zero^T`.
+    #[must_use]
     pub fn pelvis_zero_pose(&self) -> Mat3 {
         self.pelvis_rot.transpose()
     }
 
     /// The rbd model the task evaluates (rooted at the stance sole).
+    #[must_use]
     pub fn model(&self) -> &Model {
         &self.model
     }
     /// The number of coordinates (= joints = the length of xi and of q).
+    #[must_use]
     pub fn n(&self) -> usize {
         self.model.nq()
     }
     /// The stance sole frame (the model's root, Sigma0).
+    #[must_use]
     pub fn stance_sole(&self) -> FrameId {
-        self.model.root_frame
+        self.model.root_frame()
     }
     /// The swing sole frame (the offset of [`TaskModel::with_swing_sole_offset`] applies on top).
+    #[must_use]
     pub fn swing_sole(&self) -> FrameId {
         self.swing_frame
     }
     /// The pelvis frame.
+    #[must_use]
     pub fn pelvis(&self) -> FrameId {
         self.pelvis_frame
     }
     /// Indices into `q` of the leg joints, the columns of the 12 x 12 block `A` of `J_xi`:
     /// the chain from the stance sole to the pelvis, then on to the swing sole.
+    #[must_use]
     pub fn leg_joints(&self) -> &[usize; N_TASK] {
         &self.leg_joints
     }
     /// Indices into `q` of the remaining joints, in URDF order: `xi[N_TASK + k]` is
     /// `q[other_joints()[k]]`.
+    #[must_use]
     pub fn other_joints(&self) -> &[usize] {
         &self.other_joints
     }
     /// What coordinate `i` of xi is.
+    #[must_use]
     pub fn coordinate(&self, i: usize) -> Coordinate {
         if i < N_TASK { Coordinate::TASK[i] } else { Coordinate::Joint(self.other_joints[i - N_TASK]) }
     }
     /// Name of coordinate `i` of xi, for messages: `"com_x"`, ..., `"pelvis_yaw"`, then
     /// `"q_<joint>"` (e.g. `"q_TrunkYaw"`).
+    #[must_use]
     pub fn coordinate_name(&self, i: usize) -> &str {
         &self.names[i]
     }
     /// Name of joint `j` (index into `q`).
+    #[must_use]
     pub fn joint_name(&self, j: usize) -> &str {
-        &self.model.joints[j].name
+        &self.model.joints()[j].name
     }
 }

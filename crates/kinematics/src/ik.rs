@@ -104,6 +104,7 @@ pub struct IkReport {
 
 /// Wraps an angle to (-pi, pi].
 #[inline]
+#[must_use]
 pub fn wrap_angle(a: f64) -> f64 {
     let w = a - 2.0 * PI * (a / (2.0 * PI)).round();
     if w <= -PI { w + 2.0 * PI } else { w }
@@ -428,7 +429,7 @@ fn stuck_failure(task: &TaskModel, data: &mut TaskData, q: &[f64]) -> IkFailure 
 /// joints have none); returns the largest excursion.
 fn list_limit_violations(task: &TaskModel, data: &mut TaskData, q: &[f64]) -> Option<LimitViolation> {
     let mut worst_violation: Option<LimitViolation> = None;
-    for (j, joint) in task.model.joints.iter().enumerate() {
+    for (j, joint) in task.model.joints().iter().enumerate() {
         let Some(limits) = joint.limits.filter(|_| !joint.continuous) else { continue };
         let excess = limits.position_excess(q[j]);
         if excess == 0.0 {

@@ -29,11 +29,14 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+#![warn(missing_docs)]
+
 pub mod algorithms;
 pub mod data;
 pub mod error;
 pub mod joint;
 pub mod model;
+mod passes;
 pub mod robots;
 pub mod spatial;
 pub mod text_file;
@@ -55,6 +58,6 @@ pub use algorithms::zmp::{ZmpError, wrench_at_point, zmp};
 pub use data::{Data, RootState};
 pub use error::RbdError;
 pub use joint::{JointKind, JointModel};
-pub use model::{Frame, FrameId, JointInfo, Model, RootJoint, Rooting, STANDARD_GRAVITY};
+pub use model::{Frame, FrameId, JointInfo, Model, RootJoint, RootOffset, Rooting, STANDARD_GRAVITY};
 pub use spatial::{Force, Inertia, Mat3, Motion, Se3, Vec3};
 pub use urdf::{JointLimits, ModelWarning, UrdfRobot, position_limit_excess};

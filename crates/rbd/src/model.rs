@@ -25,22 +25,51 @@ pub enum RootJoint {
 
 /// Where to root the tree and how: e.g. `Rooting::fixed("l_sole")` for a humanoid standing
 /// on its left foot, with the sole frame as the world (Sigma0).
+///
+/// A URDF whose ankle link has no sole frame is rooted at a fixed offset from the ankle:
+/// `Rooting::fixed("l_ankle").with_offset("l_sole", Se3::from_translation(..))` roots the
+/// tree at a new frame `l_sole`, that offset from `l_ankle`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Rooting {
     /// A URDF link or frame name (fixed child links are frames).
     pub frame: String,
+    /// The root frame when it is not `frame` itself but a new frame at a fixed offset from
+    /// it (None: the root frame is `frame`).
+    pub offset: Option<RootOffset>,
     /// Fixed or free-flyer root.
     pub joint: RootJoint,
 }
 
+/// A root frame that is not a URDF link: a new frame `name` at `placement` in a URDF link.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RootOffset {
+    /// Name of the new frame (it also names the root body).
+    pub name: String,
+    /// Pose of the new frame in the URDF link [`Rooting::frame`].
+    pub placement: Se3,
+}
+
 impl Rooting {
     /// Fixed root at `frame`, the root frame being the world frame.
+    #[must_use]
     pub fn fixed(frame: &str) -> Rooting {
-        Rooting { frame: frame.to_owned(), joint: RootJoint::Fixed { placement: Se3::IDENTITY } }
+        Rooting {
+            frame: frame.to_owned(),
+            offset: None,
+            joint: RootJoint::Fixed { placement: Se3::IDENTITY },
+        }
     }
     /// Free-flyer root at `frame`.
+    #[must_use]
     pub fn free_flyer(frame: &str) -> Rooting {
-        Rooting { frame: frame.to_owned(), joint: RootJoint::FreeFlyer }
+        Rooting { frame: frame.to_owned(), offset: None, joint: RootJoint::FreeFlyer }
+    }
+    /// Roots at a new frame `name`, at `placement` in the rooting's URDF link or frame,
+    /// instead of at that link itself (the model gets the frame, like
+    /// [`Model::add_frame`] would add it).
+    #[must_use]
+    pub fn with_offset(self, name: &str, placement: Se3) -> Rooting {
+        Rooting { offset: Some(RootOffset { name: name.to_owned(), placement }), ..self }
     }
 }
 
@@ -90,33 +119,33 @@ pub type FrameId = usize;
 #[derive(Clone, Debug)]
 pub struct Model {
     /// Robot name from the URDF.
-    pub name: String,
+    pub(crate) name: String,
     /// Moving joints in URDF order.
-    pub joints: Vec<JointInfo>,
+    pub(crate) joints: Vec<JointInfo>,
     /// Parent body of each body (`usize::MAX` for the root).
-    pub parent: Vec<usize>,
+    pub(crate) parent: Vec<usize>,
     /// Joint model of each body (meaningless for the root body).
-    pub joint: Vec<JointModel>,
+    pub(crate) joint: Vec<JointModel>,
     /// Pose of each body's joint frame in its parent body (the root's is the identity).
-    pub x_tree: Vec<Se3>,
+    pub(crate) x_tree: Vec<Se3>,
     /// Spatial inertia of each body in its frame (merged fixed links included).
-    pub inertia: Vec<Inertia>,
+    pub(crate) inertia: Vec<Inertia>,
     /// Index into `q` of the joint moving each body (`usize::MAX` for the root).
-    pub q_index: Vec<usize>,
+    pub(crate) q_index: Vec<usize>,
     /// End (exclusive) of each body's subtree: bodies `i..subtree_end[i]`.
-    pub subtree_end: Vec<usize>,
+    pub(crate) subtree_end: Vec<usize>,
     /// Name of each body (the URDF link it is entered through).
-    pub body_names: Vec<String>,
+    pub(crate) body_names: Vec<String>,
     /// Named frames: every URDF link.
-    pub frames: Vec<Frame>,
+    pub(crate) frames: Vec<Frame>,
     /// How the root is attached.
-    pub root: RootJoint,
+    pub(crate) root: RootJoint,
     /// The frame the tree is rooted at.
-    pub root_frame: FrameId,
+    pub(crate) root_frame: FrameId,
     /// Gravity in the world frame \[m/s^2\].
-    pub gravity: Vec3,
+    pub(crate) gravity: Vec3,
     /// Physically questionable properties of the URDF (loaded as written).
-    pub warnings: Vec<ModelWarning>,
+    pub(crate) warnings: Vec<ModelWarning>,
     frame_index: HashMap<String, FrameId>,
     /// The moving bodies, deepest first (then by index): an order in which every body comes
     /// after its children, and bodies of the same depth, whose updates are independent, come
@@ -143,7 +172,9 @@ impl Model {
             name: rooting.frame.clone(),
             available: robot.links.iter().map(|l| l.name.clone()).collect(),
         })?;
-        let t = tree::root_at(robot, root_link);
+        // The root body frame is the root frame: the URDF link sits at the offset's inverse in it.
+        let root_offset = rooting.offset.as_ref().map_or(Se3::IDENTITY, |o| o.placement.inverse());
+        let mut t = tree::root_at(robot, root_link, root_offset);
         // Without mass the CoM (and with it the ZMP and every gait quantity) is 0/0.
         let mass: f64 = t.inertia.iter().map(|i| i.mass).sum();
         if mass.is_nan() || mass <= 0.0 {
@@ -183,12 +214,21 @@ impl Model {
             let p = t.parent[i];
             subtree_end[p] = subtree_end[p].max(subtree_end[i]);
         }
-        let frames: Vec<Frame> = robot
+        let mut frames: Vec<Frame> = robot
             .links
             .iter()
             .zip(&t.link_frame)
             .map(|(l, &(body, placement))| Frame { name: l.name.clone(), body, placement })
             .collect();
+        let mut root_frame = root_link;
+        if let Some(offset) = &rooting.offset {
+            if robot.link_index(&offset.name).is_some() {
+                return Err(RbdError::DuplicateFrame { name: offset.name.clone() });
+            }
+            root_frame = frames.len();
+            frames.push(Frame { name: offset.name.clone(), body: 0, placement: Se3::IDENTITY });
+            t.body_name[0] = offset.name.clone();
+        }
         let mut depth = vec![0usize; nb];
         for i in 1..nb {
             depth[i] = depth[t.parent[i]] + 1;
@@ -208,7 +248,7 @@ impl Model {
             body_names: t.body_name,
             frames,
             root: rooting.joint,
-            root_frame: root_link,
+            root_frame,
             gravity: Vec3::new(0.0, 0.0, -STANDARD_GRAVITY),
             warnings: robot.warnings.clone(),
             frame_index,
@@ -216,15 +256,118 @@ impl Model {
         })
     }
 
+    /// Robot name from the URDF.
+    #[inline]
+    #[must_use]
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+    /// The moving URDF joints, in URDF order: entry `i` is the joint of `q[i]`.
+    #[inline]
+    #[must_use]
+    pub fn joints(&self) -> &[JointInfo] {
+        &self.joints
+    }
+    /// Parent body of each body (`usize::MAX` for the root), bodies in topological order.
+    #[inline]
+    #[must_use]
+    pub fn parents(&self) -> &[usize] {
+        &self.parent
+    }
+    /// Joint model (kind and axis, in the body frame) of the joint entering each body, by
+    /// body index (meaningless for the root body). For the URDF joints in `q` order see
+    /// [`Model::joints`].
+    #[inline]
+    #[must_use]
+    pub fn joint_models(&self) -> &[JointModel] {
+        &self.joint
+    }
+    /// Pose of each body's joint frame in its parent body (the root's is the identity):
+    /// `X_tree` in Featherstone's notation.
+    #[inline]
+    #[must_use]
+    pub fn joint_placements(&self) -> &[Se3] {
+        &self.x_tree
+    }
+    /// Spatial inertia of each body in its frame (merged fixed links included).
+    #[inline]
+    #[must_use]
+    pub fn inertias(&self) -> &[Inertia] {
+        &self.inertia
+    }
+    /// Index into `q` of the joint moving each body (`usize::MAX` for the root).
+    #[inline]
+    #[must_use]
+    pub fn body_q_indices(&self) -> &[usize] {
+        &self.q_index
+    }
+    /// End (exclusive) of each body's subtree: body `i`'s subtree is bodies
+    /// `i..subtree_ends()[i]`.
+    #[inline]
+    #[must_use]
+    pub fn subtree_ends(&self) -> &[usize] {
+        &self.subtree_end
+    }
+    /// Name of each body (the URDF link it is entered through; the root body is named after
+    /// the root frame).
+    #[inline]
+    #[must_use]
+    pub fn body_names(&self) -> &[String] {
+        &self.body_names
+    }
+    /// Named frames: every URDF link, then the frames of a rooting offset and of
+    /// [`Model::add_frame`].
+    #[inline]
+    #[must_use]
+    pub fn frames(&self) -> &[Frame] {
+        &self.frames
+    }
+    /// How the root is attached.
+    #[inline]
+    #[must_use]
+    pub fn root_joint(&self) -> RootJoint {
+        self.root
+    }
+    /// The frame the tree is rooted at (the root body frame).
+    #[inline]
+    #[must_use]
+    pub fn root_frame(&self) -> FrameId {
+        self.root_frame
+    }
+    /// Gravity in the world frame \[m/s^2\] (default: [`STANDARD_GRAVITY`] along -z).
+    #[inline]
+    #[must_use]
+    pub fn gravity(&self) -> Vec3 {
+        self.gravity
+    }
+    /// Sets the gravity in the world frame \[m/s^2\].
+    pub fn set_gravity(&mut self, gravity: Vec3) {
+        self.gravity = gravity;
+    }
+    /// The model with gravity `gravity` in the world frame \[m/s^2\].
+    #[must_use]
+    pub fn with_gravity(mut self, gravity: Vec3) -> Model {
+        self.gravity = gravity;
+        self
+    }
+    /// Physically questionable properties of the URDF (loaded as written).
+    #[inline]
+    #[must_use]
+    pub fn warnings(&self) -> &[ModelWarning] {
+        &self.warnings
+    }
     /// Number of moving joints (the length of `q`).
+    #[must_use]
     pub fn nq(&self) -> usize {
         self.joints.len()
     }
     /// Number of velocity coordinates: `nq`, plus 6 for a free-flyer root.
+    #[must_use]
     pub fn nv(&self) -> usize {
         self.joints.len() + self.root_dofs()
     }
     /// Velocity coordinates of the root: 0 (fixed) or 6 (free-flyer).
+    #[must_use]
     pub fn root_dofs(&self) -> usize {
         match self.root {
             RootJoint::Fixed { .. } => 0,
@@ -232,10 +375,12 @@ impl Model {
         }
     }
     /// Number of bodies (moving joints + 1).
+    #[must_use]
     pub fn n_bodies(&self) -> usize {
         self.parent.len()
     }
     /// Total mass \[kg\].
+    #[must_use]
     pub fn total_mass(&self) -> f64 {
         self.inertia.iter().map(|i| i.mass).sum()
     }
@@ -245,6 +390,32 @@ impl Model {
             name: name.to_owned(),
             available: self.frames.iter().map(|f| f.name.clone()).collect(),
         })
+    }
+    /// Adds a named frame at `placement_in_parent` in frame `parent` (Pinocchio's
+    /// `addFrame`), on the body carrying `parent`: e.g. a sole under an ankle link. Returns
+    /// its id; refuses a name the model already has.
+    ///
+    /// # Panics
+    /// If `parent` is not a frame of this model.
+    pub fn add_frame(
+        &mut self,
+        name: &str,
+        parent: FrameId,
+        placement_in_parent: Se3,
+    ) -> Result<FrameId, RbdError> {
+        if self.frame_index.contains_key(name) {
+            return Err(RbdError::DuplicateFrame { name: name.to_owned() });
+        }
+        let parent = &self.frames[parent];
+        let frame = Frame {
+            name: name.to_owned(),
+            body: parent.body,
+            placement: parent.placement * placement_in_parent,
+        };
+        let id = self.frames.len();
+        self.frames.push(frame);
+        self.frame_index.insert(name.to_owned(), id);
+        Ok(id)
     }
     /// Index into `q` of the joint with this name.
     pub fn joint_index(&self, name: &str) -> Result<usize, RbdError> {
@@ -259,6 +430,7 @@ impl Model {
     }
     /// Column of joint `q_index` in velocity-space matrices (Jacobians, mass matrix).
     #[inline]
+    #[must_use]
     pub fn v_index(&self, q_index: usize) -> usize {
         q_index + self.root_dofs()
     }
@@ -274,6 +446,7 @@ impl Model {
     }
     /// True when `body` is `ancestor` or in its subtree.
     #[inline]
+    #[must_use]
     pub fn in_subtree(&self, ancestor: usize, body: usize) -> bool {
         body >= ancestor && body < self.subtree_end[ancestor]
     }

@@ -49,7 +49,7 @@ impl Romeo {
         let canonical = Model::new(robot, &Rooting::fixed(&root)).unwrap();
         let right = Model::new(robot, &Rooting::fixed("r_sole")).unwrap();
         let left = Model::new(robot, &Rooting::fixed("l_sole")).unwrap();
-        let names: Vec<String> = canonical.joints.iter().map(|j| j.name.clone()).collect();
+        let names: Vec<String> = canonical.joints().iter().map(|j| j.name.clone()).collect();
         let index: std::collections::HashMap<String, usize> =
             names.iter().enumerate().map(|(i, n)| (n.clone(), i)).collect();
         // The mirror E and the joint sides, as the solver derives them.
@@ -142,7 +142,7 @@ fn sole_polygon(stance: Stance) -> Vec<[f64; 2]> {
 pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
     let r = Romeo::load();
     let n = (duration / dt).round().max(1.0) as usize;
-    let body_names = r.canonical.body_names.clone();
+    let body_names = r.canonical.body_names().to_vec();
     let nj = r.canonical.nq();
     let mut samples = Vec::with_capacity(steps * (n + 1));
     let mut footprints = Vec::new();
@@ -218,11 +218,11 @@ pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
             });
         }
     }
-    let joint_names: Vec<String> = r.canonical.joints.iter().map(|j| j.name.clone()).collect();
+    let joint_names: Vec<String> = r.canonical.joints().iter().map(|j| j.name.clone()).collect();
     let sides = Sides {
         joints: r.joint_sides.clone(),
         bodies: (0..r.canonical.n_bodies())
-            .map(|b| match r.canonical.q_index[b] {
+            .map(|b| match r.canonical.body_q_indices()[b] {
                 usize::MAX => Side::Centre,
                 j => r.joint_sides[j].side,
             })
@@ -232,10 +232,10 @@ pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
     let first = &samples[0];
     let last = &samples[n.min(samples.len() - 1)];
     GaitResult {
-        robot: r.canonical.name.clone(),
+        robot: r.canonical.name().to_owned(),
         joint_names,
         body_names,
-        body_parents: r.canonical.parent.clone(),
+        body_parents: r.canonical.parents().to_vec(),
         mass: r.canonical.total_mass(),
         joint_sides: sides.joints,
         body_sides: sides.bodies,
@@ -274,7 +274,7 @@ fn feasibility(model: &Model, samples: &[Sample], steps: usize) -> Feasibility {
         friction_ratio_max = friction_ratio_max.max(s.wrench.tangential() / s.wrench.normal());
         for j in 0..nj {
             torque[j] = torque[j].max(s.tau[j].abs());
-            if let Some(l) = model.joints[j].limits {
+            if let Some(l) = model.joints()[j].limits {
                 let ex = if s.q[j] < l.lower {
                     s.q[j] - l.lower
                 } else if s.q[j] > l.upper {
@@ -288,7 +288,7 @@ fn feasibility(model: &Model, samples: &[Sample], steps: usize) -> Feasibility {
             }
         }
     }
-    let names = |j: usize| model.joints[j].name.clone();
+    let names = |j: usize| model.joints()[j].name.clone();
     Feasibility {
         zmp_max_error,
         zmp_min_margin: 0.028,
@@ -299,7 +299,7 @@ fn feasibility(model: &Model, samples: &[Sample], steps: usize) -> Feasibility {
         torque_max_abs: (0..nj).map(|j| (names(j), torque[j])).collect(),
         torque_over_limit: (0..nj)
             .filter_map(|j| {
-                model.joints[j]
+                model.joints()[j]
                     .limits
                     .filter(|l| torque[j] > l.effort)
                     .map(|l| (names(j), torque[j], l.effort))
