@@ -85,7 +85,10 @@ impl PassTracker {
     }
 }
 
+/// Bitwise equality. The slice comparison first: it runs the standard library's optimized
+/// code even in a debug build, where this check runs at every pass; the element loop only
+/// decides what `==` cannot (NaNs), and stops at the first difference.
 #[cfg(debug_assertions)]
 fn same_bits(a: &[f64], b: &[f64]) -> bool {
-    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+    a == b || (a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits()))
 }
