@@ -25,7 +25,7 @@ fn check_states_the_robot_and_the_cost_of_the_run() {
     for part in [
         "robot: CoM 0.704 m above the stance sole with straight legs (zero pose)",
         "legs from the pelvis: left LHipYaw LHipRoll LHipPitch LKneePitch LAnklePitch LAnkleRoll",
-        "output: 4 steps, 2004 samples at 0.001 s (at most 200000 on this robot): about 4.5 MB of memory",
+        "output: 4 steps, 2004 samples at 0.001 s (at most 200000 on this robot): about 4.7 MB of memory",
         "trajectory.csv up to about 6.5 MB (162 columns)",
     ] {
         assert!(text.contains(part), "{part:?} missing from:\n{text}");

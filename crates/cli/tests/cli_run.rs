@@ -63,7 +63,23 @@ fn check_essential(name: &str, s: &Value, csv: &str, steps: usize) {
     assert_eq!(s["samples"].as_u64(), Some(rows as u64), "{name}");
     let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
     assert_eq!(&header[..3], ["t", "step", "stance"]);
-    assert_eq!(header.len(), 26 + 4 * 31, "{name}: 26 fixed columns and 4 x 31 joint columns");
+    assert_eq!(header.len(), 38 + 4 * 31, "{name}: 38 fixed columns and 4 x 31 joint columns");
+    // In single support the stance foot carries the whole ground wrench (its sole frame is
+    // Sigma0, so the numbers are those of fx..mz) and the foot in the air nothing.
+    let column = |c: &str| header.iter().position(|h| *h == c).unwrap_or_else(|| panic!("{name}: no {c}"));
+    let total: Vec<usize> = ["fx", "fy", "fz", "mx", "my", "mz"].iter().map(|c| column(c)).collect();
+    let foot = |side: &str| -> Vec<usize> {
+        ["fx", "fy", "fz", "mx", "my", "mz"].iter().map(|c| column(&format!("{side}_{c}"))).collect()
+    };
+    let (left, right) = (foot("left"), foot("right"));
+    for row in csv.lines().skip(1) {
+        let cells: Vec<&str> = row.split(',').collect();
+        let (stance, air) = if cells[2] == "left" { (&left, &right) } else { (&right, &left) };
+        for (t, f) in total.iter().zip(stance.iter()) {
+            assert_eq!(cells[*t], cells[*f], "{name}: the stance foot carries the total");
+        }
+        assert!(air.iter().all(|&a| cells[a] == "0"), "{name}: the foot in the air carries nothing: {row}");
+    }
 }
 
 #[test]

@@ -152,17 +152,19 @@ mod csv {
         let text = write(&r, "header");
         let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
         let fixed = "t,step,stance,sole_x,sole_y,sole_yaw,base_x,base_y,base_z,base_qw,base_qx,base_qy,base_qz,\
-                     com_x,com_y,com_z,zmp_x,zmp_y,zmp_des_x,zmp_des_y,fx,fy,fz,mx,my,mz";
-        assert_eq!(header[..26].join(","), fixed);
+                     com_x,com_y,com_z,zmp_x,zmp_y,zmp_des_x,zmp_des_y,fx,fy,fz,mx,my,mz,\
+                     left_fx,left_fy,left_fz,left_mx,left_my,left_mz,\
+                     right_fx,right_fy,right_fz,right_mx,right_my,right_mz";
+        assert_eq!(header[..38].join(","), fixed);
         let n = r.joint_names.len();
         assert_eq!(n, 31);
-        assert_eq!(header.len(), 26 + 4 * n);
+        assert_eq!(header.len(), 38 + 4 * n);
         for (k, prefix) in ["q_", "dq_", "ddq_", "tau_"].iter().enumerate() {
             for (j, name) in r.joint_names.iter().enumerate() {
-                assert_eq!(header[26 + k * n + j], format!("{prefix}{name}"));
+                assert_eq!(header[38 + k * n + j], format!("{prefix}{name}"));
             }
         }
-        assert_eq!(header[26], "q_NeckYaw");
+        assert_eq!(header[38], "q_NeckYaw");
         assert_eq!(*header.last().unwrap(), "tau_RWristPitch");
     }
 
@@ -181,7 +183,7 @@ mod csv {
         assert_eq!(rows.len(), r.samples.len());
         for (row, s) in rows.iter().zip(&r.samples) {
             let cells: Vec<&str> = row.split(',').collect();
-            assert_eq!(cells.len(), 26 + 4 * 31);
+            assert_eq!(cells.len(), 38 + 4 * 31);
             assert_eq!(cells[0].parse::<f64>().unwrap(), s.t);
             assert_eq!(cells[1].parse::<usize>().unwrap(), s.step);
             assert_eq!(cells[2], s.stance.name());
@@ -193,6 +195,8 @@ mod csv {
                 .chain(s.zmp)
                 .chain(s.zmp_desired)
                 .chain(s.wrench.to_array())
+                .chain(s.foot_wrenches.left.to_array())
+                .chain(s.foot_wrenches.right.to_array())
                 .chain(s.q.iter().copied())
                 .chain(s.dq.iter().copied())
                 .chain(s.ddq.iter().copied())

@@ -67,8 +67,8 @@ pub mod walk;
 
 pub use problem::{GaitProblem, Step};
 pub use result::{
-    CoMState, Feasibility, Footprint, GaitResult, GroundPose, ImpactCheck, JointSide, PeriodicReport, Pose,
-    Sample, Side, Stance, Wrench,
+    CoMState, Feasibility, FootWrenches, Footprint, GaitResult, GroundPose, ImpactCheck, JointSide,
+    PeriodicReport, Pose, Sample, Side, Stance, Wrench,
 };
 pub use robot::{RobotSetup, SoleFrame, WalkingRobot};
 #[cfg(feature = "spec")]

@@ -83,6 +83,28 @@ impl Wrench {
     }
 }
 
+/// Each foot's ground wrench, at its own sole origin in its own sole axes (zero for a foot
+/// in the air).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FootWrenches {
+    /// The left foot's.
+    pub left: Wrench,
+    /// The right foot's.
+    pub right: Wrench,
+}
+
+impl FootWrenches {
+    /// Single support on `stance`: that foot carries `wrench` (given at its sole origin, in
+    /// its axes: Sigma0), the other nothing.
+    #[must_use]
+    pub fn single(stance: Stance, wrench: Wrench) -> FootWrenches {
+        match stance {
+            Stance::Left => FootWrenches { left: wrench, right: Wrench::default() },
+            Stance::Right => FootWrenches { left: Wrench::default(), right: wrench },
+        }
+    }
+}
+
 /// A pose in the world: position and unit quaternion `[w, x, y, z]`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Pose {
@@ -150,8 +172,10 @@ pub struct Sample {
     pub zmp: [f64; 2],
     /// Desired ZMP \[m\].
     pub zmp_desired: [f64; 2],
-    /// Ground wrench on the stance foot in Sigma0 (the stance-sole frame), about its origin.
+    /// Total ground wrench in Sigma0 (the stance-sole frame), about its origin.
     pub wrench: Wrench,
+    /// Each foot's share of it, at its own sole origin in its own axes.
+    pub foot_wrenches: FootWrenches,
     /// Joint positions, URDF order \[rad, m\].
     pub q: Vec<f64>,
     /// Joint velocities.

@@ -3,7 +3,7 @@
 //! with the complete model's ZMP, torques and contact figures.
 
 use crate::feasibility::FeasibilityAccumulator;
-use crate::result::{CoMState, Footprint, GroundPose, Pose, Sample, Stance, Wrench};
+use crate::result::{CoMState, FootWrenches, Footprint, GroundPose, Pose, Sample, Stance, Wrench};
 use crate::robot::WalkingRobot;
 use crate::shooting::{EvaluatedStep, Infeasible};
 use egait_essential::lip::{LipParameters, lip_closed_form};
@@ -278,6 +278,7 @@ fn complete_model_sample(
         zmp: sole.to_world(p),
         zmp_desired: sole.to_world(data.zmp_desired),
         wrench,
+        foot_wrenches: FootWrenches::single(placed.stance, wrench),
         q: data.q.clone(),
         dq: data.qd.clone(),
         ddq: data.qdd.clone(),

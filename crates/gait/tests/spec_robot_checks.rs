@@ -89,7 +89,7 @@ fn runs_too_large_for_memory_are_refused_with_their_cost() {
         &text,
         "output_steps: 10000",
         &[
-            "`output_steps` = 10000: 10000 output steps at 0.001 s make 5010000 samples, about 11.3 GB of memory and a 16.2 GB trajectory.csv; a run holds at most 200000 samples on this robot",
+            "`output_steps` = 10000: 10000 output steps at 0.001 s make 5010000 samples, about 11.8 GB of memory and a 16.2 GB trajectory.csv; a run holds at most 200000 samples on this robot",
             "accepted: output_steps <= 399 at sample_period 0.001 s, or sample_period >= 0.02632 s for 10000 output steps",
         ],
     );

@@ -3,8 +3,10 @@
 //! Columns, in this order: `t, step, stance` (`left` | `right`), `sole_x, sole_y, sole_yaw`
 //! (stance sole in the world), `base_x, base_y, base_z, base_qw, base_qx, base_qy, base_qz`
 //! (URDF root link in the world), `com_x, com_y, com_z`, `zmp_x, zmp_y, zmp_des_x, zmp_des_y`
-//! (world), `fx, fy, fz, mx, my, mz` (ground wrench in Sigma0, about its origin), then
-//! `q_<joint>` for every joint in URDF order, then `dq_<joint>`, `ddq_<joint>`, `tau_<joint>`.
+//! (world), `fx, fy, fz, mx, my, mz` (total ground wrench in Sigma0, about its origin),
+//! `left_fx, ..., left_mz, right_fx, ..., right_mz` (each foot's ground wrench at its own sole
+//! origin, in its own sole axes; zeros for a foot in the air), then `q_<joint>` for every
+//! joint in URDF order, then `dq_<joint>`, `ddq_<joint>`, `tau_<joint>`.
 //!
 //! Numbers are written in their shortest form that parses back to the same `f64` (Rust's
 //! `{}` or `{:e}`, both exact): plain decimals from 1e-4 to 1e16 (`0.001`, `409.5629`),
@@ -18,7 +20,7 @@ use std::io::Write;
 use std::path::Path;
 
 /// The fixed columns, before the joint columns.
-pub const FIXED_COLUMNS: [&str; 26] = [
+pub const FIXED_COLUMNS: [&str; 38] = [
     "t",
     "step",
     "stance",
@@ -45,6 +47,18 @@ pub const FIXED_COLUMNS: [&str; 26] = [
     "mx",
     "my",
     "mz",
+    "left_fx",
+    "left_fy",
+    "left_fz",
+    "left_mx",
+    "left_my",
+    "left_mz",
+    "right_fx",
+    "right_fy",
+    "right_fz",
+    "right_mx",
+    "right_my",
+    "right_mz",
 ];
 
 /// The joint-column prefixes, in column order.
@@ -97,6 +111,7 @@ fn write_row(s: &Sample, w: &mut impl Write) -> std::io::Result<()> {
     write!(w, ",{},{}", s.step, s.stance.name())?;
     let sole = [s.sole.x, s.sole.y, s.sole.yaw];
     let wrench = s.wrench.to_array();
+    let (left, right) = (s.foot_wrenches.left.to_array(), s.foot_wrenches.right.to_array());
     let fixed = sole
         .iter()
         .chain(&s.base_position)
@@ -104,7 +119,9 @@ fn write_row(s: &Sample, w: &mut impl Write) -> std::io::Result<()> {
         .chain(&s.com)
         .chain(&s.zmp)
         .chain(&s.zmp_desired)
-        .chain(&wrench);
+        .chain(&wrench)
+        .chain(&left)
+        .chain(&right);
     for &x in fixed.chain(&s.q).chain(&s.dq).chain(&s.ddq).chain(&s.tau) {
         w.write_all(b",")?;
         write_number(w, x)?;

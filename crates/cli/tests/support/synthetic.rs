@@ -10,8 +10,8 @@
 
 use egait_gait::problem::{Phase, ReducedModel, SearchMethod};
 use egait_gait::{
-    CoMState, Feasibility, Footprint, GaitResult, GroundPose, ImpactCheck, JointSide, PeriodicReport, Pose,
-    RobotSetup, Sample, Side, Stance, WalkingRobot, Wrench,
+    CoMState, Feasibility, FootWrenches, Footprint, GaitResult, GroundPose, ImpactCheck, JointSide,
+    PeriodicReport, Pose, RobotSetup, Sample, Side, Stance, WalkingRobot, Wrench,
 };
 use egait_rbd::spatial::rotation::{from_rpy, to_quaternion};
 use egait_rbd::{Data, Model, Rooting, center_of_mass, forward_kinematics, frame_pose, rnea};
@@ -210,6 +210,7 @@ pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
                 zmp,
                 zmp_desired,
                 wrench,
+                foot_wrenches: FootWrenches::single(stance, wrench),
                 q,
                 dq,
                 ddq,
