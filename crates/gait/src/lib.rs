@@ -50,6 +50,7 @@
 
 pub mod exchange;
 pub mod feasibility;
+pub mod footsteps;
 mod guess;
 pub mod plan;
 pub mod problem;
