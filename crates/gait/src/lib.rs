@@ -1,7 +1,8 @@
 //! Periodic walking gaits with the essential model: support exchange (the left/right
 //! relabeling E of eq. 3 and the rigid impact map of eq. 4), the step map, the periodic-orbit
-//! search and contact feasibility, all taking a typed [`problem::GaitProblem`]; and, behind
-//! the default feature `spec`, the RON gait spec that describes one.
+//! search and contact feasibility, all taking a typed [`problem::GaitProblem`]; footstep
+//! plans from standing to standing ([`footsteps`]); and, behind the default feature `spec`,
+//! the RON gait spec that describes one.
 //!
 //! A periodic gait in code: the paper's Case I on the embedded ROMEO, four steps sampled on
 //! the complete model.
