@@ -218,7 +218,7 @@ pub enum SetupNote {
 
 /// What a gait spec needs about a robot, found at its zero pose.
 #[derive(Clone, Debug)]
-pub struct RobotSetup {
+pub struct RobotAnalysis {
     /// The URDF's root link.
     pub root_link: String,
     /// The pelvis: the link where the legs meet (the heaviest link of that body).
@@ -248,7 +248,21 @@ pub struct RobotSetup {
     pub notes: Vec<SetupNote>,
 }
 
-impl RobotSetup {
+impl RobotAnalysis {
+    /// The set-up it proposes, for [`crate::robot::WalkingRobot::new`]: its pelvis and soles,
+    /// standard gravity, the mirror pairs found by geometry.
+    #[must_use]
+    pub fn robot_setup(&self) -> crate::robot::RobotSetup {
+        let sole = |s: &Sole| match s.offset {
+            None => crate::robot::SoleFrame::Frame(s.link.clone()),
+            Some(v) => crate::robot::SoleFrame::Offset { link: s.link.clone(), xyz: [v.x(), v.y(), v.z()] },
+        };
+        crate::robot::RobotSetup {
+            mirror_pairs: self.geometric_pairs(),
+            ..crate::robot::RobotSetup::new(&self.pelvis, sole(&self.soles.left), sole(&self.soles.right))
+        }
+    }
+
     /// The pairs the names did not give, for the spec's `mirror_pairs` (each once, left
     /// joint first when the names or the side tell).
     pub fn geometric_pairs(&self) -> Vec<(String, String)> {
@@ -701,7 +715,7 @@ fn held_joints(model: &Model, mirror: &Mirror, legs: &Sides<LegChain>) -> Vec<He
 }
 
 /// Analyses `robot` at its zero pose for walking (see the module docs).
-pub fn analyse(robot: &UrdfRobot) -> Result<RobotSetup, SetupError> {
+pub fn analyse(robot: &UrdfRobot) -> Result<RobotAnalysis, SetupError> {
     let zp = ZeroPose::new(robot)?;
     let m = &zp.model;
     let mut notes = Vec::new();
@@ -792,7 +806,7 @@ pub fn analyse(robot: &UrdfRobot) -> Result<RobotSetup, SetupError> {
         .collect();
     let held_joints = held_joints(m, &mirror, &legs);
 
-    Ok(RobotSetup {
+    Ok(RobotAnalysis {
         root_link: robot.links[robot.root_link].name.clone(),
         pelvis,
         soles: Sides { left, right },

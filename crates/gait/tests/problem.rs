@@ -183,3 +183,27 @@ fn each_sample_carries_the_exact_com_velocity_and_the_swing_sole() {
         }
     }
 }
+
+#[test]
+fn a_robot_analysis_proposes_a_set_up_that_walks() {
+    // G1 has no sole frame: the analysis finds its soles under the ankle roll links' contact
+    // spheres (35 mm down), and its proposed set-up builds the walking robot directly, with
+    // the generated offset soles as frames of both stance models.
+    let path = egait_test_support::files::test_robot("g1/g1_29dof_rev_1_0.urdf");
+    let urdf = egait_rbd::urdf::UrdfRobot::from_file(&path).unwrap();
+    let setup = egait_gait::setup::analyse(&urdf).unwrap().robot_setup();
+    assert_eq!(setup.pelvis, "pelvis");
+    match &setup.left_sole {
+        egait_gait::SoleFrame::Offset { link, xyz } => {
+            assert_eq!(link, "left_ankle_roll_link");
+            assert!(
+                xyz[0].abs() < 1e-12 && xyz[1].abs() < 1e-12 && (xyz[2] + 0.035).abs() < 1e-12,
+                "{xyz:?}"
+            );
+        }
+        other => panic!("{other:?}"),
+    }
+    let robot = egait_gait::WalkingRobot::new(&urdf, &setup).unwrap();
+    assert_eq!(robot.sole_names, ["egait_left_sole", "egait_right_sole"]);
+    assert_eq!(robot.joint_sides().iter().filter(|s| s.leg).count(), 12);
+}

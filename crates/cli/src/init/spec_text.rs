@@ -3,7 +3,7 @@
 use egait_gait::setup::starter::{
     COM_HEIGHT_RATIO, DURATION_PER_TIME_CONSTANT, LENGTH_PER_LEG, SWING_PER_LEG, StarterGait,
 };
-use egait_gait::setup::{PolygonSource, RobotSetup, Sole, SoleSource};
+use egait_gait::setup::{PolygonSource, RobotAnalysis, Sole, SoleSource};
 use std::fmt::Write;
 
 /// Gravity of the starter spec \[m/s^2\] (the spec's default).
@@ -68,7 +68,7 @@ pub enum UrdfPath {
 /// URDF was read from. Free text from the URDF (its name, `origin`) is put in comments
 /// with its control characters replaced by `?`.
 pub fn render(
-    setup: &RobotSetup,
+    setup: &RobotAnalysis,
     gait: &StarterGait,
     robot_name: &str,
     dof: usize,

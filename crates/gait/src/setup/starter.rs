@@ -2,7 +2,7 @@
 //! chosen so that the periodic search converges without edits on robots from 1 m (iCub) to
 //! 1.7 m (Talos) tall. Each figure says why it is what it is.
 
-use super::{RobotSetup, SetupError};
+use super::{RobotAnalysis, SetupError};
 
 /// The CoM height of the starter gait, as a fraction of the straight-leg CoM height: the
 /// knees stay bent (a straight knee is a singular IK), with room for the stance leg to reach
@@ -42,7 +42,7 @@ fn round_to(v: f64, step: f64) -> f64 {
 /// The starter gait of `setup` for gravity `g` \[m/s^2\]; refused when the straight-leg
 /// CoM height is not a positive finite number (a robot upside down or below its soles at
 /// the zero pose): no CoM height can be scaled from it.
-pub fn starter_gait(setup: &RobotSetup, g: f64) -> Result<StarterGait, SetupError> {
+pub fn starter_gait(setup: &RobotAnalysis, g: f64) -> Result<StarterGait, SetupError> {
     let straight = setup.straight_leg_com_height;
     if !(straight.is_finite() && straight > 0.0) {
         return Err(SetupError::ComNotAboveSoles { height: straight });
