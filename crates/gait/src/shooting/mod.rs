@@ -23,6 +23,12 @@ mod error;
 mod layout;
 pub(crate) mod newton;
 mod periodic;
+// The sparse path waits for its user, the walk solver (issue 11); until then only its tests
+// call it.
+#[cfg(test)]
+mod pendulum_chain;
+#[cfg_attr(not(test), allow(dead_code))]
+pub(crate) mod sparse_newton;
 mod step;
 
 pub use budget::Budget;

@@ -136,7 +136,8 @@ pub(crate) enum NewtonFailure<E: std::error::Error + 'static> {
         best_residual: f64,
     },
     /// The tolerance was not reached: Newton stalled, no trial was accepted, the Jacobian
-    /// could not be evaluated, or the iterations ran out.
+    /// could not be evaluated (or, on the sparse path, factorized), or the iterations ran
+    /// out.
     #[error("residual {residual:.3e} after {iterations} iterations (tolerance {tolerance:.1e})")]
     NoConvergence {
         /// Final residual.
@@ -176,11 +177,57 @@ fn stalled(history: &[f64]) -> bool {
 /// [`TRIALS_PER_ITERATION`] trials) until the trial point can be evaluated and lowers the
 /// residual's max norm; it stops converged at `options.tolerance`, or when no trial is
 /// accepted, the Jacobian cannot be evaluated, Newton stalls ([`STALL_ITERATIONS`] gains
-/// under 10%), the iterations run out or the budget is spent.
+/// under 10%), the iterations run out or the budget is spent. The Jacobian is dense
+/// ([`Residual::jacobian`]) and the step a dense LU; `sparse_newton::solve_sparse` is the
+/// same method on a sparse Jacobian.
 pub(crate) fn solve<R: Residual>(
     problem: &mut R,
     seed: Vec<f64>,
     options: &NewtonOptions,
+) -> Result<NewtonSolution<R::Evaluation>, NewtonFailure<R::Error>> {
+    solve_with(problem, seed, options, &mut DenseStep)
+}
+
+/// How an iteration gets its Newton step `-J^-1 F` at the current point: the Jacobian's
+/// storage and its factorization, the one thing the dense and the sparse path do apart.
+pub(crate) trait StepSolver<R: Residual + ?Sized> {
+    /// The step at `unknowns` (residual `residual`, evaluation `evaluation`), or `None` when
+    /// the Jacobian cannot be factorized; `budget` is for the Jacobian to check.
+    fn step(
+        &mut self,
+        problem: &mut R,
+        unknowns: &[f64],
+        residual: &[f64],
+        evaluation: &R::Evaluation,
+        budget: &Budget,
+    ) -> Result<Option<Vec<f64>>, Interrupt<R::Error>>;
+}
+
+/// The dense path: [`Residual::jacobian`] into a dense matrix, then [`newton_step`].
+struct DenseStep;
+
+impl<R: Residual + ?Sized> StepSolver<R> for DenseStep {
+    fn step(
+        &mut self,
+        problem: &mut R,
+        unknowns: &[f64],
+        residual: &[f64],
+        evaluation: &R::Evaluation,
+        budget: &Budget,
+    ) -> Result<Option<Vec<f64>>, Interrupt<R::Error>> {
+        let n = residual.len();
+        let mut jac = Mat::<f64>::zeros(n, n);
+        problem.jacobian(unknowns, residual, evaluation, budget, &mut jac)?;
+        Ok(Some(newton_step(&jac, residual)))
+    }
+}
+
+/// [`solve`] with the Newton step from `stepper`.
+pub(crate) fn solve_with<R: Residual, S: StepSolver<R>>(
+    problem: &mut R,
+    seed: Vec<f64>,
+    options: &NewtonOptions,
+    stepper: &mut S,
 ) -> Result<NewtonSolution<R::Evaluation>, NewtonFailure<R::Error>> {
     let n = problem.n_unknowns();
     let budget = &options.budget;
@@ -208,16 +255,16 @@ pub(crate) fn solve<R: Residual>(
         if budget.is_spent() {
             return Err(out_of_time(&history));
         }
-        let mut jac = Mat::<f64>::zeros(n, n);
-        match problem.jacobian(&unknowns, &residual, &evaluation, budget, &mut jac) {
-            Ok(()) => {}
+        let step = match stepper.step(problem, &unknowns, &residual, &evaluation, budget) {
+            Ok(Some(step)) => step,
+            // The Jacobian cannot be factorized (the sparse path only): no step to try.
+            Ok(None) => break,
             Err(Interrupt::OutOfTime) => return Err(out_of_time(&history)),
             Err(Interrupt::Infeasible(e)) => {
                 last_failure = Some(e);
                 break;
             }
-        }
-        let step = newton_step(&jac, &residual);
+        };
         let mut lambda = 1.0;
         let mut accepted = false;
         for _ in 0..TRIALS_PER_ITERATION {
