@@ -16,7 +16,8 @@
 //! The parts: the unknowns' layout (`layout`), the steps (`step`: as they start and as
 //! evaluated), the cycle's residual and warm starts (`periodic`) and its structured
 //! finite-difference Jacobian (`periodic::jacobian`), a damped Newton solver independent of
-//! gaits (`newton`), the time [`Budget`], and the errors.
+//! gaits (`newton`, dense; `sparse_newton`, its sparse path for block-banded Jacobians), the
+//! time [`Budget`], and the errors.
 
 mod budget;
 mod error;

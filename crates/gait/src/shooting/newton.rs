@@ -4,6 +4,10 @@
 //! its own Jacobian (the default is plain forward differences, one residual per column); the
 //! solver does the rest: the Newton step, its halving when a trial point cannot be evaluated
 //! or does not lower the residual, the stall test, the time budget and the residual history.
+//!
+//! The Jacobian here is a dense matrix and the step a dense LU (the periodic search, whose
+//! Jacobian is small); `super::sparse_newton` runs the same iterations ([`solve_with`]) on a
+//! Jacobian with a fixed sparsity pattern and a sparse LU, for block-banded systems.
 
 use super::budget::Budget;
 use faer::Mat;

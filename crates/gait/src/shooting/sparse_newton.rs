@@ -355,9 +355,9 @@ mod tests {
             let seed = chain.seed();
             let s = solve_sparse(&mut chain, seed, &options(1e-12)).unwrap();
             // The seed, then per iteration a Jacobian of 8 residuals and one trial (every
-            // full step is accepted from this seed).
+            // full step is accepted from this seed): 28 residuals in all, whatever the size.
+            assert_eq!(s.iterations, 3, "{blocks} blocks");
             assert_eq!(chain.evaluations, 1 + (2 * STATE + 1) * s.iterations, "{blocks} blocks");
-            assert!(s.iterations <= 6, "{} iterations", s.iterations);
         }
     }
 
