@@ -16,13 +16,20 @@
 //! The parts: the unknowns' layout (`layout`), the steps (`step`: as they start and as
 //! evaluated), the cycle's residual and warm starts (`periodic`) and its structured
 //! finite-difference Jacobian (`periodic::jacobian`), a damped Newton solver independent of
-//! gaits (`newton`), the time [`Budget`], and the errors.
+//! gaits (`newton`, dense; `sparse_newton`, its sparse path for block-banded Jacobians), the
+//! time [`Budget`], and the errors.
 
 mod budget;
 mod error;
 mod layout;
 pub(crate) mod newton;
 mod periodic;
+// The sparse path waits for its user, the walk solver (issue 11); until then only its tests
+// call it.
+#[cfg(test)]
+mod pendulum_chain;
+#[cfg_attr(not(test), allow(dead_code))]
+pub(crate) mod sparse_newton;
 mod step;
 
 pub use budget::Budget;
