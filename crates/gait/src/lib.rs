@@ -48,6 +48,7 @@
 
 #![warn(missing_docs)]
 
+pub mod double_support;
 pub mod exchange;
 pub mod feasibility;
 mod guess;
