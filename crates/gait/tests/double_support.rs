@@ -474,12 +474,12 @@ fn from_force(f: &Force) -> Wrench {
 fn motion_and_wrench() -> impl Strategy<Value = (Vec<f64>, Vec<f64>, Vec<f64>, [f64; 6])> {
     let n = 31;
     (
-        prop::collection::vec(-0.6..0.6, n),
+        prop::collection::vec(-0.6..0.6_f64, n),
         prop::collection::vec(-1.5..1.5, n),
         prop::collection::vec(-5.0..5.0, n),
-        (prop::array::uniform3(-50.0..50.0), prop::array::uniform3(-15.0..15.0)),
+        (prop::array::uniform3(-50.0..50.0_f64), prop::array::uniform3(-15.0..15.0_f64)),
     )
-        .prop_map(|(q, qd, qdd, (f, m)): (Vec<f64>, Vec<f64>, Vec<f64>, ([f64; 3], [f64; 3]))| {
+        .prop_map(|(q, qd, qdd, (f, m))| {
             (q, qd, qdd, [f[0], f[1], 100.0 + f[2].abs() * 4.0, m[0], m[1], m[2]])
         })
 }

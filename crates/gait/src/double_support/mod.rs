@@ -10,6 +10,15 @@
 //! transfer is continuous. [`TwoFeetDynamics`] gives the joint torques of a model rooted at
 //! one sole when the other foot carries its share.
 //!
+//! Accuracy: the sum is exact to rounding (the leading foot's wrench is the total minus the
+//! trailing foot's), and so are the constraints (the solver works with [`WORKING_MARGIN`]
+//! and [`WORKING_FRICTION_FACTOR`] to spare, then the lighter foot's wrench is projected
+//! exactly onto its constraints). Optimality is the solver's: clarabel's tolerances are 1e-11
+//! of the scaled cost, which puts each foot's load within a few 1e-6 of the total of the
+//! least-squares optimum (the worst case is a nearly unloaded foot, at the apex of its
+//! friction cone); a share of exactly 0 or 1 is exact. One split takes about 75 us (`cargo bench -p egait-gait --bench
+//! double_support`).
+//!
 //! ```
 //! use egait_gait::double_support::{DoubleSupport, WrenchSplitter, wrench_to_reference};
 //! use egait_gait::problem::Contact;

@@ -129,6 +129,8 @@ impl SplitQp {
         self.solver.solve();
         let solution = &self.solver.solution;
         match solution.status {
+            // A reduced-accuracy solution is taken too: the caller makes it exact and checks
+            // every constraint, and refuses it if that fails.
             SolverStatus::Solved | SolverStatus::AlmostSolved => Ok(std::array::from_fn(|k| solution.x[k])),
             status => Err(Unsolved::Stopped(status, solution.iterations)),
         }
