@@ -102,7 +102,6 @@ impl SplitQp {
             .verbose(false)
             // Data updates need the problem as given.
             .presolve_enable(false)
-            .input_sparse_dropzeros(false)
             .tol_feas(1e-11)
             .tol_gap_abs(1e-11)
             .tol_gap_rel(1e-11)
@@ -110,8 +109,8 @@ impl SplitQp {
             .build()
             .map_err(|e| SplitError::Setup(e.to_string()))?;
         let (q, b) = (vec![0.0; 6], vec![0.0; a_rows.len()]);
-        let solver = DefaultSolver::new(&upper_csc(&metric), &q, &dense_csc(&a_rows), &b, &cones, settings)
-            .map_err(|e| SplitError::Setup(e.to_string()))?;
+        // Its dimension checks are assertions: the data are built here to the cones' sizes.
+        let solver = DefaultSolver::new(&upper_csc(&metric), &q, &dense_csc(&a_rows), &b, &cones, settings);
         Ok(SplitQp { solver, metric, leading_rows, q, b })
     }
 
