@@ -16,7 +16,7 @@
 //! exactly onto its constraints). Optimality is the solver's: clarabel's tolerances are 1e-11
 //! of the scaled cost, which puts each foot's load within a few 1e-6 of the total of the
 //! least-squares optimum (the worst case is a nearly unloaded foot, at the apex of its
-//! friction cone); a share of exactly 0 or 1 is exact. One split takes about 75 us (`cargo bench -p egait-gait --bench
+//! friction cone); a share of exactly 0 or 1 is exact. One split takes about 60 us (`cargo bench -p egait-gait --bench
 //! double_support`).
 //!
 //! ```
