@@ -49,6 +49,7 @@
 
 #![warn(missing_docs)]
 
+pub mod double_support;
 pub mod exchange;
 pub mod feasibility;
 pub mod footsteps;
