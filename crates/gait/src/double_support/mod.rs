@@ -16,8 +16,8 @@
 //! exactly onto its constraints). Optimality is the solver's: clarabel's tolerances are 1e-11
 //! of the scaled cost, which puts each foot's load within a few 1e-6 of the total of the
 //! least-squares optimum (the worst case is a nearly unloaded foot, at the apex of its
-//! friction cone); a share of exactly 0 or 1 is exact. One split takes about 60 us (`cargo bench -p egait-gait --bench
-//! double_support`).
+//! friction cone); a share of exactly 0 or 1 is exact. One split takes about 60 us
+//! (`cargo bench -p egait-gait --bench double_support`).
 //!
 //! ```
 //! use egait_gait::double_support::{DoubleSupport, WrenchSplitter, wrench_to_reference};
@@ -57,7 +57,7 @@ pub mod cost;
 mod error;
 mod foot;
 mod planar;
-pub mod polygon;
+mod polygon;
 mod qp;
 mod split;
 mod torques;
