@@ -8,7 +8,7 @@
 //! Run: `cargo bench -p egait-gait -- --warm-up-time 1 --measurement-time 10`.
 
 use criterion::{Criterion, SamplingMode, criterion_group, criterion_main};
-use egait_gait::problem::{GaitProblem, JointTarget, Step};
+use egait_gait::problem::{GaitProblem, paper};
 use egait_gait::robot::{RobotSetup, WalkingRobot};
 use egait_gait::search::find_orbit;
 use egait_rbd::urdf::UrdfRobot;
@@ -16,18 +16,7 @@ use std::hint::black_box;
 
 /// The paper's Case I (section 6.1, Tables 1-2), built in code.
 fn case1(robot: WalkingRobot) -> GaitProblem {
-    let mut step = Step::new(0.3, 0.15, 0.5, 0.65, 0.05);
-    for (joint, q) in [
-        ("RShoulderPitch", 1.7),
-        ("RShoulderYaw", 0.2),
-        ("RElbowYaw", 0.05),
-        ("LShoulderPitch", 1.7),
-        ("LShoulderYaw", -0.2),
-        ("LElbowYaw", -0.05),
-    ] {
-        step = step.with_joint(joint, JointTarget::Constant(q));
-    }
-    GaitProblem::builder(robot).step(step).build().expect("Case I is a valid problem")
+    GaitProblem::builder(robot).step(paper::case1_step()).build().expect("Case I is a valid problem")
 }
 
 fn benches(c: &mut Criterion) {

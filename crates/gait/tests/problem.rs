@@ -10,7 +10,7 @@ use common::case1_robot;
 use egait_gait::Side;
 use egait_gait::problem::{
     Contact, DesiredZmp, GaitProblem, Inconsistency, JointTarget, Phase, PolygonDefect, ProblemError,
-    ReducedModel, SearchMethod, Step,
+    ReducedModel, SearchMethod, Step, paper,
 };
 use egait_gait::result::GaitResult;
 use egait_gait::run::generate;
@@ -19,18 +19,7 @@ use std::sync::OnceLock;
 
 /// The paper's Case I step (Tables 1-2) in code.
 fn case1_step() -> Step {
-    let mut step = Step::new(0.3, 0.15, 0.5, 0.65, 0.05);
-    for (joint, q) in [
-        ("RShoulderPitch", 1.7),
-        ("RShoulderYaw", 0.2),
-        ("RElbowYaw", 0.05),
-        ("LShoulderPitch", 1.7),
-        ("LShoulderYaw", -0.2),
-        ("LElbowYaw", -0.05),
-    ] {
-        step = step.with_joint(joint, JointTarget::Constant(q));
-    }
-    step
+    paper::case1_step()
 }
 
 /// Case I built in code and generated once.
@@ -56,8 +45,7 @@ fn case1_in_code_is_the_shipped_spec_to_the_last_bit() {
     assert_eq!(in_code.periodic.method, SearchMethod::MirrorThenTwoStep);
     assert_eq!((in_code.model, in_code.phase), (ReducedModel::Essential, Phase::Time));
     // The paper's x-* (section 6.1), within the 1% this URDF allows (DESIGN.md).
-    let paper = [0.147532, 0.075440, 0.663698, 0.189616];
-    for (got, want) in in_code.periodic.end_state.to_array().iter().zip(paper) {
+    for (got, want) in in_code.periodic.end_state.to_array().iter().zip(paper::CASE1_END_STATE) {
         assert!((got - want).abs() <= 0.01 * want, "x-* {:?}", in_code.periodic.end_state);
     }
 }

@@ -25,6 +25,7 @@
 mod builder;
 mod check;
 mod options;
+pub mod paper;
 mod step;
 
 pub use builder::{GaitProblem, GaitProblemBuilder};
