@@ -184,7 +184,9 @@ pub struct Sample {
     pub ddq: Vec<f64>,
     /// Joint torques (RNEA).
     pub tau: Vec<f64>,
-    /// World positions of every body frame origin (for stick-figure drawing), body order.
+    /// World positions of every body frame origin (for stick-figure drawing), in the body
+    /// order of [`GaitResult::body_names`] (the left stance's tree) whatever foot the sample
+    /// stands on.
     pub body_positions: Vec<[f64; 3]>,
 }
 
@@ -286,7 +288,8 @@ pub struct GaitResult {
     pub body_parents: Vec<usize>,
     /// Side and role of each joint, URDF order.
     pub joint_sides: Vec<JointSide>,
-    /// Side of each body (the side of the joint that moves it; the root body is central).
+    /// Side of each body (the side of the joint that moves it; body 0, the left stance's root,
+    /// is the left foot).
     pub body_sides: Vec<Side>,
     /// Robot mass \[kg\].
     pub mass: f64,

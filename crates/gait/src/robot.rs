@@ -91,6 +91,36 @@ pub struct StanceModel {
     /// Robot with a free-flyer root at this stance's sole: the landing model of the impact
     /// that starts this stance.
     pub landing: Model,
+    /// Where each body of the left stance's tree is in this stance's model, so that every
+    /// sample reports its body positions in one order whatever foot it stands on.
+    pub(crate) canonical_bodies: Vec<BodyPoint>,
+}
+
+/// A point of the canonical (left-stance) body order in one stance's model.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum BodyPoint {
+    /// The origin of this body: the frame of the joint that moves it, the same physical
+    /// point in every rooting.
+    Body(usize),
+    /// The origin of this frame (the left sole: the left stance's root body).
+    Frame(egait_rbd::FrameId),
+}
+
+/// The canonical body order (the left stance's tree) in `model`: each moving body by the
+/// joint that moves it, the left stance's root body by the left sole frame.
+fn canonical_bodies(left: &Model, model: &Model, left_sole: &str) -> Result<Vec<BodyPoint>, RbdError> {
+    let mut body_of_joint = vec![usize::MAX; model.nq()];
+    for (b, &j) in model.body_q_indices().iter().enumerate() {
+        if j != usize::MAX {
+            body_of_joint[j] = b;
+        }
+    }
+    let sole = model.frame_id(left_sole)?;
+    Ok(left
+        .body_q_indices()
+        .iter()
+        .map(|&j| if j == usize::MAX { BodyPoint::Frame(sole) } else { BodyPoint::Body(body_of_joint[j]) })
+        .collect())
 }
 
 impl StanceModel {
@@ -191,14 +221,18 @@ impl WalkingRobot {
             let fixed = rooted(sole, Rooting::fixed)?;
             let landing = rooted(sole, Rooting::free_flyer)?;
             let task = Arc::new(TaskModel::new(&fixed, &setup.pelvis, swing.name())?);
-            Ok(StanceModel { stance, task, landing })
+            Ok(StanceModel { stance, task, landing, canonical_bodies: Vec::new() })
         };
-        let left = stance(Stance::Left, &left_sole, &right_sole)?;
+        let mut left = stance(Stance::Left, &left_sole, &right_sole)?;
+        let mut right = stance(Stance::Right, &right_sole, &left_sole)?;
+        let left_task = Arc::clone(&left.task);
+        left.canonical_bodies = canonical_bodies(left_task.model(), left_task.model(), left_sole.name())?;
+        right.canonical_bodies = canonical_bodies(left_task.model(), right.task.model(), left_sole.name())?;
         let mirror = Mirror::from_urdf(robot, &setup.mirror_pairs)?;
         let sides = joint_sides(&left.task, &mirror);
         Ok(WalkingRobot {
             left,
-            right: stance(Stance::Right, &right_sole, &left_sole)?,
+            right,
             mirror,
             sole_names: [left_sole.name().to_owned(), right_sole.name().to_owned()],
             name: robot.name.clone(),

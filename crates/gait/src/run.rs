@@ -162,7 +162,8 @@ pub fn generate(problem: &GaitProblem) -> Result<GaitResult, GaitError> {
     let joint_sides = robot.joint_sides().to_vec();
     let body_sides = (0..model.n_bodies())
         .map(|b| match model.body_q_indices()[b] {
-            usize::MAX => Side::Centre,
+            // The left stance's root body: the left foot.
+            usize::MAX => Side::Left,
             j => joint_sides[j].side,
         })
         .collect();

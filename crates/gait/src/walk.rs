@@ -4,7 +4,7 @@
 
 use crate::feasibility::FeasibilityAccumulator;
 use crate::result::{CoMState, FootWrenches, Footprint, GroundPose, Pose, Sample, Stance, Wrench};
-use crate::robot::WalkingRobot;
+use crate::robot::{BodyPoint, WalkingRobot};
 use crate::shooting::{EvaluatedStep, Infeasible};
 use egait_essential::lip::{LipParameters, lip_closed_form};
 use egait_essential::{EssentialData, EssentialError, essential_rhs, joint_accelerations_from_theta};
@@ -120,7 +120,17 @@ pub fn sample_walk(
             sole,
             polygon: polygon.iter().map(|&p| sole.to_world(p)).collect(),
         });
-        let placed = PlacedStep { index, step, source: &sampling.sources[k], stance, sole, polygon, t_start };
+        let canonical_bodies = &robot.stance(stance).canonical_bodies;
+        let placed = PlacedStep {
+            index,
+            step,
+            source: &sampling.sources[k],
+            stance,
+            sole,
+            polygon,
+            t_start,
+            canonical_bodies,
+        };
         sole = sample_step(&placed, sampling, &mut feasibility, &mut samples)?;
         t_start += step.duration;
     }
@@ -142,6 +152,8 @@ struct PlacedStep<'a> {
     polygon: Vec<[f64; 2]>,
     /// Time of its start in the walk \[s\].
     t_start: f64,
+    /// The canonical body order in this step's model.
+    canonical_bodies: &'a [BodyPoint],
 }
 
 /// Samples one step into `samples` (feasibility figures added); returns where the swing sole
@@ -283,7 +295,14 @@ fn complete_model_sample(
         dq: data.qd.clone(),
         ddq: data.qdd.clone(),
         tau,
-        body_positions: rbd.o_m_i.iter().map(|x| to_world(x.trans)).collect(),
+        body_positions: placed
+            .canonical_bodies
+            .iter()
+            .map(|point| match *point {
+                BodyPoint::Body(b) => to_world(rbd.o_m_i[b].trans),
+                BodyPoint::Frame(f) => to_world(frame_pose(rbd_model, rbd, f).trans),
+            })
+            .collect(),
     };
     Ok((sample, swing))
 }

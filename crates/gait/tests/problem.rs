@@ -126,9 +126,44 @@ fn joint_sides_come_from_the_task_and_the_mirror() {
     let twin = gait.joint_names[side("LHipPitch").twin].as_str();
     assert_eq!(twin, "RHipPitch");
     assert_eq!(gait.joint_sides.iter().filter(|s| s.leg).count(), 12);
-    // Each body is on the side of the joint that moves it; the root body is central.
-    assert_eq!(gait.body_sides[0], Side::Centre);
+    // Each body is on the side of the joint that moves it; body 0 (the left stance's root)
+    // is the left foot.
+    assert_eq!(gait.body_sides[0], Side::Left);
     assert_eq!(gait.body_sides.len(), gait.body_names.len());
+    // In every sample, on either foot, the body positions are in that one order: the distance
+    // from each body's origin to its parent's (two points of one rigid body) never changes.
+    let s = &gait.samples;
+    let dist = |k: usize, b: usize| {
+        let (p, q) = (s[k].body_positions[b], s[k].body_positions[gait.body_parents[b]]);
+        ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
+    };
+    assert!(
+        s.iter().any(|x| x.stance == egait_gait::Stance::Left)
+            && s.iter().any(|x| x.stance == egait_gait::Stance::Right)
+    );
+    let mut worst: f64 = 0.0;
+    for k in 0..s.len() {
+        for b in 1..gait.body_names.len() {
+            worst = worst.max((dist(k, b) - dist(0, b)).abs());
+        }
+    }
+    assert!(worst < 1e-12, "a link changes length by {worst:e} m between samples");
+    // Body 0 is the left sole in every sample: standing on it, it is the stance sole on the
+    // ground; standing on the right foot, it is the swing sole, whose pose each sample also
+    // reports from the swing-sole frame.
+    for x in s {
+        let p = x.body_positions[0];
+        let want = match x.stance {
+            egait_gait::Stance::Left => [x.sole.x, x.sole.y, 0.0],
+            egait_gait::Stance::Right => x.swing_sole.position,
+        };
+        let e = (0..3).map(|c| (p[c] - want[c]).abs()).fold(0.0, f64::max);
+        assert!(e < 1e-12, "t {}: body 0 at {p:?}, the left sole at {want:?}", x.t);
+    }
+    // Bodies entered through a link of one side are on that side.
+    let body = |name: &str| gait.body_sides[gait.body_names.iter().position(|n| n == name).unwrap()];
+    assert_eq!((body("RKneePitchLink"), body("LShoulderPitchLink")), (Side::Right, Side::Left));
+    assert_eq!(body("NeckYawLink"), Side::Centre);
 }
 
 #[test]
@@ -194,4 +229,30 @@ fn a_robot_analysis_proposes_a_set_up_that_walks() {
     let robot = egait_gait::WalkingRobot::new(&urdf, &setup).unwrap();
     assert_eq!(robot.sole_names, ["egait_left_sole", "egait_right_sole"]);
     assert_eq!(robot.joint_sides().iter().filter(|s| s.leg).count(), 12);
+}
+
+#[test]
+fn the_builder_refuses_what_would_not_fit_in_memory_and_joints_given_twice() {
+    // 10 000 steps of 0.5 s at 1 ms are 5 010 000 samples, some 11 GB: refused before any
+    // search, as the spec refuses them, with the cap for this robot (200 000 on ROMEO).
+    let robot = case1_robot();
+    let sampling = egait_gait::problem::Sampling { period: 1e-3, steps: 10_000 };
+    let err = GaitProblem::builder(robot.clone()).step(case1_step()).sampling(sampling).build().unwrap_err();
+    assert_eq!(
+        err,
+        ProblemError::TooManySamples { samples: 5_010_000, steps: 10_000, period: 1e-3, max: 200_000 }
+    );
+    // A period of 1 ns on one step is refused the same way.
+    let tiny = egait_gait::problem::Sampling { period: 1e-9, steps: 1 };
+    assert!(matches!(
+        GaitProblem::builder(robot.clone()).step(case1_step()).sampling(tiny).build(),
+        Err(ProblemError::TooManySamples { .. })
+    ));
+    let twice = case1_step().with_joint("TrunkYaw", JointTarget::Constant(0.1));
+    let mut twice = twice;
+    twice.upper_body.push(("TrunkYaw".into(), JointTarget::Constant(0.2)));
+    assert_eq!(
+        GaitProblem::builder(robot.clone()).step(twice).build().unwrap_err(),
+        ProblemError::DuplicateJoint { step: 0, name: "TrunkYaw".into() }
+    );
 }

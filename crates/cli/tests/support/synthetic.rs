@@ -224,7 +224,7 @@ pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
         joints: r.joint_sides.clone(),
         bodies: (0..r.canonical.n_bodies())
             .map(|b| match r.canonical.body_q_indices()[b] {
-                usize::MAX => Side::Centre,
+                usize::MAX => Side::Left,
                 j => r.joint_sides[j].side,
             })
             .collect(),

@@ -4,6 +4,7 @@
 //! first (`spec::validate`), with the polygon rules shared from here.
 
 use super::builder::GaitProblem;
+use super::cost::{max_samples, sample_count};
 use super::options::{Phase, ReducedModel, SymmetryMethod};
 use super::step::{JointTarget, Step, SwingShape};
 
@@ -52,6 +53,28 @@ pub enum ProblemError {
         name: String,
         /// The robot's joints.
         available: Vec<String>,
+    },
+    /// Sampling the gait would hold more samples than a run may.
+    #[error(
+        "{samples} samples ({steps} output steps at {period} s) exceed the {max} a run of this robot may hold (its memory cap); lower `sampling.steps` or raise `sampling.period`"
+    )]
+    TooManySamples {
+        /// Samples asked for.
+        samples: usize,
+        /// Output steps.
+        steps: usize,
+        /// Sample period \[s\].
+        period: f64,
+        /// The cap for this robot.
+        max: usize,
+    },
+    /// A step gives the same joint two targets.
+    #[error("`steps[{step}].upper_body`: `{name}` is given twice")]
+    DuplicateJoint {
+        /// The step.
+        step: usize,
+        /// The joint.
+        name: String,
     },
     /// An upper-body target names a leg joint (the legs follow from the task coordinates).
     #[error(
@@ -206,7 +229,10 @@ fn check_step(i: usize, step: &Step) -> Result<(), ProblemError> {
 fn check_names(i: usize, step: &Step, problem: &GaitProblem) -> Result<(), ProblemError> {
     let task = &problem.robot.left.task;
     let model = task.model();
-    for (name, _) in &step.upper_body {
+    for (k, (name, _)) in step.upper_body.iter().enumerate() {
+        if step.upper_body[..k].iter().any(|(n, _)| n == name) {
+            return Err(ProblemError::DuplicateJoint { step: i, name: name.clone() });
+        }
         let Ok(j) = model.joint_index(name) else {
             return Err(ProblemError::UnknownJoint {
                 step: i,
@@ -270,6 +296,13 @@ pub(super) fn check_problem(problem: &GaitProblem) -> Result<(), ProblemError> {
             min: 1,
             max: MAX_OUTPUT_STEPS,
         });
+    }
+    let model = problem.robot.left.task.model();
+    let durations: Vec<f64> = problem.steps.iter().map(|s| s.duration).collect();
+    let samples = sample_count(&durations, s.period, s.steps);
+    let max = max_samples(model.nq(), model.n_bodies());
+    if samples > max {
+        return Err(ProblemError::TooManySamples { samples, steps: s.steps, period: s.period, max });
     }
     let o = &problem.solver;
     number(|| "solver.rtol".into(), o.rtol, Positive)?;

@@ -24,12 +24,14 @@
 
 mod builder;
 mod check;
+pub(crate) mod cost;
 mod options;
 pub mod paper;
 mod step;
 
 pub use builder::{GaitProblem, GaitProblemBuilder};
 pub use check::{Inconsistency, MAX_OUTPUT_STEPS, MAX_SEGMENTS, PolygonDefect, ProblemError, polygon_defect};
+pub use cost::{MAX_SAMPLE_MEMORY, MAX_SAMPLES};
 pub use options::{
     Contact, Enforce, ImpactModel, Phase, ReducedModel, Sampling, SearchMethod, SolverOptions, SymmetryMethod,
 };

@@ -6,20 +6,14 @@ use super::error::SpecError;
 use super::structure::RobotFacts;
 use super::types::GaitSpec;
 use super::validate::{Check, num};
-use crate::result::Sample;
-
-/// Most samples a run may hold (all output steps together): about 0.45 GB on ROMEO.
-pub const MAX_SAMPLES: usize = 200_000;
-/// Most memory the samples of a run may take, for robots with many joints \[bytes\].
-pub const MAX_SAMPLE_MEMORY: f64 = 1e9;
+pub use crate::problem::cost::{MAX_SAMPLE_MEMORY, MAX_SAMPLES};
+use crate::problem::cost::{max_samples, per_sample_bytes, sample_count, step_samples};
 /// CSV columns besides the four per joint (DESIGN.md: t, step, stance, sole 3, base 7, CoM 3,
 /// ZMP 4, wrench 6, each foot's wrench 12).
 pub const CSV_FIXED_COLUMNS: usize = 38;
 /// Bytes a CSV number takes, comma included: 12 on Case I (a still upper body writes many
 /// zeros), 20 on Case III (every joint moves); the estimate takes the larger.
 pub const CSV_BYTES_PER_NUMBER: f64 = 20.0;
-/// The allocator's bookkeeping for each of a sample's five vectors \[bytes\].
-const ALLOCATION_OVERHEAD: usize = 16;
 
 /// What a run will write and hold.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -36,12 +30,6 @@ pub struct OutputEstimate {
     pub max_samples: usize,
 }
 
-/// Samples of one step: both ends included, as the sampler takes them.
-fn step_samples(duration: f64, period: f64) -> usize {
-    let m = (duration / period).round();
-    if m.is_finite() && m < 1e15 { m.max(1.0) as usize + 1 } else { usize::MAX / 4 }
-}
-
 /// The estimate for `spec` on a robot with `joints` moving joints and `bodies` bodies.
 ///
 /// ```
@@ -54,17 +42,11 @@ fn step_samples(duration: f64, period: f64) -> usize {
 /// # Ok::<(), egait_gait::spec::SpecError>(())
 /// ```
 pub fn output_estimate(spec: &GaitSpec, joints: usize, bodies: usize) -> OutputEstimate {
-    let per_step: Vec<usize> =
-        spec.steps.iter().map(|s| step_samples(s.duration, spec.sample_period)).collect();
-    let samples = if per_step.is_empty() {
-        0
-    } else {
-        (0..spec.output_steps.min(1 << 20))
-            .fold(0usize, |n, i| n.saturating_add(per_step[i % per_step.len()]))
-    };
+    let durations: Vec<f64> = spec.steps.iter().map(|s| s.duration).collect();
+    let samples = sample_count(&durations, spec.sample_period, spec.output_steps);
     let per_sample = per_sample_bytes(joints, bodies);
     let csv_columns = CSV_FIXED_COLUMNS + 4 * joints;
-    let max_samples = MAX_SAMPLES.min((MAX_SAMPLE_MEMORY / per_sample) as usize).max(1);
+    let max_samples = max_samples(joints, bodies);
     OutputEstimate {
         samples,
         memory_bytes: samples as f64 * per_sample,
@@ -72,12 +54,6 @@ pub fn output_estimate(spec: &GaitSpec, joints: usize, bodies: usize) -> OutputE
         csv_bytes: samples as f64 * csv_columns as f64 * CSV_BYTES_PER_NUMBER,
         max_samples,
     }
-}
-
-/// A sample in memory: the struct, q, dq, ddq and tau, one position per body, and the
-/// allocator's share (2.3 KB on ROMEO; a run measured 2.2 KB a sample).
-fn per_sample_bytes(joints: usize, bodies: usize) -> f64 {
-    (std::mem::size_of::<Sample>() + 4 * 8 * joints + 24 * bodies + 5 * ALLOCATION_OVERHEAD) as f64
 }
 
 /// `1.5 MB`, `12.0 GB`.
