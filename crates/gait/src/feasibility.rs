@@ -1,33 +1,9 @@
 //! Contact feasibility over a gait: the ZMP inside the sole polygon, unilateral contact and
 //! friction, the swing sole above the ground, joint and torque limits.
 
+use crate::polygon::depth_or_gap;
 use crate::result::{Feasibility, ImpactCheck};
 use egait_rbd::position_limit_excess;
-
-/// Signed distance from `p` to the boundary of the convex counter-clockwise polygon `poly`:
-/// positive inside, negative outside.
-pub fn signed_distance_inside(poly: &[[f64; 2]], p: [f64; 2]) -> f64 {
-    let n = poly.len();
-    let mut inside = f64::INFINITY;
-    let mut outside: f64 = 0.0;
-    let mut is_outside = false;
-    for i in 0..n {
-        let (a, b) = (poly[i], poly[(i + 1) % n]);
-        let (ex, ey) = (b[0] - a[0], b[1] - a[1]);
-        let len = ex.hypot(ey);
-        // Distance to the edge's supporting line, positive on the inner (left) side.
-        let d = (ex * (p[1] - a[1]) - ey * (p[0] - a[0])) / len;
-        inside = inside.min(d);
-        if d < 0.0 {
-            is_outside = true;
-            // Distance to the segment itself.
-            let t = (((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / (len * len)).clamp(0.0, 1.0);
-            let (cx, cy) = (a[0] + t * ex - p[0], a[1] + t * ey - p[1]);
-            outside = outside.max(cx.hypot(cy));
-        }
-    }
-    if is_outside { -outside } else { inside }
-}
 
 /// Accumulates the feasibility figures sample by sample.
 #[derive(Clone, Debug)]
@@ -89,7 +65,7 @@ impl FeasibilityAccumulator {
     ) {
         let f = &mut self.figures;
         f.zmp_max_error = f.zmp_max_error.max((zmp[0] - zmp_desired[0]).hypot(zmp[1] - zmp_desired[1]));
-        f.zmp_min_margin = f.zmp_min_margin.min(signed_distance_inside(polygon, zmp) - self.margin);
+        f.zmp_min_margin = f.zmp_min_margin.min(depth_or_gap(polygon, zmp) - self.margin);
         f.fz_min = f.fz_min.min(wrench[2]);
         let ratio = if wrench[2] > 0.0 { wrench[0].hypot(wrench[1]) / wrench[2] } else { f64::INFINITY };
         f.friction_ratio_max = f.friction_ratio_max.max(ratio);
@@ -128,19 +104,5 @@ impl FeasibilityAccumulator {
             }
         }
         self.figures
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn signed_distance_of_a_rectangle() {
-        let r = [[-1.0, -0.5], [2.0, -0.5], [2.0, 0.5], [-1.0, 0.5]];
-        assert!((signed_distance_inside(&r, [0.0, 0.0]) - 0.5).abs() < 1e-15);
-        assert!((signed_distance_inside(&r, [0.0, 0.75]) + 0.25).abs() < 1e-15);
-        // Outside past a corner: Euclidean distance to the corner.
-        assert!((signed_distance_inside(&r, [3.0, 1.5]) + 2f64.sqrt()).abs() < 1e-15);
     }
 }

@@ -55,6 +55,7 @@ pub mod feasibility;
 pub mod footsteps;
 mod guess;
 pub mod plan;
+mod polygon;
 pub mod problem;
 pub mod result;
 pub mod robot;

@@ -23,11 +23,12 @@
 pub mod footprint;
 pub mod starter;
 
+use crate::polygon::{HullTolerance, centroid, convex_hull, edge_line_depth};
 use crate::symmetry::{Mirror, SymmetryError, mirror_name};
 use crate::tree_path;
 use egait_rbd::urdf::UrdfRobot;
 use egait_rbd::{Data, Model, RbdError, Rooting, Se3, Vec3, center_of_mass, forward_kinematics, frame_pose};
-use footprint::{CONTACT_TOLERANCE, centroid, convex_hull, inertia_box, inside_distance, shape_points};
+use footprint::{CONTACT_TOLERANCE, inertia_box, shape_points};
 
 /// Why a robot could not be analysed for walking.
 #[derive(Debug, thiserror::Error)]
@@ -452,19 +453,19 @@ fn sole_on_foot(zp: &ZeroPose, body: usize) -> Result<Sole, SetupError> {
     let (point, source) = match zp.shape_points(body) {
         Some(points) => {
             let z = points.iter().map(|p| p.z()).fold(f64::INFINITY, f64::min);
-            let touching: Vec<(f64, f64)> =
-                points.iter().filter(|p| p.z() < z + CONTACT_TOLERANCE).map(|p| (p.x(), p.y())).collect();
-            let hull = convex_hull(&touching);
+            let touching: Vec<[f64; 2]> =
+                points.iter().filter(|p| p.z() < z + CONTACT_TOLERANCE).map(|p| [p.x(), p.y()]).collect();
+            let hull = convex_hull(&touching, HullTolerance::FOOTPRINT);
             // Under the ankle when that is well inside the footprint, else its centre.
             let margin = 0.1 * hull_inradius_bound(&hull);
-            let under = if hull.len() >= 3 && inside_distance(&hull, (ankle.x(), ankle.y())) > margin {
-                (ankle.x(), ankle.y())
+            let under = if hull.len() >= 3 && edge_line_depth(&hull, [ankle.x(), ankle.y()]) > margin {
+                [ankle.x(), ankle.y()]
             } else if hull.len() >= 3 {
                 centroid(&hull)
             } else {
-                (ankle.x(), ankle.y())
+                [ankle.x(), ankle.y()]
             };
-            (Vec3::new(under.0, under.1, z), SoleSource::CollisionGeometry)
+            (Vec3::new(under[0], under[1], z), SoleSource::CollisionGeometry)
         }
         None => (Vec3::new(ankle.x(), ankle.y(), zp.guessed_bottom_z(body)), SoleSource::Guess),
     };
@@ -531,14 +532,14 @@ fn urdf_path_between(robot: &UrdfRobot, a: &str, b: &str) -> Vec<bool> {
 
 /// Half the smaller side of the hull's bounding box: a bound on its inradius, to scale a
 /// margin by.
-fn hull_inradius_bound(hull: &[(f64, f64)]) -> f64 {
+fn hull_inradius_bound(hull: &[[f64; 2]]) -> f64 {
     if hull.is_empty() {
         return 0.0;
     }
     let (mut lo, mut hi) = ((f64::INFINITY, f64::INFINITY), (f64::NEG_INFINITY, f64::NEG_INFINITY));
     for p in hull {
-        lo = (lo.0.min(p.0), lo.1.min(p.1));
-        hi = (hi.0.max(p.0), hi.1.max(p.1));
+        lo = (lo.0.min(p[0]), lo.1.min(p[1]));
+        hi = (hi.0.max(p[0]), hi.1.max(p[1]));
     }
     0.5 * (hi.0 - lo.0).min(hi.1 - lo.1)
 }
@@ -549,18 +550,19 @@ fn sole_polygon(zp: &ZeroPose, sole: &Sole, body: usize, notes: &mut Vec<SetupNo
     if let Some(points) = zp.shape_points(body) {
         let local: Vec<Vec3> = points.iter().map(|&p| to_sole.act_point(p)).collect();
         let z = local.iter().map(|p| p.z()).fold(f64::INFINITY, f64::min);
-        let touching: Vec<(f64, f64)> =
-            local.iter().filter(|p| p.z() < z + CONTACT_TOLERANCE).map(|p| (p.x(), p.y())).collect();
-        let mut hull = convex_hull(&touching);
+        let touching: Vec<[f64; 2]> =
+            local.iter().filter(|p| p.z() < z + CONTACT_TOLERANCE).map(|p| [p.x(), p.y()]).collect();
+        let mut hull = convex_hull(&touching, HullTolerance::FOOTPRINT);
         if hull.len() >= 3 {
             let size = hull_inradius_bound(&hull);
-            if inside_distance(&hull, (0.0, 0.0)) <= 0.05 * size {
+            if edge_line_depth(&hull, [0.0, 0.0]) <= 0.05 * size {
                 let r = 0.25 * size.max(0.01);
-                hull.extend([(-r, -r), (r, -r), (r, r), (-r, r)]);
-                hull = convex_hull(&hull);
+                hull.extend([[-r, -r], [r, -r], [r, r], [-r, r]]);
+                hull = convex_hull(&hull, HullTolerance::FOOTPRINT);
                 notes.push(SetupNote::PolygonGrown);
             }
-            return SolePolygon { vertices: hull, source: PolygonSource::CollisionGeometry };
+            let vertices = hull.iter().map(|&[x, y]| (x, y)).collect();
+            return SolePolygon { vertices, source: PolygonSource::CollisionGeometry };
         }
     }
     // The footprint of the foot's inertia box, made to hold the sole origin well inside; for
@@ -934,7 +936,8 @@ mod tests {
         assert_eq!(s.soles.left.offset, None);
         assert_eq!(s.pelvis, "base_link");
         assert_eq!(s.polygon.source, PolygonSource::InertiaBox);
-        assert!(inside_distance(&s.polygon.vertices, (0.0, 0.0)) > 0.01);
+        let vertices: Vec<[f64; 2]> = s.polygon.vertices.iter().map(|&(x, y)| [x, y]).collect();
+        assert!(edge_line_depth(&vertices, [0.0, 0.0]) > 0.01);
         assert!((s.straight_leg_com_height - 0.928).abs() < 2e-3, "{}", s.straight_leg_com_height);
         assert!((s.foot_separation - 0.17).abs() < 1e-9, "{}", s.foot_separation);
         assert_eq!(s.legs.right.joints[5], "leg_right_6_joint");

@@ -1,6 +1,6 @@
 //! Why a total ground wrench cannot be split between the two feet.
 
-use super::polygon::PolygonError;
+use crate::polygon::PolygonError;
 
 /// The two feet of a double support.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

@@ -5,7 +5,7 @@
 
 use super::error::{FootRole, SplitError};
 use super::planar::zmp_of;
-use super::polygon::{self, HalfPlane};
+use crate::polygon::{self, HalfPlane};
 use crate::problem::Contact;
 use crate::result::{GroundPose, Stance, Wrench};
 use crate::walk::stance_polygon;

@@ -57,14 +57,13 @@ pub mod cost;
 mod error;
 mod foot;
 mod planar;
-mod polygon;
 mod qp;
 mod split;
 mod torques;
 
+pub use crate::polygon::PolygonError;
 pub use error::{FootRole, SplitError};
 pub use foot::{SupportFoot, WORKING_FRICTION_FACTOR, WORKING_MARGIN};
 pub use planar::{wrench_from_reference, wrench_to_reference, zmp_of};
-pub use polygon::PolygonError;
 pub use split::{DoubleSupport, SplitWrenches, WrenchSplitter, distance_to_share};
 pub use torques::{TwoFeetDynamics, TwoFeetError, sole_wrench_on_body};

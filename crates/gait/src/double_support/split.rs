@@ -6,8 +6,8 @@ use super::foot::{FootCone, SupportFoot, WORKING_FRICTION_FACTOR, WORKING_MARGIN
 use super::planar::{
     pose_in, wrench_from_array, wrench_from_reference, wrench_to_reference, wrench_to_reference_matrix,
 };
-use super::polygon;
 use super::qp::{SplitQp, Unsolved};
+use crate::polygon::{self, HullTolerance};
 use crate::problem::Contact;
 use crate::result::{GroundPose, Stance, Wrench};
 use clarabel::solver::SolverStatus;
@@ -155,7 +155,7 @@ impl WrenchSplitter {
             qp: SplitQp::new(&trailing, &leading, &g)?,
             trailing,
             leading,
-            hull: polygon::convex_hull(&corners),
+            hull: polygon::convex_hull(&corners, HullTolerance::EXACT),
             margin: feet.margin,
             friction: feet.friction,
         })

@@ -6,6 +6,7 @@
 use super::builder::GaitProblem;
 use super::options::{Phase, ReducedModel, SymmetryMethod};
 use super::step::{JointTarget, Step, SwingShape};
+use crate::polygon;
 
 /// Most output steps a problem may ask for (each is sampled and kept in memory).
 pub const MAX_OUTPUT_STEPS: usize = 10_000;
@@ -116,18 +117,17 @@ pub fn polygon_defect(polygon: &[[f64; 2]]) -> Option<PolygonDefect> {
     if n < 3 {
         return Some(PolygonDefect::TooFewVertices(n));
     }
-    if let Some(k) = polygon.iter().position(|p| !(p[0].is_finite() && p[1].is_finite())) {
+    if let Some(k) = polygon::first_non_finite(polygon) {
         return Some(PolygonDefect::NotFinite(k));
     }
     let vertex = |k: usize| polygon[k % n];
-    let cross =
-        |a: [f64; 2], b: [f64; 2], c: [f64; 2]| (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
-    let area2: f64 = (0..n).map(|k| cross([0.0, 0.0], vertex(k), vertex(k + 1))).sum();
-    if area2.is_nan() || area2 <= 0.0 {
+    let area = polygon::area(polygon);
+    if area.is_nan() || area <= 0.0 {
         return Some(PolygonDefect::Clockwise);
     }
+    // Vertex 1 first, then on round to vertex 0: the order the defect has always been reported in.
     for k in 0..n {
-        let turn = cross(vertex(k), vertex(k + 1), vertex(k + 2));
+        let turn = polygon::turn_at(polygon, (k + 1) % n);
         if turn.is_nan() || turn <= 0.0 {
             return Some(PolygonDefect::NotConvexAt((k + 1) % n));
         }

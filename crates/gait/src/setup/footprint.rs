@@ -1,10 +1,6 @@
-//! The shape of a foot: the lowest points of its collision shapes, their convex hull as a
-//! support polygon, and a box-shaped guess from the foot's inertia when the URDF gives only
-//! meshes (which egait does not read).
-//!
-//! The convex hull is a dozen lines of Andrew's monotone chain, written here rather than
-//! pulled from a geometry crate: the inputs are a few dozen points and nothing else in the
-//! workspace needs computational geometry.
+//! The shape of a foot: the lowest points of its collision shapes (whose convex hull, by
+//! `crate::polygon::convex_hull`, is the support polygon), and a box-shaped guess from the
+//! foot's inertia when the URDF gives only meshes (which egait does not read).
 
 use egait_rbd::urdf::{Collision, Geometry};
 use egait_rbd::{Inertia, Mat3, Se3, Vec3};
@@ -59,69 +55,6 @@ fn rim(radius: f64, z: f64) -> impl Iterator<Item = Vec3> {
     })
 }
 
-/// The convex hull of `points`, counter-clockwise, without collinear vertices (Andrew's
-/// monotone chain); fewer than 3 vertices when the points are collinear.
-pub fn convex_hull(points: &[(f64, f64)]) -> Vec<(f64, f64)> {
-    let mut p: Vec<(f64, f64)> = points.to_vec();
-    p.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
-    p.dedup_by(|a, b| (a.0 - b.0).abs() < 1e-9 && (a.1 - b.1).abs() < 1e-9);
-    if p.len() < 3 {
-        return p;
-    }
-    let cross =
-        |o: (f64, f64), a: (f64, f64), b: (f64, f64)| (a.0 - o.0) * (b.1 - o.1) - (a.1 - o.1) * (b.0 - o.0);
-    let mut hull: Vec<(f64, f64)> = Vec::with_capacity(2 * p.len());
-    for pass in 0..2 {
-        let start = hull.len();
-        let iter: Box<dyn Iterator<Item = &(f64, f64)>> =
-            if pass == 0 { Box::new(p.iter()) } else { Box::new(p.iter().rev()) };
-        for &q in iter {
-            while hull.len() >= start + 2 && cross(hull[hull.len() - 2], hull[hull.len() - 1], q) <= 1e-12 {
-                hull.pop();
-            }
-            hull.push(q);
-        }
-        hull.pop(); // the last point of each chain starts the other
-    }
-    hull
-}
-
-/// Distance from `p` to the nearest edge of the counter-clockwise convex `polygon`,
-/// positive inside, negative outside.
-pub fn inside_distance(polygon: &[(f64, f64)], p: (f64, f64)) -> f64 {
-    let n = polygon.len();
-    if n < 3 {
-        return f64::NEG_INFINITY;
-    }
-    (0..n)
-        .map(|i| {
-            let (a, b) = (polygon[i], polygon[(i + 1) % n]);
-            let (ex, ey) = (b.0 - a.0, b.1 - a.1);
-            let len = ex.hypot(ey);
-            // Left of a counter-clockwise edge is inside.
-            (ex * (p.1 - a.1) - ey * (p.0 - a.0)) / len
-        })
-        .fold(f64::INFINITY, f64::min)
-}
-
-/// The centroid of a counter-clockwise polygon (its area centre).
-pub fn centroid(polygon: &[(f64, f64)]) -> (f64, f64) {
-    let n = polygon.len();
-    let (mut a, mut cx, mut cy) = (0.0, 0.0, 0.0);
-    for i in 0..n {
-        let (p, q) = (polygon[i], polygon[(i + 1) % n]);
-        let c = p.0 * q.1 - q.0 * p.1;
-        a += c;
-        cx += (p.0 + q.0) * c;
-        cy += (p.1 + q.1) * c;
-    }
-    if a.abs() < 1e-15 {
-        let s = polygon.iter().fold((0.0, 0.0), |s, p| (s.0 + p.0, s.1 + p.1));
-        return (s.0 / n as f64, s.1 / n as f64);
-    }
-    (cx / (3.0 * a), cy / (3.0 * a))
-}
-
 /// The box with the same mass and rotational inertia as `inertia`, in the axes of `frame`:
 /// its centre and full side lengths. A uniform box of sides (a, b, c) has
 /// I_xx = m (b^2 + c^2) / 12, ..., so a^2 = 6 (I_yy + I_zz - I_xx) / m, ... (the diagonal of
@@ -145,18 +78,6 @@ pub fn inertia_box(inertia: &Inertia, body_m_frame: &Se3) -> Option<(Vec3, Vec3)
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn hull_of_a_square_with_inner_and_collinear_points_is_its_four_corners_counter_clockwise() {
-        // Proves the hull drops inner and collinear points and turns counter-clockwise.
-        let pts = [(0.0, 0.0), (1.0, 0.0), (0.5, 0.0), (1.0, 1.0), (0.0, 1.0), (0.4, 0.6), (0.0, 0.5)];
-        let h = convex_hull(&pts);
-        assert_eq!(h, vec![(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)]);
-        assert!((inside_distance(&h, (0.5, 0.25)) - 0.25).abs() < 1e-12);
-        assert!((inside_distance(&h, (2.0, 0.5)) + 1.0).abs() < 1e-12);
-        let c = centroid(&h);
-        assert!((c.0 - 0.5).abs() < 1e-12 && (c.1 - 0.5).abs() < 1e-12);
-    }
 
     #[test]
     fn the_lowest_points_of_each_primitive_are_where_geometry_puts_them() {

@@ -9,27 +9,13 @@ use super::error::SpecError;
 use super::structure::RobotFacts;
 use super::types::{GaitSpec, ZmpSpec};
 use super::validate::{Check, num};
+use crate::polygon::edge_line_depth;
 use crate::problem::SwingShape;
 use egait_essential::trajectory::Polynomial;
 
 /// Points along a ZMP path at which it is checked (the path is a cubic and a quartic: smooth
 /// and slow, so 201 points find its farthest excursion to about 1e-5 of its span).
 const PATH_POINTS: usize = 201;
-
-/// The signed distance of `p` inside the convex counter-clockwise polygon (negative outside):
-/// the smallest distance to an edge's line.
-fn depth(polygon: &[(f64, f64)], p: (f64, f64)) -> f64 {
-    let n = polygon.len();
-    (0..n)
-        .map(|k| {
-            let a = polygon[k];
-            let b = polygon[(k + 1) % n];
-            let (ex, ey) = (b.0 - a.0, b.1 - a.1);
-            let len = ex.hypot(ey);
-            (ex * (p.1 - a.1) - ey * (p.0 - a.0)) / len
-        })
-        .fold(f64::INFINITY, f64::min)
-}
 
 /// The desired ZMP of a step as written (right stance) at `PATH_POINTS` points, with the
 /// fraction of the step at each.
@@ -65,10 +51,11 @@ impl Check<'_> {
         let step = &spec.steps[i];
         // A step is written standing on the right foot, whose polygon is the left one mirrored.
         let right: Vec<(f64, f64)> = spec.sole_polygon.iter().rev().map(|&(x, y)| (x, -y)).collect();
+        let right_points: Vec<[f64; 2]> = right.iter().map(|&(x, y)| [x, y]).collect();
         let margin = spec.zmp_margin;
         let worst = zmp_points(&step.zmp)
             .into_iter()
-            .map(|(s, p)| (s, p, depth(&right, p)))
+            .map(|(s, p)| (s, p, edge_line_depth(&right_points, [p.0, p.1])))
             .min_by(|a, b| a.2.total_cmp(&b.2));
         let Some((s, (x, y), d)) = worst else { return Ok(()) };
         if d >= margin {
