@@ -78,6 +78,12 @@ pub enum RobotError {
     /// The mirror E could not be derived.
     #[error(transparent)]
     Symmetry(#[from] SymmetryError),
+    /// Gravity is not a finite positive number.
+    #[error("gravity = {0}: must be a finite number > 0 [m/s^2] (it points along -z)")]
+    Gravity(f64),
+    /// Both soles are the same frame.
+    #[error("the left and right soles are the same frame `{0}`")]
+    SameSole(String),
 }
 
 /// The models of one stance.
@@ -206,6 +212,15 @@ impl<'a> Sole<'a> {
 impl WalkingRobot {
     /// Builds the stance models of `robot` as `setup` describes it.
     pub fn new(robot: &UrdfRobot, setup: &RobotSetup) -> Result<WalkingRobot, RobotError> {
+        if !(setup.gravity.is_finite() && setup.gravity > 0.0) {
+            return Err(RobotError::Gravity(setup.gravity));
+        }
+        if setup.left_sole == setup.right_sole {
+            let name = match &setup.left_sole {
+                SoleFrame::Frame(name) | SoleFrame::Offset { link: name, .. } => name.clone(),
+            };
+            return Err(RobotError::SameSole(name));
+        }
         let left_sole = Sole::new(&setup.left_sole, GENERATED_SOLE_NAMES[0]);
         let right_sole = Sole::new(&setup.right_sole, GENERATED_SOLE_NAMES[1]);
         let gravity = Vec3::new(0.0, 0.0, -setup.gravity);

@@ -256,3 +256,18 @@ fn the_builder_refuses_what_would_not_fit_in_memory_and_joints_given_twice() {
         ProblemError::DuplicateJoint { step: 0, name: "TrunkYaw".into() }
     );
 }
+
+#[test]
+fn a_robot_set_up_in_code_is_checked_like_a_spec() {
+    // What the spec refuses with a position, the set-up in code refuses with a typed error.
+    let urdf = egait_rbd::urdf::UrdfRobot::from_str(egait_rbd::robots::ROMEO_URDF).unwrap();
+    let mut setup = egait_gait::RobotSetup::romeo();
+    setup.gravity = f64::NAN;
+    assert!(
+        matches!(egait_gait::WalkingRobot::new(&urdf, &setup), Err(egait_gait::robot::RobotError::Gravity(g)) if g.is_nan())
+    );
+    setup.gravity = 9.81;
+    setup.right_sole = setup.left_sole.clone();
+    let err = egait_gait::WalkingRobot::new(&urdf, &setup).expect_err("same soles refused");
+    assert_eq!(err.to_string(), "the left and right soles are the same frame `l_sole`");
+}

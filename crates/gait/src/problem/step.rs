@@ -7,8 +7,9 @@
 /// ```
 /// use egait_gait::problem::{DesiredZmp, JointTarget, Step};
 ///
-/// // The paper's Case I step: S = 0.3 m, D = 0.15 m, T = 0.5 s, z0 = 0.65 m, hz = 0.05 m,
-/// // the ZMP 2 cm ahead of the ankle, the arms held forward.
+/// // The lengths of the paper's Case I step (S = 0.3 m, D = 0.15 m, T = 0.5 s, z0 = 0.65 m,
+/// // hz = 0.05 m), here with the ZMP 2 cm ahead of the ankle and the arms lifted
+/// // (the paper's own step: `egait_gait::problem::paper::case1_step()`).
 /// let step = Step::new(0.3, 0.15, 0.5, 0.65, 0.05)
 ///     .with_zmp(DesiredZmp::Fixed { x: 0.02, y: 0.0 })
 ///     .with_joint("LShoulderPitch", JointTarget::Constant(1.5))
@@ -182,7 +183,8 @@ impl DesiredZmp {
     }
 
     /// The points the path goes through (one for a fixed ZMP; start, end and the middle
-    /// of p_y for a path): what must lie inside the sole polygon.
+    /// of p_y for a path): what a check of the path against the sole polygon looks at (the
+    /// spec's checks do; a run reports the ZMP's margin in the sole either way).
     #[must_use]
     pub fn key_points(self) -> Vec<[f64; 2]> {
         match self {
@@ -210,7 +212,9 @@ pub struct PelvisTarget {
 pub enum JointTarget {
     /// The same value at the end of every step \[rad\].
     Constant(f64),
-    /// From a start value to an end value over the step \[rad\] (Case III's k0, kf).
+    /// Case III's (k0, kf) \[rad\]: the joint ends the step at kf; its start is where the
+    /// exchange leaves it (in a periodic gait, the previous step's kf mirrored), so k0 is
+    /// the value the gait is written for, not imposed.
     Ramp(f64, f64),
 }
 

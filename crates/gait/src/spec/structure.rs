@@ -329,6 +329,13 @@ impl Check<'_> {
     fn robot_error(&self, spec: &GaitSpec, e: RobotError) -> SpecError {
         let message = e.to_string();
         match &e {
+            RobotError::Gravity(g) => self.error("gravity", num(*g), message, "a finite number > 0 [m/s^2]"),
+            RobotError::SameSole(_) => self.error(
+                "soles",
+                format!("({:?}, {:?})", sole_link(&spec.soles.left), sole_link(&spec.soles.right)),
+                message,
+                "two different frames, one on each foot",
+            ),
             RobotError::Task(TaskModelError::PelvisOffChain { .. } | TaskModelError::UnknownFrame { .. }) => {
                 self.error(
                     "pelvis",
