@@ -271,3 +271,76 @@ fn a_robot_set_up_in_code_is_checked_like_a_spec() {
     let err = egait_gait::WalkingRobot::new(&urdf, &setup).expect_err("same soles refused");
     assert_eq!(err.to_string(), "the left and right soles are the same frame `l_sole`");
 }
+
+#[test]
+fn every_spec_field_reaches_the_problem() {
+    // A spec with every field away from its default, converted: each field of the problem
+    // (and of the robot set-up) is the spec's value, so no field is dropped or swapped by
+    // `GaitSpec::to_problem` (Case I's spec leaves most at their defaults).
+    let text = r#"(
+        pelvis: "base_link",
+        soles: (left: Offset(link: "l_ankle", xyz: (0.01, 0.02, -0.03)), right: Frame("r_sole")),
+        sole_polygon: [(-0.05, -0.03), (0.12, -0.03), (0.12, 0.04), (-0.05, 0.04)],
+        zmp_margin: 0.004,
+        phase: Com,
+        first_stance: left,
+        impact: true,
+        friction: 0.55,
+        gravity: 9.5,
+        sample_period: 0.002,
+        output_steps: 3,
+        solver: (rtol: 1e-9, atol: 1e-10, tolerance: 1e-8, max_iterations: 12, segments: 3,
+                 symmetry: TwoStep, time_budget: 7.5),
+        fail_on: (zmp_outside: true, contact: true, joint_limits: true, torque_limits: true),
+        mirror_pairs: [("LHipYaw", "RHipYaw")],
+        steps: [
+            (length: 0.25, width: 0.16, duration: 0.6, com_height: 0.64, swing_height: 0.04,
+             foot_yaw_end: -0.1, com_bump: 0.01, landing_velocity: -0.15, swing: Polynomial,
+             zmp: Path(x: (0.01, 0.05), y: (0.002, 0.0, -0.003)), pelvis_end: (0.01, -0.02, 0.03),
+             upper_body: [("TrunkYaw", Ramp(-0.1, 0.1)), ("LShoulderPitch", Constant(1.2))]),
+            (length: 0.2, width: 0.17, duration: 0.55, com_height: 0.63, swing_height: 0.045,
+             swing: Polynomial, zmp: Fixed(0.02, -0.01)),
+        ],
+    )"#;
+    let spec = common::spec(text);
+    let setup = spec.robot_setup();
+    assert_eq!(setup.pelvis, "base_link");
+    assert_eq!(
+        setup.left_sole,
+        egait_gait::SoleFrame::Offset { link: "l_ankle".into(), xyz: [0.01, 0.02, -0.03] }
+    );
+    assert_eq!(setup.right_sole, egait_gait::SoleFrame::Frame("r_sole".into()));
+    assert_eq!(setup.gravity, 9.5);
+    assert_eq!(setup.mirror_pairs, [("LHipYaw".to_owned(), "RHipYaw".to_owned())]);
+    let p = spec.problem_on(case1_robot().clone()).unwrap();
+    assert_eq!(p.first_stance(), egait_gait::Stance::Left);
+    assert_eq!((p.phase(), p.model()), (Phase::Com, ReducedModel::Essential));
+    assert_eq!(p.impact(), egait_gait::problem::ImpactModel::Rigid);
+    let c = p.contact();
+    assert_eq!((c.zmp_margin, c.friction), (0.004, 0.55));
+    assert_eq!(c.sole_polygon, [[-0.05, -0.03], [0.12, -0.03], [0.12, 0.04], [-0.05, 0.04]]);
+    assert_eq!((p.sampling().period, p.sampling().steps), (0.002, 3));
+    let o = p.solver();
+    assert_eq!((o.rtol, o.atol, o.tolerance, o.max_iterations, o.segments), (1e-9, 1e-10, 1e-8, 12, 3));
+    assert_eq!((o.symmetry, o.time_budget), (egait_gait::problem::SymmetryMethod::TwoStep, 7.5));
+    let e = p.enforce();
+    assert!(e.zmp_outside && e.contact && e.joint_limits && e.torque_limits);
+    let [a, b] = p.steps() else { panic!("two steps") };
+    assert_eq!((a.length, a.width, a.duration, a.com_height, a.com_bump), (0.25, 0.16, 0.6, 0.64, 0.01));
+    assert_eq!((a.swing.height, a.swing.landing_velocity, a.foot_yaw), (0.04, -0.15, -0.1));
+    assert_eq!(a.swing.shape, egait_gait::problem::SwingShape::Polynomial);
+    assert_eq!(a.zmp, DesiredZmp::Path { x: [0.01, 0.05], y: [0.002, 0.0, -0.003] });
+    assert_eq!((a.pelvis.roll, a.pelvis.pitch, a.pelvis.yaw), (0.01, -0.02, 0.03));
+    assert_eq!(
+        a.upper_body,
+        [
+            ("TrunkYaw".to_owned(), JointTarget::Ramp(-0.1, 0.1)),
+            ("LShoulderPitch".to_owned(), JointTarget::Constant(1.2))
+        ]
+    );
+    assert_eq!((b.length, b.width, b.duration, b.com_height, b.swing.height), (0.2, 0.17, 0.55, 0.63, 0.045));
+    assert_eq!(b.zmp, DesiredZmp::Fixed { x: 0.02, y: -0.01 });
+    // The one field Case I's spec and this one cannot both set: the model.
+    let lip = common::spec(&common::CASE1.replace("steps: [", "model: Lip,\n    steps: ["));
+    assert_eq!(lip.problem_on(case1_robot().clone()).unwrap().model(), ReducedModel::Lip);
+}

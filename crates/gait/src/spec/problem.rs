@@ -45,7 +45,8 @@ impl GaitSpec {
     }
 
     /// The problem the spec describes, on a robot already set up (e.g. shared between the
-    /// problems of a sweep).
+    /// problems of a sweep). The robot's set-up stands: the spec's pelvis, soles, gravity and
+    /// mirror pairs ([`GaitSpec::robot_setup`]) are not read again.
     pub fn problem_on(
         &self,
         robot: impl Into<std::sync::Arc<WalkingRobot>>,
