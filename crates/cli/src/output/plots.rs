@@ -668,7 +668,7 @@ fn top_panel(
     steps: Range<usize>,
     stride: usize,
 ) -> PlotResult {
-    let drawn = |step: usize| step >= steps.start && (step - steps.start) % stride == 0;
+    let drawn = |step: usize| step >= steps.start && (step - steps.start).is_multiple_of(stride);
     let (x, y) = extent(result, steps.clone());
     let area = area.titled(caption, font(CAPTION))?;
     let (x, y) = equal_scale(&area, x, y)?;
@@ -769,7 +769,7 @@ fn top_panel(
 fn decimate_path(points: &[(f64, f64)], max: usize) -> Vec<(f64, f64)> {
     let k = points.len().div_ceil(max.max(2)).max(1);
     let mut out: Vec<(f64, f64)> = points.iter().step_by(k).copied().collect();
-    if (points.len() - 1) % k != 0 {
+    if !(points.len() - 1).is_multiple_of(k) {
         out.push(points[points.len() - 1]);
     }
     out
