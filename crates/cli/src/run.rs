@@ -49,7 +49,6 @@ pub fn run(spec: Option<&Path>, out: Option<&Path>, quiet: bool) -> Result<Strin
 
 fn report(name: &str, r: &GaitResult, dir: &Path, files: &[PathBuf]) -> String {
     let mut s = String::new();
-    let p = &r.periodic;
     let f = &r.feasibility;
     let v = |x: &[f64; 4]| format!("[{:.6}, {:.6}, {:.6}, {:.6}]", x[0], x[1], x[2], x[3]);
     let _ = writeln!(
@@ -61,17 +60,31 @@ fn report(name: &str, r: &GaitResult, dir: &Path, files: &[PathBuf]) -> String {
         r.joint_names.len(),
         r.mass
     );
-    let _ = writeln!(
-        s,
-        "periodic orbit: {} ({}), residual {:.2e} after {} iterations",
-        if p.converged { "converged" } else { "NOT converged" },
-        p.method_description(),
-        p.residual,
-        p.iterations
-    );
-    let _ = writeln!(s, "  x-* (end of step, Sigma0)  {}", v(&p.end_state.to_array()));
-    let _ = writeln!(s, "  x+* (after the exchange)   {}", v(&p.start_state.to_array()));
-    let _ = writeln!(s, "  3D LIP x-* (same step)     {}", v(&r.lip_end_state.to_array()));
+    if let Some(p) = &r.periodic {
+        let _ = writeln!(
+            s,
+            "periodic orbit: {} ({}), residual {:.2e} after {} iterations",
+            if p.converged { "converged" } else { "NOT converged" },
+            p.method_description(),
+            p.residual,
+            p.iterations
+        );
+        let _ = writeln!(s, "  x-* (end of step, Sigma0)  {}", v(&p.end_state.to_array()));
+        let _ = writeln!(s, "  x+* (after the exchange)   {}", v(&p.start_state.to_array()));
+    }
+    if let Some(lip) = &r.lip_end_state {
+        let _ = writeln!(s, "  3D LIP x-* (same step)     {}", v(&lip.to_array()));
+    }
+    if let Some(w) = &r.walk {
+        let _ = writeln!(
+            s,
+            "walk: {} phases, {} ({:.2e} rest residual after {} iterations)",
+            w.phases.len(),
+            if w.converged { "from rest to rest" } else { "NOT converged" },
+            w.rest_residual,
+            w.iterations
+        );
+    }
     let _ = writeln!(
         s,
         "ZMP: max |complete model - desired| = {:.2e} m, min margin in the sole {:.4} m",

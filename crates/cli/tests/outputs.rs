@@ -294,7 +294,7 @@ mod summary {
         assert_eq!(p["method"], "mirror");
         assert_eq!(p["residual_history"].as_array().unwrap().len(), 4);
         assert_eq!(p["start_state"].as_array().unwrap().len(), 4);
-        assert_eq!(p["end_state"][2].as_f64().unwrap(), r.periodic.end_state.velocity[0]);
+        assert_eq!(p["end_state"][2].as_f64().unwrap(), r.periodic.as_mut().unwrap().end_state.velocity[0]);
         assert_eq!(v["lip_end_state"][0].as_f64().unwrap(), 0.15);
         assert_eq!(v["steps"], 2);
         assert_eq!(v["samples"], r.samples.len());
@@ -316,7 +316,7 @@ mod summary {
     #[test]
     fn arrays_of_numbers_sit_on_one_line_and_strings_are_untouched() {
         let mut r = synthetic::walk(1, 0.5, 0.1);
-        r.periodic.residual_history = vec![0.021, 3.5e-5, f64::NAN];
+        r.periodic.as_mut().unwrap().residual_history = vec![0.021, 3.5e-5, f64::NAN];
         let name = "odd [1,\n 2] \"name\" \\ [";
         let text = summary_json(&r, name).unwrap();
         assert!(text.contains("\"lip_end_state\": [0.15, 0.075, 0.777764, 0.218303],\n"), "{text}");
@@ -333,11 +333,11 @@ mod summary {
     #[test]
     fn non_finite_numbers_become_null_and_the_json_stays_valid() {
         let mut r = synthetic::walk(1, 0.5, 0.1);
-        r.periodic.residual = f64::NAN;
-        r.periodic.residual_history = vec![1.0, f64::INFINITY];
+        r.periodic.as_mut().unwrap().residual = f64::NAN;
+        r.periodic.as_mut().unwrap().residual_history = vec![1.0, f64::INFINITY];
         r.feasibility.fz_min = f64::NEG_INFINITY;
         r.feasibility.torque_max_abs[0].1 = f64::NAN;
-        r.periodic.converged = false;
+        r.periodic.as_mut().unwrap().converged = false;
         let text = summary_json(&r, "bad").unwrap();
         assert!(!text.contains("NaN") && !text.contains("inf"), "{text}");
         let v: Value = serde_json::from_str(&text).unwrap();
@@ -351,13 +351,13 @@ mod summary {
     #[test]
     fn numbers_round_trip_exactly() {
         let mut r = synthetic::walk(1, 0.5, 0.1);
-        r.periodic.end_state = [0.147532, 0.07544, 0.663698, 0.1 + 0.2].into();
+        r.periodic.as_mut().unwrap().end_state = [0.147532, 0.07544, 0.663698, 0.1 + 0.2].into();
         r.feasibility.zmp_max_error = 1.234567890123e-13;
         let v: Value = serde_json::from_str(&summary_json(&r, "x").unwrap()).unwrap();
         for k in 0..4 {
             assert_eq!(
                 v["periodic"]["end_state"][k].as_f64().unwrap().to_bits(),
-                r.periodic.end_state.to_array()[k].to_bits()
+                r.periodic.as_mut().unwrap().end_state.to_array()[k].to_bits()
             );
         }
         assert_eq!(v["zmp_max_error"].as_f64().unwrap(), 1.234567890123e-13);

@@ -32,7 +32,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         GaitProblem::builder(robot).step(step).sampling(Sampling { period: 1e-3, steps: 4 }).build()?;
 
     let gait = generate(&problem)?;
-    let p = &gait.periodic;
+    let p = gait.periodic.as_ref().expect("a periodic gait");
     let x = p.end_state.to_array();
     let paper = [0.147532, 0.075440, 0.663698, 0.189616];
     println!(

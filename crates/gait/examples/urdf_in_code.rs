@@ -33,7 +33,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let problem = GaitProblem::builder(robot).step(step).contact(contact).solver(solver).build()?;
 
     let gait = generate(&problem)?;
-    let p = &gait.periodic;
+    let p = gait.periodic.as_ref().expect("a periodic gait");
     let x = p.end_state.to_array();
     println!(
         "{} from {} ({} DoF, {:.2} kg), {}",

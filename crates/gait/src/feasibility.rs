@@ -2,7 +2,7 @@
 //! friction, the swing sole above the ground, joint and torque limits.
 
 use crate::polygon::depth_or_gap;
-use crate::result::{Feasibility, ImpactCheck};
+use crate::result::{Feasibility, FeetFeasibility, ImpactCheck, Stance, Wrench};
 use egait_rbd::position_limit_excess;
 
 /// Accumulates the feasibility figures sample by sample.
@@ -38,6 +38,7 @@ impl FeasibilityAccumulator {
                 torque_max_abs: Vec::new(),
                 torque_over_limit: Vec::new(),
                 joint_limit_excursions: Vec::new(),
+                feet: FeetFeasibility::default(),
                 impacts: Vec::new(),
             },
             torque_max: vec![0.0; n],
@@ -80,6 +81,20 @@ impl FeasibilityAccumulator {
                     self.joint_excursion[j] = excess;
                 }
             }
+        }
+    }
+
+    /// One foot on the ground at one sample: its wrench (at its sole origin, in its axes) and
+    /// its polygon in its own sole frame. A foot that carries no load counts for Fz only.
+    pub fn add_foot(&mut self, foot: Stance, polygon: &[[f64; 2]], wrench: &Wrench) {
+        let f = self.figures.feet.of_mut(foot);
+        f.samples += 1;
+        let fz = wrench.normal();
+        f.fz_min = f.fz_min.min(fz);
+        if fz > 0.0 {
+            let cop = [-wrench.moment[1] / fz, wrench.moment[0] / fz];
+            f.cop_min_margin = f.cop_min_margin.min(depth_or_gap(polygon, cop) - self.margin);
+            f.friction_ratio_max = f.friction_ratio_max.max(wrench.tangential() / fz);
         }
     }
 

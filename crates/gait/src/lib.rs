@@ -25,9 +25,10 @@
 //! let problem = GaitProblem::builder(robot).step(step).build()?;
 //! let gait = egait_gait::run::generate(&problem)?;
 //! // The step map closes on itself ...
-//! assert!(gait.periodic.converged && gait.periodic.residual < 1e-10);
+//! let periodic = gait.periodic.as_ref().expect("a periodic gait");
+//! assert!(periodic.converged && periodic.residual < 1e-10);
 //! // ... near the paper's x-* = [0.147532, 0.075440, 0.663698, 0.189616] ...
-//! let v = gait.periodic.end_state.velocity;
+//! let v = periodic.end_state.velocity;
 //! assert!((v[0] - 0.663698).abs() < 0.01 * 0.663698);
 //! // ... and the complete model's ZMP (an independent RNEA) sits on the desired point.
 //! assert!(gait.feasibility.zmp_max_error < 1e-9);
@@ -42,7 +43,8 @@
 //!
 //! let (spec, urdf, _warnings) = load_spec_str(DEFAULT_SPEC, DEFAULT_SPEC_NAME)?;
 //! let gait = egait_gait::run::generate(&spec.to_problem(&urdf)?)?;
-//! assert!((gait.periodic.end_state.velocity[0] - 0.663698).abs() < 0.01 * 0.663698);
+//! let periodic = gait.periodic.expect("a periodic gait");
+//! assert!((periodic.end_state.velocity[0] - 0.663698).abs() < 0.01 * 0.663698);
 //! # }
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
@@ -60,6 +62,7 @@ pub mod problem;
 pub mod result;
 pub mod robot;
 pub mod run;
+pub mod sampling;
 pub mod search;
 pub mod setup;
 pub mod shooting;
@@ -67,12 +70,12 @@ pub mod shooting;
 pub mod spec;
 pub mod symmetry;
 mod tree_path;
-pub mod walk;
 
-pub use problem::{GaitProblem, Step};
+pub use problem::{GaitProblem, Step, WalkProblem};
 pub use result::{
-    CoMState, Feasibility, FootWrenches, Footprint, GaitResult, GroundPose, ImpactCheck, JointSide,
-    PeriodicReport, Pose, Sample, Side, Stance, Wrench,
+    CoMState, Feasibility, FeetFeasibility, FootFeasibility, FootWrenches, Footprint, GaitResult, GroundPose,
+    ImpactCheck, JointSide, PeriodicReport, PhaseSupport, Pose, Sample, Side, Stance, Support, WalkPhase,
+    WalkReport, Wrench,
 };
 pub use robot::{RobotSetup, SoleFrame, WalkingRobot};
 #[cfg(feature = "spec")]

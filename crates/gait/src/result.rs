@@ -33,6 +33,16 @@ impl Stance {
     }
 }
 
+/// Which feet carry the robot at a sample.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Support {
+    /// One foot: the sample's `stance`.
+    Single,
+    /// Both feet flat and still on the ground (a walk's double support); the sample's
+    /// `stance` is the sole its frame Sigma0 is rooted at.
+    Double,
+}
+
 /// A side of the robot.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Side {
@@ -153,8 +163,11 @@ pub struct Sample {
     pub t: f64,
     /// Step number, from 0.
     pub step: usize,
-    /// Stance foot.
+    /// Stance foot: the sole Sigma0 is rooted at (in double support, the stance of the next
+    /// single support; in the final one, the last stance).
     pub stance: Stance,
+    /// One foot or both on the ground.
+    pub support: Support,
     /// Stance sole in the world.
     pub sole: GroundPose,
     /// Pose of the URDF root link in the world: position and unit quaternion `[w, x, y, z]`.
@@ -259,8 +272,112 @@ pub struct Feasibility {
     pub torque_over_limit: Vec<(String, f64, f64)>,
     /// Joints outside their URDF position limits: name, worst excursion (signed) \[rad\].
     pub joint_limit_excursions: Vec<(String, f64)>,
+    /// Each foot's contact figures over the samples it is on the ground.
+    pub feet: FeetFeasibility,
     /// Every impact's physical check, one per exchange with impact.
     pub impacts: Vec<ImpactCheck>,
+}
+
+/// One foot's contact figures, over the samples where it is on the ground.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FootFeasibility {
+    /// Samples with the foot on the ground.
+    pub samples: usize,
+    /// Min signed distance of its CoP inside its sole polygon, minus the margin \[m\] (< 0:
+    /// outside; +inf when it never carries load).
+    pub cop_min_margin: f64,
+    /// Min normal force \[N\] (+inf when never on the ground).
+    pub fz_min: f64,
+    /// Max |F_tan| / F_z over the samples where it carries load.
+    pub friction_ratio_max: f64,
+}
+
+impl Default for FootFeasibility {
+    fn default() -> Self {
+        FootFeasibility {
+            samples: 0,
+            cop_min_margin: f64::INFINITY,
+            fz_min: f64::INFINITY,
+            friction_ratio_max: 0.0,
+        }
+    }
+}
+
+/// Both feet's contact figures.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct FeetFeasibility {
+    /// The left foot's.
+    pub left: FootFeasibility,
+    /// The right foot's.
+    pub right: FootFeasibility,
+}
+
+impl FeetFeasibility {
+    /// The figures of `foot`.
+    #[must_use]
+    pub fn of(&self, foot: Stance) -> &FootFeasibility {
+        match foot {
+            Stance::Left => &self.left,
+            Stance::Right => &self.right,
+        }
+    }
+    /// The figures of `foot`, to update.
+    pub fn of_mut(&mut self, foot: Stance) -> &mut FootFeasibility {
+        match foot {
+            Stance::Left => &mut self.left,
+            Stance::Right => &mut self.right,
+        }
+    }
+}
+
+/// What carries the robot during one phase of a walk.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum PhaseSupport {
+    /// Single support on this foot.
+    Single(Stance),
+    /// Both feet.
+    Double,
+}
+
+/// One phase of a walk, where it is in time and where the soles stand.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WalkPhase {
+    /// Single or double support.
+    pub support: PhaseSupport,
+    /// Start time \[s\].
+    pub t0: f64,
+    /// End time \[s\].
+    pub t1: f64,
+    /// The left sole on the ground (in single support on the right foot: where it lifted
+    /// from) in the world.
+    pub left_sole: GroundPose,
+    /// The right sole, likewise.
+    pub right_sole: GroundPose,
+}
+
+/// The result of a walk's boundary-value problem (rest, the footsteps, rest).
+#[derive(Clone, Debug, PartialEq)]
+pub struct WalkReport {
+    /// True when the residual met the tolerance.
+    pub converged: bool,
+    /// The phases in order.
+    pub phases: Vec<WalkPhase>,
+    /// The CoM state at the first sample, in the world (at rest).
+    pub start_state: CoMState,
+    /// The CoM state at the last sample, in the world (at rest).
+    pub end_state: CoMState,
+    /// Max norm of the final rest conditions (CoM position above the rest point, velocity
+    /// zero) \[m, m/s\].
+    pub rest_residual: f64,
+    /// Max norm of the whole shooting residual (continuity at every node and rest).
+    pub residual: f64,
+    /// Newton iterations.
+    pub iterations: usize,
+    /// Residual after each iteration (the first is the seed's).
+    pub residual_history: Vec<f64>,
+    /// The largest distance the solver moved a point of the desired ZMP path away from the
+    /// plan's nominal path \[m\].
+    pub zmp_max_shift: f64,
 }
 
 /// The physical checks of one impact.
@@ -297,10 +414,12 @@ pub struct GaitResult {
     pub model: ReducedModel,
     /// The phase variable.
     pub phase: Phase,
-    /// The periodic orbit.
-    pub periodic: PeriodicReport,
-    /// The 3D LIP periodic state for the same (first) step.
-    pub lip_end_state: CoMState,
+    /// The periodic orbit (`None` for a walk).
+    pub periodic: Option<PeriodicReport>,
+    /// The walk from standing to standing (`None` for a periodic gait).
+    pub walk: Option<WalkReport>,
+    /// The 3D LIP periodic state for the same (first) step (`None` for a walk).
+    pub lip_end_state: Option<CoMState>,
     /// Every sample, uniform dt, both ends of every step included.
     pub samples: Vec<Sample>,
     /// Footprints of the stance soles.

@@ -5,9 +5,9 @@ use crate::feasibility::FeasibilityAccumulator;
 use crate::problem::{GaitProblem, ImpactModel, ReducedModel, SearchMethod};
 use crate::result::{CoMState, GaitResult, PeriodicReport, Side};
 use crate::robot::WalkingRobot;
+use crate::sampling::{CoMSource, SamplingError, StepSampling, sample_steps};
 use crate::search::{Orbit, find_orbit, lip_periodic, step_defs, with_mirrored_step};
 use crate::shooting::{CycleClosure, EvaluatedStep, Infeasible, PeriodicShooting, SearchError};
-use crate::walk::{CoMSource, WalkError, WalkSampling, sample_walk};
 use egait_essential::lip::LipParameters;
 use egait_essential::ode::Options;
 use std::time::Instant;
@@ -23,7 +23,7 @@ pub enum GaitError {
     Step(#[source] Box<Infeasible>),
     /// Sampling failed.
     #[error("sampling the gait: {0}")]
-    Walk(#[source] Box<WalkError>),
+    Sampling(#[source] Box<SamplingError>),
     /// The gait violates constraints the problem enforces (every one found).
     #[error("the gait is infeasible: {}", list(.0))]
     Infeasible(Vec<Violation>),
@@ -102,9 +102,9 @@ impl From<Infeasible> for GaitError {
     }
 }
 
-impl From<WalkError> for GaitError {
-    fn from(e: WalkError) -> Self {
-        GaitError::Walk(Box::new(e))
+impl From<SamplingError> for GaitError {
+    fn from(e: SamplingError) -> Self {
+        GaitError::Sampling(Box::new(e))
     }
 }
 
@@ -149,7 +149,7 @@ pub fn generate(problem: &GaitProblem) -> Result<GaitResult, GaitError> {
             feasibility.add_impact(check);
         }
     }
-    let walk_sampling = WalkSampling {
+    let walk_sampling = StepSampling {
         steps: &steps,
         output_steps: sampling.steps,
         sample_period: sampling.period,
@@ -157,7 +157,7 @@ pub fn generate(problem: &GaitProblem) -> Result<GaitResult, GaitError> {
         sources: &sources,
         root_link: &robot.root_link,
     };
-    let walk = sample_walk(robot, &walk_sampling, feasibility)?;
+    let walk = sample_steps(robot, &walk_sampling, feasibility)?;
     let feasibility = walk.feasibility.finish();
     let joint_sides = robot.joint_sides().to_vec();
     let body_sides = (0..model.n_bodies())
@@ -177,8 +177,9 @@ pub fn generate(problem: &GaitProblem) -> Result<GaitResult, GaitError> {
         mass: model.total_mass(),
         model: problem.model(),
         phase: problem.phase(),
-        periodic,
-        lip_end_state: CoMState::from_array(lip.1),
+        periodic: Some(periodic),
+        walk: None,
+        lip_end_state: Some(CoMState::from_array(lip.1)),
         samples: walk.samples,
         footprints: walk.footprints,
         feasibility,

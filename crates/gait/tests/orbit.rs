@@ -360,7 +360,7 @@ fn case1_generated_gait_matches_the_known_figures() {
     // authors' exact model, so small differences are expected: DESIGN.md says an independent
     // implementation lands within 0.9%.
     let paper = [0.147532, 0.075440, 0.663698, 0.189616];
-    let p = &r.periodic;
+    let p = r.periodic.as_ref().unwrap();
     let rel = relative_to(p.end_state.to_array(), paper);
     println!("[Case I] x-* {:?} ({}), relative to the paper {rel:.3?}", p.end_state, p.method);
     assert!(rel.iter().all(|e| *e <= 0.01), "{rel:?}");
@@ -387,7 +387,7 @@ fn case2_generated_gait_has_physical_impacts() {
     // independent implementation on this URDF lands within 2% (the URDF is not the
     // authors' exact model).
     let paper = [0.151838, 0.075902, 0.679682, 0.190554];
-    let p = &r.periodic;
+    let p = r.periodic.as_ref().unwrap();
     let rel = relative_to(p.end_state.to_array(), paper);
     println!("[Case II] x-* {:?} ({}), relative to the paper {rel:.3?}", p.end_state, p.method);
     assert!(rel.iter().all(|e| *e <= 0.025), "{rel:?}");

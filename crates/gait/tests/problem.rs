@@ -39,14 +39,19 @@ fn case1_in_code_is_the_shipped_spec_to_the_last_bit() {
     let (spec, urdf, _) = load_spec_str(DEFAULT_SPEC, DEFAULT_SPEC_NAME).unwrap();
     let from_spec = generate(&spec.to_problem(&urdf).unwrap()).unwrap();
     let in_code = case1_gait();
-    assert_eq!(from_spec.periodic.end_state, in_code.periodic.end_state);
-    assert_eq!(from_spec.periodic.residual_history, in_code.periodic.residual_history);
+    assert_eq!(from_spec.periodic.as_ref().unwrap().end_state, in_code.periodic.as_ref().unwrap().end_state);
+    assert_eq!(
+        from_spec.periodic.as_ref().unwrap().residual_history,
+        in_code.periodic.as_ref().unwrap().residual_history
+    );
     assert_eq!(from_spec.samples.len(), in_code.samples.len());
-    assert_eq!(in_code.periodic.method, SearchMethod::MirrorThenTwoStep);
+    assert_eq!(in_code.periodic.as_ref().unwrap().method, SearchMethod::MirrorThenTwoStep);
     assert_eq!((in_code.model, in_code.phase), (ReducedModel::Essential, Phase::Time));
     // The paper's x-* (section 6.1), within the 1% this URDF allows (DESIGN.md).
-    for (got, want) in in_code.periodic.end_state.to_array().iter().zip(paper::CASE1_END_STATE) {
-        assert!((got - want).abs() <= 0.01 * want, "x-* {:?}", in_code.periodic.end_state);
+    for (got, want) in
+        in_code.periodic.as_ref().unwrap().end_state.to_array().iter().zip(paper::CASE1_END_STATE)
+    {
+        assert!((got - want).abs() <= 0.01 * want, "x-* {:?}", in_code.periodic.as_ref().unwrap().end_state);
     }
 }
 

@@ -400,8 +400,8 @@ fn a_pelvis_welded_to_the_hip_body_is_accepted_and_walks_the_same() {
             load_spec(&dir.join("mine.ron")).unwrap_or_else(|e| panic!("pelvis {pelvis}: {e}"));
         let problem = spec.to_problem(&urdf).unwrap_or_else(|e| panic!("pelvis {pelvis}: {e}"));
         let r = egait_gait::run::generate(&problem).unwrap_or_else(|e| panic!("pelvis {pelvis}: {e}"));
-        assert!(r.periodic.converged, "pelvis {pelvis}");
-        r.periodic.end_state.to_array()
+        assert!(r.periodic.as_ref().unwrap().converged, "pelvis {pelvis}");
+        r.periodic.as_ref().unwrap().end_state.to_array()
     };
     let body = x_star("body");
     for pelvis in ["base_link", "battery"] {

@@ -18,15 +18,23 @@ fn a_pelvis_with_x_backward_walks_like_romeo() {
     let plain = generate(&spec.to_problem(romeo()).unwrap()).unwrap();
     let turned = generate(&spec.to_problem(&romeo_with_backward_pelvis()).unwrap()).unwrap();
     let readme = [0.146931, 0.075318, 0.663283, 0.188024];
-    for (got, want) in plain.periodic.end_state.to_array().iter().zip(readme) {
-        assert!((got - want).abs() < 1e-6, "x-* {:?}", plain.periodic.end_state);
+    for (got, want) in plain.periodic.as_ref().unwrap().end_state.to_array().iter().zip(readme) {
+        assert!((got - want).abs() < 1e-6, "x-* {:?}", plain.periodic.as_ref().unwrap().end_state);
     }
-    for (a, b) in plain.periodic.end_state.to_array().iter().zip(&turned.periodic.end_state.to_array()) {
+    for (a, b) in plain
+        .periodic
+        .as_ref()
+        .unwrap()
+        .end_state
+        .to_array()
+        .iter()
+        .zip(&turned.periodic.as_ref().unwrap().end_state.to_array())
+    {
         assert!(
             (a - b).abs() < 1e-9,
             "x-*: {:?} vs {:?}",
-            plain.periodic.end_state,
-            turned.periodic.end_state
+            plain.periodic.as_ref().unwrap().end_state,
+            turned.periodic.as_ref().unwrap().end_state
         );
     }
     assert_eq!(plain.samples.len(), turned.samples.len());

@@ -156,9 +156,15 @@ fn data_json(r: &GaitResult, spec_name: &str) -> String {
     string(&mut o, r.phase.name());
     let _ = write!(o, ",\"steps\":{},\"samples\":{}", r.steps, r.samples.len());
     o.push_str(",\"converged\":");
-    o.push_str(if r.periodic.converged { "true" } else { "false" });
+    let converged =
+        r.periodic.as_ref().map_or_else(|| r.walk.as_ref().is_some_and(|w| w.converged), |p| p.converged);
+    o.push_str(if converged { "true" } else { "false" });
     o.push_str(",\"method\":");
-    string(&mut o, &r.periodic.method_description());
+    let method = r
+        .periodic
+        .as_ref()
+        .map_or_else(|| "walk from standing to standing".to_owned(), |p| p.method_description());
+    string(&mut o, &method);
     o.push_str(",\"zmp_max_error\":");
     let e = r.feasibility.zmp_max_error;
     if e.is_finite() {

@@ -29,8 +29,8 @@ struct Summary<'a> {
     robot: Robot<'a>,
     model: &'a str,
     phase: &'a str,
-    periodic: Periodic,
-    lip_end_state: [Num; 4],
+    periodic: Option<Periodic>,
+    lip_end_state: Option<[Num; 4]>,
     zmp_max_error: Num,
     zmp_min_margin: Num,
     fz_min: Num,
@@ -107,13 +107,12 @@ impl<T: Serialize> Serialize for JointMap<'_, T> {
 
 fn summary<'a>(r: &'a GaitResult, spec_name: &'a str) -> Summary<'a> {
     let f = &r.feasibility;
-    let p = &r.periodic;
     Summary {
         spec: spec_name,
         robot: Robot { name: &r.robot, dof: r.joint_names.len(), mass: Num(r.mass) },
         model: r.model.name(),
         phase: r.phase.name(),
-        periodic: Periodic {
+        periodic: r.periodic.as_ref().map(|p| Periodic {
             converged: p.converged,
             residual: Num(p.residual),
             iterations: p.iterations,
@@ -121,8 +120,8 @@ fn summary<'a>(r: &'a GaitResult, spec_name: &'a str) -> Summary<'a> {
             residual_history: p.residual_history.iter().copied().map(Num).collect(),
             start_state: nums(p.start_state.to_array()),
             end_state: nums(p.end_state.to_array()),
-        },
-        lip_end_state: nums(r.lip_end_state.to_array()),
+        }),
+        lip_end_state: r.lip_end_state.map(|s| nums(s.to_array())),
         zmp_max_error: Num(f.zmp_max_error),
         zmp_min_margin: Num(f.zmp_min_margin),
         fz_min: Num(f.fz_min),

@@ -10,8 +10,8 @@
 
 use egait_gait::problem::{Phase, ReducedModel, SearchMethod};
 use egait_gait::{
-    CoMState, Feasibility, FootWrenches, Footprint, GaitResult, GroundPose, ImpactCheck, JointSide,
-    PeriodicReport, Pose, RobotSetup, Sample, Side, Stance, WalkingRobot, Wrench,
+    CoMState, Feasibility, FeetFeasibility, FootWrenches, Footprint, GaitResult, GroundPose, ImpactCheck,
+    JointSide, PeriodicReport, Pose, RobotSetup, Sample, Side, Stance, Support, WalkingRobot, Wrench,
 };
 use egait_rbd::spatial::rotation::{from_rpy, to_quaternion};
 use egait_rbd::{Data, Model, Rooting, center_of_mass, forward_kinematics, frame_pose, rnea};
@@ -198,6 +198,7 @@ pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
                 t,
                 step: k,
                 stance,
+                support: Support::Single,
                 sole,
                 base_position: to_world(base_pose.trans),
                 base_quaternion: to_quaternion(&base_rot),
@@ -242,7 +243,7 @@ pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
         body_sides: sides.bodies,
         model: ReducedModel::Essential,
         phase: Phase::Time,
-        periodic: PeriodicReport {
+        periodic: Some(PeriodicReport {
             converged: true,
             residual: 3.2e-12,
             iterations: 4,
@@ -251,8 +252,9 @@ pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
             end_state: last.com_state,
             method: SearchMethod::Mirror,
             continuation: Vec::new(),
-        },
-        lip_end_state: CoMState::from_array([0.15, 0.075, 0.777764, 0.218303]),
+        }),
+        walk: None,
+        lip_end_state: Some(CoMState::from_array([0.15, 0.075, 0.777764, 0.218303])),
         samples,
         footprints,
         feasibility,
@@ -310,6 +312,7 @@ fn feasibility(model: &Model, samples: &[Sample], steps: usize) -> Feasibility {
             .filter(|&j| excursion[j] != 0.0)
             .map(|j| (names(j), excursion[j]))
             .collect(),
+        feet: FeetFeasibility::default(),
         impacts: (1..steps)
             .map(|_| ImpactCheck { normal_impulse: 6.3, friction_ratio: 0.12, takeoff_velocity: 0.05 })
             .collect(),

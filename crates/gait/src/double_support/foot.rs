@@ -8,7 +8,7 @@ use super::planar::zmp_of;
 use crate::polygon::{self, HalfPlane};
 use crate::problem::Contact;
 use crate::result::{GroundPose, Stance, Wrench};
-use crate::walk::stance_polygon;
+use crate::sampling::stance_polygon;
 
 /// The margin the solver keeps beyond the caller's \[m\]: the solver meets its constraints to
 /// a residual of about 1e-10 of the load, so it works on polygons this much smaller, and the
@@ -35,7 +35,7 @@ pub struct SupportFoot {
 
 impl SupportFoot {
     /// The `stance` sole of a gait's [`Contact`] at `pose` (the right sole's polygon is the
-    /// mirror image of the left one, as [`crate::walk::stance_polygon`] makes it).
+    /// mirror image of the left one, as [`crate::sampling::stance_polygon`] makes it).
     #[must_use]
     pub fn from_contact(contact: &Contact, stance: Stance, pose: GroundPose) -> SupportFoot {
         SupportFoot { pose, polygon: stance_polygon(&contact.sole_polygon, stance) }

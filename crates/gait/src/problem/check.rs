@@ -8,6 +8,7 @@ use super::cost::{max_samples, sample_count};
 use super::options::{Phase, ReducedModel, SymmetryMethod};
 use super::step::{JointTarget, Step, SwingShape};
 use crate::polygon;
+use crate::robot::WalkingRobot;
 
 /// Most output steps a problem may ask for (each is sampled and kept in memory).
 pub const MAX_OUTPUT_STEPS: usize = 10_000;
@@ -172,14 +173,14 @@ pub fn polygon_defect(polygon: &[[f64; 2]]) -> Option<PolygonDefect> {
 }
 
 #[derive(Clone, Copy)]
-enum Domain {
+pub(super) enum Domain {
     Finite,
     NonNegative,
     Positive,
     NonPositive,
 }
 
-fn number(field: impl FnOnce() -> String, value: f64, domain: Domain) -> Result<(), ProblemError> {
+pub(super) fn number(field: impl FnOnce() -> String, value: f64, domain: Domain) -> Result<(), ProblemError> {
     let (ok, rule) = match domain {
         Domain::Finite => (value.is_finite(), "must be a finite number"),
         Domain::NonNegative => (value.is_finite() && value >= 0.0, "must be a finite number >= 0"),
@@ -189,7 +190,7 @@ fn number(field: impl FnOnce() -> String, value: f64, domain: Domain) -> Result<
     if ok { Ok(()) } else { Err(ProblemError::Number { field: field(), value, rule }) }
 }
 
-fn check_step(i: usize, step: &Step) -> Result<(), ProblemError> {
+pub(super) fn check_step(i: usize, step: &Step) -> Result<(), ProblemError> {
     use Domain::*;
     let f = |name: &'static str| move || format!("steps[{i}].{name}");
     number(f("length"), step.length, NonNegative)?;
@@ -226,8 +227,8 @@ fn check_step(i: usize, step: &Step) -> Result<(), ProblemError> {
     Ok(())
 }
 
-fn check_names(i: usize, step: &Step, problem: &GaitProblem) -> Result<(), ProblemError> {
-    let task = &problem.robot.left.task;
+pub(super) fn check_names(i: usize, step: &Step, robot: &WalkingRobot) -> Result<(), ProblemError> {
+    let task = &robot.left.task;
     let model = task.model();
     for (k, (name, _)) in step.upper_body.iter().enumerate() {
         if step.upper_body[..k].iter().any(|(n, _)| n == name) {
@@ -271,7 +272,7 @@ pub(super) fn check_problem(problem: &GaitProblem) -> Result<(), ProblemError> {
     }
     for (i, step) in problem.steps.iter().enumerate() {
         check_step(i, step)?;
-        check_names(i, step, problem)?;
+        check_names(i, step, &problem.robot)?;
     }
     let c = &problem.contact;
     if let Some(defect) = polygon_defect(&c.sole_polygon) {

@@ -28,6 +28,7 @@ pub(crate) mod cost;
 mod options;
 pub mod paper;
 mod step;
+mod walk;
 
 pub use builder::{GaitProblem, GaitProblemBuilder};
 pub use check::{Inconsistency, MAX_OUTPUT_STEPS, MAX_SEGMENTS, PolygonDefect, ProblemError, polygon_defect};
@@ -36,3 +37,7 @@ pub use options::{
     Contact, Enforce, ImpactModel, Phase, ReducedModel, Sampling, SearchMethod, SolverOptions, SymmetryMethod,
 };
 pub use step::{DesiredZmp, JointTarget, PelvisTarget, Step, Swing, SwingShape};
+pub use walk::{
+    DEFAULT_DOUBLE_SUPPORT, DEFAULT_REST_DOUBLE_SUPPORT, PlannedPhase, WalkProblem, WalkProblemBuilder,
+    WalkStep,
+};

@@ -3,7 +3,7 @@
 //! with the complete model's ZMP, torques and contact figures.
 
 use crate::feasibility::FeasibilityAccumulator;
-use crate::result::{CoMState, FootWrenches, Footprint, GroundPose, Pose, Sample, Stance, Wrench};
+use crate::result::{CoMState, FootWrenches, Footprint, GroundPose, Pose, Sample, Stance, Support, Wrench};
 use crate::robot::{BodyPoint, WalkingRobot};
 use crate::shooting::{EvaluatedStep, Infeasible};
 use egait_essential::lip::{LipParameters, lip_closed_form};
@@ -27,7 +27,7 @@ pub enum CoMSource {
 
 /// Why sampling failed.
 #[derive(Debug, Clone, thiserror::Error)]
-pub enum WalkError {
+pub enum SamplingError {
     /// The essential model could not be evaluated at a sample (IK out of reach...).
     #[error("step {step}, t = {t:.4} s: {source}")]
     Sample {
@@ -61,8 +61,8 @@ pub enum WalkError {
     Step(#[from] Infeasible),
 }
 
-/// The sampled walk.
-pub struct Walk {
+/// The sampled steps.
+pub struct SampledSteps {
     /// Every sample.
     pub samples: Vec<Sample>,
     /// Stance footprints.
@@ -81,9 +81,9 @@ pub fn stance_polygon(left: &[[f64; 2]], stance: Stance) -> Vec<[f64; 2]> {
     }
 }
 
-/// What [`sample_walk`] samples, and how.
+/// What [`sample_steps`] samples, and how.
 #[derive(Clone, Copy)]
-pub struct WalkSampling<'a> {
+pub struct StepSampling<'a> {
     /// The evaluated steps of one cycle: output step `i` is `steps[i % steps.len()]`.
     pub steps: &'a [EvaluatedStep],
     /// How many steps to sample.
@@ -100,11 +100,11 @@ pub struct WalkSampling<'a> {
 
 /// Samples `sampling.output_steps` steps, each evaluated on its real stance model and placed
 /// after the previous one's landing pose.
-pub fn sample_walk(
+pub fn sample_steps(
     robot: &WalkingRobot,
-    sampling: &WalkSampling,
+    sampling: &StepSampling,
     mut feasibility: FeasibilityAccumulator,
-) -> Result<Walk, WalkError> {
+) -> Result<SampledSteps, SamplingError> {
     let mut samples = Vec::new();
     let mut footprints = Vec::new();
     let mut sole = GroundPose::default();
@@ -134,7 +134,7 @@ pub fn sample_walk(
         sole = sample_step(&placed, sampling, &mut feasibility, &mut samples)?;
         t_start += step.duration;
     }
-    Ok(Walk { samples, footprints, feasibility })
+    Ok(SampledSteps { samples, footprints, feasibility })
 }
 
 /// One output step where it stands in the world.
@@ -160,17 +160,17 @@ struct PlacedStep<'a> {
 /// lands, the next step's stance sole.
 fn sample_step(
     placed: &PlacedStep,
-    sampling: &WalkSampling,
+    sampling: &StepSampling,
     feasibility: &mut FeasibilityAccumulator,
     samples: &mut Vec<Sample>,
-) -> Result<GroundPose, WalkError> {
+) -> Result<GroundPose, SamplingError> {
     let step = placed.step;
     let model = &step.model;
     let rbd_model = model.model();
     let root_link = sampling.root_link;
     let root_frame = rbd_model
         .frame_id(root_link)
-        .map_err(|_| WalkError::NoRootFrame { step: placed.index, link: root_link.to_owned() })?;
+        .map_err(|_| SamplingError::NoRootFrame { step: placed.index, link: root_link.to_owned() })?;
     let frames = SampledFrames { root: root_frame, swing: model.task().swing_sole() };
     let duration = step.duration;
     let m = (duration / sampling.sample_period).round().max(1.0) as usize;
@@ -213,7 +213,7 @@ struct SampledFrames {
 
 /// The joint motion `q, qd, qdd` of the step at time `t` into `data`: the essential model's,
 /// or its joint motion with the LIP's CoM accelerations. Returns the CoM state it is at.
-fn step_motion_at(placed: &PlacedStep, data: &mut EssentialData, t: f64) -> Result<CoMState, WalkError> {
+fn step_motion_at(placed: &PlacedStep, data: &mut EssentialData, t: f64) -> Result<CoMState, SamplingError> {
     let step = placed.step;
     let state = step.state_at(t);
     let (state, lip_acc) = match placed.source {
@@ -223,11 +223,8 @@ fn step_motion_at(placed: &PlacedStep, data: &mut EssentialData, t: f64) -> Resu
             (s.state, Some(s.acceleration))
         }
     };
-    essential_rhs(&step.model, data, &step.plan.external, t, &state).map_err(|source| WalkError::Sample {
-        step: placed.index,
-        t,
-        source,
-    })?;
+    essential_rhs(&step.model, data, &step.plan.external, t, &state)
+        .map_err(|source| SamplingError::Sample { step: placed.index, t, source })?;
     if let Some(acc) = lip_acc {
         // Replay the LIP's own accelerations on the complete model.
         let EssentialData { qdd, j_theta_dot_theta_dot, j_theta, .. } = data;
@@ -246,7 +243,7 @@ fn complete_model_sample(
     frames: SampledFrames,
     world_rot: &Mat3,
     feasibility: &mut FeasibilityAccumulator,
-) -> Result<(Sample, Se3), WalkError> {
+) -> Result<(Sample, Se3), SamplingError> {
     let Motion { data, com_state, t } = *motion;
     let rbd_model = placed.step.model.model();
     let (sole, duration) = (placed.sole, placed.step.duration);
@@ -256,7 +253,7 @@ fn complete_model_sample(
         force: [w.linear.x(), w.linear.y(), w.linear.z()],
         moment: [w.angular.x(), w.angular.y(), w.angular.z()],
     };
-    let p = zmp(&w).map_err(|source| WalkError::NoContact { step: placed.index, t, source })?;
+    let p = zmp(&w).map_err(|source| SamplingError::NoContact { step: placed.index, t, source })?;
     forward_kinematics(rbd_model, rbd, &data.q);
     let com = subtree_moments(rbd_model, rbd);
     let base = frame_pose(rbd_model, rbd, frames.root);
@@ -271,6 +268,7 @@ fn complete_model_sample(
         &tau,
         interior.then_some(swing.trans.z()),
     );
+    feasibility.add_foot(placed.stance, &placed.polygon, &wrench);
     let to_world = |v: egait_rbd::Vec3| {
         let [x, y] = sole.to_world([v.x(), v.y()]);
         [x, y, v.z()]
@@ -281,6 +279,7 @@ fn complete_model_sample(
         t: placed.t_start + t,
         step: placed.index,
         stance: placed.stance,
+        support: Support::Single,
         sole,
         base_position: to_world(base.trans),
         base_quaternion: to_quaternion(&base_rot),
