@@ -66,6 +66,7 @@ pub mod sampling;
 pub mod search;
 pub mod setup;
 pub mod shooting;
+pub mod walking;
 #[cfg(feature = "spec")]
 pub mod spec;
 pub mod symmetry;

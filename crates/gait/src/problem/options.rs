@@ -133,6 +133,18 @@ impl Default for SolverOptions {
     }
 }
 
+impl SolverOptions {
+    /// The defaults of a walk ([`super::WalkProblem`]): integrator tolerances 1e-9 / 1e-10 and
+    /// a residual of 1e-8 (m, m/s: continuity at every node, rest at the end); the rest as
+    /// [`SolverOptions::default`] (`segments`: per single support; `symmetry` unused). The
+    /// ZMP's exactness does not depend on them: the essential model puts it on the desired
+    /// point at every evaluation.
+    #[must_use]
+    pub fn walk() -> SolverOptions {
+        SolverOptions { rtol: 1e-9, atol: 1e-10, tolerance: 1e-8, ..SolverOptions::default() }
+    }
+}
+
 /// The contact between a sole and the ground.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Contact {

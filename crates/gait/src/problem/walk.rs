@@ -105,7 +105,7 @@ impl WalkProblem {
             start_double_support: DEFAULT_REST_DOUBLE_SUPPORT,
             end_double_support: DEFAULT_REST_DOUBLE_SUPPORT,
             impact: ImpactModel::default(),
-            solver: SolverOptions::default(),
+            solver: SolverOptions::walk(),
             contact: Contact::default(),
             sample_period: 1e-3,
             enforce: Enforce::default(),
@@ -144,8 +144,9 @@ impl WalkProblem {
     pub fn impact(&self) -> ImpactModel {
         self.impact
     }
-    /// Solver and integrator settings (`segments`: shooting segments per single support; a
-    /// double support gets as many as segments of that length fit in it, at least one).
+    /// Solver and integrator settings (default [`SolverOptions::walk`]; `segments`: shooting
+    /// segments per single support; a double support gets as many as segments of that length
+    /// fit in it, at least one).
     pub fn solver(&self) -> &SolverOptions {
         &self.solver
     }

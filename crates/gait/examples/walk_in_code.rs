@@ -1,0 +1,54 @@
+//! A walk from standing to standing on the embedded ROMEO, built in code: a straight
+//! footstep plan, the Case I step as the template, double supports between the steps.
+//!
+//! `cargo run --release -p egait-gait --example walk_in_code [distance] [max_length]`
+
+use egait_gait::footsteps::{FootstepPlan, StepLimits};
+use egait_gait::problem::{JointTarget, Step, WalkProblem};
+use egait_gait::robot::{RobotSetup, WalkingRobot};
+use egait_gait::walking::solve_walk;
+use egait_gait::{GroundPose, Stance};
+use egait_rbd::{robots::ROMEO_URDF, urdf::UrdfRobot};
+use std::time::Instant;
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<f64> = std::env::args().skip(1).map(|a| a.parse()).collect::<Result<_, _>>()?;
+    let distance = args.first().copied().unwrap_or(0.6);
+    let max_length = args.get(1).copied().unwrap_or(0.3);
+    let urdf = UrdfRobot::from_str(ROMEO_URDF)?;
+    let robot = WalkingRobot::new(&urdf, &RobotSetup::romeo())?;
+    let limits = StepLimits { max_length, width: 0.15, max_turn: 0.3, first_foot: Stance::Left };
+    let plan = FootstepPlan::straight(GroundPose::default(), distance, &limits)?;
+    let mut step = Step::new(0.3, 0.15, 0.5, 0.65, 0.05);
+    for (joint, q) in [
+        ("RShoulderPitch", 1.7),
+        ("RShoulderYaw", 0.2),
+        ("RElbowYaw", 0.05),
+        ("LShoulderPitch", 1.7),
+        ("LShoulderYaw", -0.2),
+        ("LElbowYaw", -0.05),
+    ] {
+        step = step.with_joint(joint, JointTarget::Constant(q));
+    }
+    let mut solver = egait_gait::problem::SolverOptions::walk();
+    if let Some(rtol) = args.get(2) {
+        solver.rtol = *rtol;
+        solver.atol = rtol / 10.0;
+        solver.tolerance = rtol * 10.0;
+    }
+    let problem = WalkProblem::builder(robot, plan, step).double_support(0.2).solver(solver).build()?;
+    println!("{} footsteps, {} phases, {:.2} s", problem.steps().len(), problem.phases().len(), problem.duration());
+    let started = Instant::now();
+    let (walk, first) = solve_walk(&problem)?;
+    println!(
+        "solved in {:.3} s: {} iterations ({} Jacobians), residual {:.2e}, rest {:.2e}, history {:?}, max ZMP shift {:.4} m",
+        started.elapsed().as_secs_f64(),
+        walk.iterations,
+        walk.jacobians,
+        walk.residual,
+        walk.rest_residual,
+        walk.residual_history,
+        walk.zmp_max_shift(first)
+    );
+    Ok(())
+}

@@ -1,0 +1,36 @@
+//! Why a walk cannot be solved.
+
+use crate::shooting::Infeasible;
+
+/// Why the walk's boundary-value problem has no solution from its seed.
+#[derive(Debug, Clone, thiserror::Error)]
+pub enum WalkSolveError {
+    /// The standing posture at the start, or the seed, cannot be evaluated.
+    #[error("the walk's seed cannot be evaluated: {0}")]
+    InfeasibleSeed(#[source] Box<Infeasible>),
+    /// Newton's method did not reach the tolerance.
+    #[error(
+        "the walk did not converge: residual {residual:.3e} after {iterations} iterations (tolerance {tolerance:.1e}); residuals {history:?}{}",
+        .last_failure.as_ref().map(|e| format!("; last rejected trial: {e}")).unwrap_or_default()
+    )]
+    NoConvergence {
+        /// Final residual (max norm).
+        residual: f64,
+        /// Iterations done.
+        iterations: usize,
+        /// Tolerance asked.
+        tolerance: f64,
+        /// Residual after each iteration.
+        history: Vec<f64>,
+        /// Why the last rejected trial could not be evaluated, if so.
+        last_failure: Option<Box<Infeasible>>,
+    },
+    /// The time budget ran out.
+    #[error("the walk's solve ran out of its {budget} s budget; best residual {best_residual:.3e}")]
+    OutOfTime {
+        /// The budget \[s\].
+        budget: f64,
+        /// The smallest residual reached.
+        best_residual: f64,
+    },
+}
