@@ -19,6 +19,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let robot = WalkingRobot::new(&urdf, &RobotSetup::romeo())?;
     let limits = StepLimits { max_length, width: 0.15, max_turn: 0.3, first_foot: Stance::Left };
     let plan = FootstepPlan::straight(GroundPose::default(), distance, &limits)?;
+    if std::env::var_os("EGAIT_WALK_DEBUG").is_some() {
+        for r in plan.relative_steps() {
+            eprintln!("{r:?}");
+        }
+    }
     let mut step = Step::new(0.3, 0.15, 0.5, 0.65, 0.05);
     for (joint, q) in [
         ("RShoulderPitch", 1.7),
@@ -31,13 +36,24 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         step = step.with_joint(joint, JointTarget::Constant(q));
     }
     let mut solver = egait_gait::problem::SolverOptions::walk();
+    if let Ok(k) = std::env::var("SEGMENTS") {
+        solver.segments = k.parse()?;
+    }
     if let Some(rtol) = args.get(2) {
         solver.rtol = *rtol;
         solver.atol = rtol / 10.0;
         solver.tolerance = rtol * 10.0;
     }
-    let problem = WalkProblem::builder(robot, plan, step).double_support(0.2).solver(solver).build()?;
-    println!("{} footsteps, {} phases, {:.2} s", problem.steps().len(), problem.phases().len(), problem.duration());
+    let problem = WalkProblem::builder(robot, plan, step)
+        .double_support(std::env::var("DS").ok().and_then(|v| v.parse().ok()).unwrap_or(0.2))
+        .solver(solver)
+        .build()?;
+    println!(
+        "{} footsteps, {} phases, {:.2} s",
+        problem.steps().len(),
+        problem.phases().len(),
+        problem.duration()
+    );
     let started = Instant::now();
     let (walk, first) = solve_walk(&problem)?;
     println!(
@@ -50,5 +66,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         walk.residual_history,
         walk.zmp_max_shift(first)
     );
+    let gait = egait_gait::run::generate_walk(&problem)?;
+    let f = &gait.feasibility;
+    println!(
+        "generated in {:.3} s: {} samples, ZMP error {:.2e} m, ZMP margin {:.4} m, feet CoP margins {:.4} / {:.4} m, Fz min {:.1} / {:.1} N, friction {:.3}",
+        gait.solve_seconds,
+        gait.samples.len(),
+        f.zmp_max_error,
+        f.zmp_min_margin,
+        f.feet.left.cop_min_margin,
+        f.feet.right.cop_min_margin,
+        f.feet.left.fz_min,
+        f.feet.right.fz_min,
+        f.friction_ratio_max
+    );
+    let worst = f.torque_max_abs.iter().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
+    println!("worst torque {} {:.1} N m; over limit: {:?}", worst.0, worst.1, f.torque_over_limit);
     Ok(())
 }

@@ -2,10 +2,16 @@
 //! on the complete model, the feasibility figures, and the decision whether they pass.
 
 use crate::feasibility::FeasibilityAccumulator;
-use crate::problem::{GaitProblem, ImpactModel, ReducedModel, SearchMethod};
-use crate::result::{CoMState, GaitResult, PeriodicReport, Side};
+use crate::problem::{Enforce, GaitProblem, ImpactModel, Phase, ReducedModel, SearchMethod, WalkProblem};
+use crate::result::{
+    CoMState, Feasibility, Footprint, GaitResult, GroundPose, PeriodicReport, PhaseSupport, Side, Stance,
+    WalkPhase, WalkReport,
+};
 use crate::robot::WalkingRobot;
-use crate::sampling::{CoMSource, SamplingError, StepSampling, sample_steps};
+use crate::sampling::{
+    CoMSource, DoubleSupportSampler, LoadShare, SamplingError, StepSampling, WalkPhaseSampling, sample_steps,
+    sample_walk_phase, stance_polygon,
+};
 use crate::search::{Orbit, find_orbit, lip_periodic, step_defs, with_mirrored_step};
 use crate::shooting::{CycleClosure, EvaluatedStep, Infeasible, PeriodicShooting, SearchError};
 use egait_essential::lip::LipParameters;
@@ -24,6 +30,9 @@ pub enum GaitError {
     /// Sampling failed.
     #[error("sampling the gait: {0}")]
     Sampling(#[source] Box<SamplingError>),
+    /// The walk's boundary-value problem has no solution from its seed.
+    #[error(transparent)]
+    Walk(Box<crate::walking::WalkSolveError>),
     /// The gait violates constraints the problem enforces (every one found).
     #[error("the gait is infeasible: {}", list(.0))]
     Infeasible(Vec<Violation>),
@@ -77,6 +86,15 @@ pub enum Violation {
         joint: String,
         /// Worst excursion (signed) \[rad\].
         excess: f64,
+    },
+    /// A foot's centre of pressure leaves its sole polygon (less its margin) in a double
+    /// support.
+    #[error("the {foot} foot's centre of pressure leaves its sole polygon by {by:.4} m")]
+    FootCopOutside {
+        /// The foot.
+        foot: &'static str,
+        /// How far \[m\].
+        by: f64,
     },
     /// A torque exceeds its effort limit.
     #[error("joint {joint} needs {torque:.2} N m > effort limit {limit}")]
@@ -186,7 +204,7 @@ pub fn generate(problem: &GaitProblem) -> Result<GaitResult, GaitError> {
         steps: sampling.steps,
         solve_seconds: started.elapsed().as_secs_f64(),
     };
-    check_feasibility(problem, &result)?;
+    check_feasibility(problem.enforce(), problem.contact().friction, &result.feasibility)?;
     Ok(result)
 }
 
@@ -253,10 +271,7 @@ fn lip_steps(
 }
 
 /// Fails the run when a violation the problem enforces occurred.
-fn check_feasibility(problem: &GaitProblem, r: &GaitResult) -> Result<(), GaitError> {
-    let f = &r.feasibility;
-    let enforce = problem.enforce();
-    let mu = problem.contact().friction;
+fn check_feasibility(enforce: Enforce, mu: f64, f: &Feasibility) -> Result<(), GaitError> {
     let mut found = Vec::new();
     if enforce.zmp_outside && f.zmp_min_margin < 0.0 {
         found.push(Violation::ZmpOutside { by: -f.zmp_min_margin });
@@ -290,4 +305,189 @@ fn check_feasibility(problem: &GaitProblem, r: &GaitResult) -> Result<(), GaitEr
         }
     }
     if found.is_empty() { Ok(()) } else { Err(GaitError::Infeasible(found)) }
+}
+
+/// Generates the walk of `problem`: its boundary-value problem solved on the complete model
+/// (rest, the footsteps, rest), every phase sampled (double supports with the total wrench
+/// split between the feet and the torques of both feet's wrenches), the feasibility figures
+/// over the whole walk; fails when an enforced check fails.
+pub fn generate_walk(problem: &WalkProblem) -> Result<GaitResult, GaitError> {
+    let started = Instant::now();
+    let robot = problem.robot();
+    let (solved, first_correction) =
+        crate::walking::solve_walk(problem).map_err(|e| GaitError::Walk(Box::new(e)))?;
+    let model = robot.left.task.model();
+    let names: Vec<String> = model.joint_names().map(str::to_owned).collect();
+    let effort = model.joints().iter().map(|j| j.limits.map(|l| l.effort)).collect();
+    let limits = model.joints().iter().map(|j| j.limits.map(|l| (l.lower, l.upper))).collect();
+    let contact = problem.contact();
+    let mut feasibility =
+        FeasibilityAccumulator::new(names.clone(), effort, limits, contact.friction, contact.zmp_margin);
+    let sampling = StepSampling {
+        steps: &[],
+        output_steps: 0,
+        sample_period: problem.sample_period(),
+        sole_polygon: &contact.sole_polygon,
+        sources: &[],
+        root_link: &robot.root_link,
+    };
+    let n_phases = solved.phases.len();
+    let mut samples = Vec::new();
+    let mut phases = Vec::with_capacity(n_phases);
+    let mut t = 0.0;
+    for (p, (phase, def)) in solved.phases.iter().zip(&solved.defs).enumerate() {
+        let planned = &def.planned;
+        let double = match planned.support {
+            PhaseSupport::Single(_) => None,
+            PhaseSupport::Double => {
+                // The foot that lifts next carries half at the start (standing) or all (it
+                // was the stance foot) and nothing at lift-off; in the final double support
+                // the last stance foot hands half of the load to the foot that landed.
+                let (trailing_is_rooted, share) = if p == 0 {
+                    (false, LoadShare { from: 0.5, to: 0.0 })
+                } else if p + 1 == n_phases {
+                    (true, LoadShare { from: 1.0, to: 0.5 })
+                } else {
+                    (false, LoadShare { from: 1.0, to: 0.0 })
+                };
+                Some(double_support_sampler(problem, phase, def, p, trailing_is_rooted, share)?)
+            }
+        };
+        let mut phase_sampling = WalkPhaseSampling {
+            index: p,
+            step: &phase.step,
+            stance: planned.stance,
+            sole: def.frame,
+            t_start: t,
+            double,
+        };
+        sample_walk_phase(robot, &mut phase_sampling, &sampling, &mut feasibility, &mut samples)?;
+        if let Some(check) = phase.step.exchange.impact.clone() {
+            feasibility.add_impact(check);
+        }
+        phases.push(WalkPhase {
+            support: planned.support,
+            t0: t,
+            t1: t + planned.duration,
+            left_sole: planned.soles[0],
+            right_sole: planned.soles[1],
+        });
+        t += planned.duration;
+    }
+    let feasibility = feasibility.finish();
+    let last = solved.phases.last().expect("a walk has phases");
+    let end = last.step.segments.last().expect("a phase has segments").end_state();
+    let frame = solved.defs.last().expect("a walk has phases").frame;
+    let [ex, ey] = frame.to_world([end[0], end[1]]);
+    let [evx, evy] = frame.rotate([end[2], end[3]]);
+    let report = WalkReport {
+        converged: true,
+        phases,
+        start_state: CoMState::from_array([solved.rest[0][0], solved.rest[0][1], 0.0, 0.0]),
+        end_state: CoMState::from_array([ex, ey, evx, evy]),
+        rest_residual: solved.rest_residual,
+        residual: solved.residual,
+        iterations: solved.iterations,
+        residual_history: solved.residual_history.clone(),
+        zmp_max_shift: solved.zmp_max_shift(first_correction),
+    };
+    let joint_sides = robot.joint_sides().to_vec();
+    let body_sides = (0..model.n_bodies())
+        .map(|b| match model.body_q_indices()[b] {
+            usize::MAX => Side::Left,
+            j => joint_sides[j].side,
+        })
+        .collect();
+    let result = GaitResult {
+        robot: robot.name.clone(),
+        joint_names: names,
+        body_names: model.body_names().to_vec(),
+        body_parents: model.parents().to_vec(),
+        joint_sides,
+        body_sides,
+        mass: model.total_mass(),
+        model: ReducedModel::Essential,
+        phase: Phase::Time,
+        periodic: None,
+        walk: Some(report),
+        lip_end_state: None,
+        samples,
+        footprints: walk_footprints(problem),
+        feasibility,
+        steps: problem.steps().len(),
+        solve_seconds: started.elapsed().as_secs_f64(),
+    };
+    check_feasibility(problem.enforce(), problem.contact().friction, &result.feasibility)?;
+    if problem.enforce().zmp_outside {
+        let mut found = Vec::new();
+        for foot in [Stance::Left, Stance::Right] {
+            let margin = result.feasibility.feet.of(foot).cop_min_margin;
+            if margin < 0.0 {
+                found.push(Violation::FootCopOutside { foot: foot.name(), by: -margin });
+            }
+        }
+        if !found.is_empty() {
+            return Err(GaitError::Infeasible(found));
+        }
+    }
+    Ok(result)
+}
+
+/// The split and the two-feet dynamics of double-support phase `p`.
+fn double_support_sampler(
+    problem: &WalkProblem,
+    phase: &crate::walking::EvaluatedPhase,
+    def: &crate::walking::phases::WalkPhaseDef,
+    p: usize,
+    trailing_is_rooted: bool,
+    share: LoadShare,
+) -> Result<DoubleSupportSampler, SamplingError> {
+    let contact = problem.contact();
+    let rooted = def.planned.stance;
+    let other = rooted.other();
+    let other_world = def.planned.soles[crate::walking::phases::slot(other)];
+    let local = crate::walking::phases::in_frame(&def.frame, [other_world.x, other_world.y]);
+    let other_pose = GroundPose { x: local[0], y: local[1], yaw: other_world.yaw - def.frame.yaw };
+    let (trailing, trailing_pose, leading_pose) = if trailing_is_rooted {
+        (rooted, GroundPose::default(), other_pose)
+    } else {
+        (other, other_pose, GroundPose::default())
+    };
+    let feet =
+        crate::double_support::DoubleSupport::from_contact(contact, trailing, trailing_pose, leading_pose);
+    let splitter = crate::double_support::WrenchSplitter::new(&feet)
+        .map_err(|source| SamplingError::Split { step: p, t: 0.0, source })?;
+    let model = phase.step.model.model();
+    let other_sole = &model.frames()[phase.step.model.task().swing_sole()].name;
+    let two_feet = crate::double_support::TwoFeetDynamics::new(model, other_sole)
+        .map_err(|source| SamplingError::TwoFeet { step: p, source: std::sync::Arc::new(source) })?;
+    let rooted_polygon = stance_polygon(&contact.sole_polygon, rooted);
+    let other_polygon = stance_polygon(&contact.sole_polygon, other);
+    let mut corners = rooted_polygon.clone();
+    corners.extend(other_polygon.iter().map(|&v| other_pose.to_world(v)));
+    let hull = crate::polygon::convex_hull(&corners, crate::polygon::HullTolerance::EXACT);
+    Ok(DoubleSupportSampler { splitter, trailing_is_rooted, share, two_feet, hull, other_polygon })
+}
+
+/// Where the soles stand during a walk: both at the start (step 0), then each footstep's
+/// landing (step k + 1), with their polygons in the world.
+fn walk_footprints(problem: &WalkProblem) -> Vec<Footprint> {
+    let polygon = |foot: Stance, sole: GroundPose| {
+        stance_polygon(&problem.contact().sole_polygon, foot).iter().map(|&p| sole.to_world(p)).collect()
+    };
+    let start = problem.footsteps().start();
+    let mut prints: Vec<Footprint> = [Stance::Left, Stance::Right]
+        .into_iter()
+        .zip(start)
+        .map(|(foot, sole)| Footprint { step: 0, stance: foot, sole, polygon: polygon(foot, sole) })
+        .collect();
+    for (k, f) in problem.footsteps().steps().iter().enumerate() {
+        prints.push(Footprint {
+            step: k + 1,
+            stance: f.foot,
+            sole: f.pose,
+            polygon: polygon(f.foot, f.pose),
+        });
+    }
+    prints
 }

@@ -56,6 +56,24 @@ pub enum SamplingError {
         /// Why.
         source: egait_rbd::ZmpError,
     },
+    /// The total ground wrench of a double support cannot be split between the feet.
+    #[error("phase {step}, t = {t:.4} s: {source}")]
+    Split {
+        /// Output phase.
+        step: usize,
+        /// Time in the phase.
+        t: f64,
+        /// Why.
+        source: crate::double_support::SplitError,
+    },
+    /// The other foot of a double support cannot be loaded in the model.
+    #[error("phase {step}: {source}")]
+    TwoFeet {
+        /// Output phase.
+        step: usize,
+        /// Why.
+        source: std::sync::Arc<crate::double_support::TwoFeetError>,
+    },
     /// Re-evaluating a step failed.
     #[error(transparent)]
     Step(#[from] Infeasible),
@@ -137,6 +155,113 @@ pub fn sample_steps(
     Ok(SampledSteps { samples, footprints, feasibility })
 }
 
+/// How the trailing foot's share of the vertical load goes over a double support, as a
+/// function of the phase's fraction `s` in [0, 1], along the smooth step `3 s^2 - 2 s^3`
+/// (no jump at either end).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LoadShare {
+    /// At the start.
+    pub from: f64,
+    /// At the end.
+    pub to: f64,
+}
+
+impl LoadShare {
+    /// The share at fraction `s`.
+    #[must_use]
+    pub fn at(&self, s: f64) -> f64 {
+        let s = s.clamp(0.0, 1.0);
+        let h = s * s * (3.0 - 2.0 * s);
+        (self.from + (self.to - self.from) * h).clamp(0.0, 1.0)
+    }
+}
+
+/// What sampling a double support needs: the split of the total wrench, the two-feet
+/// inverse dynamics, the support hull (Sigma0) and the other foot's polygon (its own frame).
+pub struct DoubleSupportSampler {
+    /// The split, set up for the two soles (reference frame: the phase's Sigma0).
+    pub splitter: crate::double_support::WrenchSplitter,
+    /// Whether the trailing foot (the one whose share goes from `share.from`) is the rooted
+    /// one.
+    pub trailing_is_rooted: bool,
+    /// The trailing foot's share.
+    pub share: LoadShare,
+    /// Torques with the other foot loaded.
+    pub two_feet: crate::double_support::TwoFeetDynamics,
+    /// The convex hull of both sole polygons in Sigma0.
+    pub hull: Vec<[f64; 2]>,
+    /// The other foot's sole polygon in its own frame.
+    pub other_polygon: Vec<[f64; 2]>,
+}
+
+/// One phase of a walk to sample: its evaluated step, where it stands, and, for a double
+/// support, how its wrench is split.
+pub struct WalkPhaseSampling<'a> {
+    /// The phase's number (the samples' `step`).
+    pub index: usize,
+    /// The evaluated phase.
+    pub step: &'a EvaluatedStep,
+    /// The rooted sole.
+    pub stance: Stance,
+    /// Its pose in the world.
+    pub sole: GroundPose,
+    /// Start time in the walk \[s\].
+    pub t_start: f64,
+    /// For a double support.
+    pub double: Option<DoubleSupportSampler>,
+}
+
+/// Samples one phase of a walk into `samples` (both ends included), its figures added to
+/// `feasibility`.
+pub fn sample_walk_phase(
+    robot: &WalkingRobot,
+    phase: &mut WalkPhaseSampling,
+    sampling: &StepSampling,
+    feasibility: &mut FeasibilityAccumulator,
+    samples: &mut Vec<Sample>,
+) -> Result<(), SamplingError> {
+    let polygon = stance_polygon(sampling.sole_polygon, phase.stance);
+    let canonical_bodies = &robot.stance(phase.stance).canonical_bodies;
+    let placed = PlacedStep {
+        index: phase.index,
+        step: phase.step,
+        source: &CoMSource::Essential,
+        stance: phase.stance,
+        sole: phase.sole,
+        polygon,
+        t_start: phase.t_start,
+        canonical_bodies,
+    };
+    let step = placed.step;
+    let model = &step.model;
+    let rbd_model = model.model();
+    let root_frame = rbd_model.frame_id(sampling.root_link).map_err(|_| SamplingError::NoRootFrame {
+        step: placed.index,
+        link: sampling.root_link.to_owned(),
+    })?;
+    let frames = SampledFrames { root: root_frame, swing: model.task().swing_sole() };
+    let m = (step.duration / sampling.sample_period).round().max(1.0) as usize;
+    let mut data = model.data(&step.segment_warm_starts[0]);
+    let mut rbd = Data::new(rbd_model);
+    let world_rot = from_rpy(0.0, 0.0, placed.sole.yaw);
+    for s in 0..=m {
+        let t = if s == m { step.duration } else { s as f64 * sampling.sample_period };
+        let com_state = step_motion_at(&placed, &mut data, t)?;
+        let motion = Motion { data: &data, com_state, t };
+        let (sample, _) = complete_model_sample(
+            &placed,
+            &motion,
+            &mut rbd,
+            frames,
+            &world_rot,
+            feasibility,
+            phase.double.as_mut(),
+        )?;
+        samples.push(sample);
+    }
+    Ok(())
+}
+
 /// One output step where it stands in the world.
 struct PlacedStep<'a> {
     /// Output step.
@@ -183,7 +308,7 @@ fn sample_step(
         let com_state = step_motion_at(placed, &mut data, t)?;
         let motion = Motion { data: &data, com_state, t };
         let (sample, swing) =
-            complete_model_sample(placed, &motion, &mut rbd, frames, &world_rot, feasibility)?;
+            complete_model_sample(placed, &motion, &mut rbd, frames, &world_rot, feasibility, None)?;
         if s == m {
             let yaw = to_rpy(&swing.rot).z();
             landing = placed.sole.compose(&GroundPose { x: swing.trans.x(), y: swing.trans.y(), yaw });
@@ -243,32 +368,67 @@ fn complete_model_sample(
     frames: SampledFrames,
     world_rot: &Mat3,
     feasibility: &mut FeasibilityAccumulator,
+    double: Option<&mut DoubleSupportSampler>,
 ) -> Result<(Sample, Se3), SamplingError> {
     let Motion { data, com_state, t } = *motion;
     let rbd_model = placed.step.model.model();
     let (sole, duration) = (placed.sole, placed.step.duration);
-    let tau = rnea(rbd_model, rbd, &data.q, &data.qd, &data.qdd).to_vec();
+    let mut tau = rnea(rbd_model, rbd, &data.q, &data.qd, &data.qdd).to_vec();
     let w = rbd.root_wrench;
     let wrench = Wrench {
         force: [w.linear.x(), w.linear.y(), w.linear.z()],
         moment: [w.angular.x(), w.angular.y(), w.angular.z()],
     };
     let p = zmp(&w).map_err(|source| SamplingError::NoContact { step: placed.index, t, source })?;
+    // In double support the total is split between the feet, and the torques are those with
+    // the other foot carrying its share.
+    let feet = match double {
+        None => None,
+        Some(d) => {
+            let split = d
+                .splitter
+                .split(&wrench, d.share.at(t / duration))
+                .map_err(|source| SamplingError::Split { step: placed.index, t, source })?;
+            let (rooted, other) = if d.trailing_is_rooted {
+                (split.trailing, split.leading)
+            } else {
+                (split.leading, split.trailing)
+            };
+            tau.copy_from_slice(d.two_feet.torques(rbd_model, rbd, &data.q, &data.qd, &data.qdd, &other));
+            Some((rooted, other, &d.hull, &d.other_polygon))
+        }
+    };
     forward_kinematics(rbd_model, rbd, &data.q);
     let com = subtree_moments(rbd_model, rbd);
     let base = frame_pose(rbd_model, rbd, frames.root);
     let swing = frame_pose(rbd_model, rbd, frames.swing);
     let interior = t > 0.1 * duration && t < 0.9 * duration;
-    feasibility.add(
-        p,
-        data.zmp_desired,
-        &placed.polygon,
-        &wrench.to_array(),
-        &data.q,
-        &tau,
-        interior.then_some(swing.trans.z()),
-    );
-    feasibility.add_foot(placed.stance, &placed.polygon, &wrench);
+    let (support, foot_wrenches) = match &feet {
+        None => {
+            feasibility.add(
+                p,
+                data.zmp_desired,
+                &placed.polygon,
+                &wrench.to_array(),
+                &data.q,
+                &tau,
+                interior.then_some(swing.trans.z()),
+            );
+            feasibility.add_foot(placed.stance, &placed.polygon, &wrench);
+            (Support::Single, FootWrenches::single(placed.stance, wrench))
+        }
+        Some((rooted, other, hull, other_polygon)) => {
+            feasibility.add(p, data.zmp_desired, hull, &wrench.to_array(), &data.q, &tau, None);
+            feasibility.add_foot(placed.stance, &placed.polygon, rooted);
+            feasibility.add_foot(placed.stance.other(), other_polygon, other);
+            let mut both = FootWrenches::single(placed.stance, *rooted);
+            match placed.stance.other() {
+                Stance::Left => both.left = *other,
+                Stance::Right => both.right = *other,
+            }
+            (Support::Double, both)
+        }
+    };
     let to_world = |v: egait_rbd::Vec3| {
         let [x, y] = sole.to_world([v.x(), v.y()]);
         [x, y, v.z()]
@@ -279,7 +439,7 @@ fn complete_model_sample(
         t: placed.t_start + t,
         step: placed.index,
         stance: placed.stance,
-        support: Support::Single,
+        support,
         sole,
         base_position: to_world(base.trans),
         base_quaternion: to_quaternion(&base_rot),
@@ -289,7 +449,7 @@ fn complete_model_sample(
         zmp: sole.to_world(p),
         zmp_desired: sole.to_world(data.zmp_desired),
         wrench,
-        foot_wrenches: FootWrenches::single(placed.stance, wrench),
+        foot_wrenches,
         q: data.q.clone(),
         dq: data.qd.clone(),
         ddq: data.qdd.clone(),
