@@ -7,6 +7,7 @@
 #[allow(dead_code)]
 #[path = "../src/output/mod.rs"]
 mod output;
+#[allow(dead_code)] // each test uses some of the synthetic results
 #[path = "support/synthetic.rs"]
 mod synthetic;
 

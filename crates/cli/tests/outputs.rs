@@ -6,6 +6,7 @@
 #[allow(dead_code)]
 #[path = "../src/output/mod.rs"]
 mod output;
+#[allow(dead_code)] // each test uses some of the synthetic results
 #[path = "support/synthetic.rs"]
 mod synthetic;
 
@@ -261,12 +262,14 @@ mod summary {
             "model",
             "phase",
             "periodic",
+            "walk",
             "lip_end_state",
             "zmp_max_error",
             "zmp_min_margin",
             "fz_min",
             "friction_ratio_max",
             "friction",
+            "feet",
             "torque_max_abs",
             "swing_min_height",
             "torque_over_limit",
@@ -296,6 +299,9 @@ mod summary {
         assert_eq!(p["start_state"].as_array().unwrap().len(), 4);
         assert_eq!(p["end_state"][2].as_f64().unwrap(), r.periodic.as_mut().unwrap().end_state.velocity[0]);
         assert_eq!(v["lip_end_state"][0].as_f64().unwrap(), 0.15);
+        // A periodic gait has no walk block; both feet's figures are there.
+        assert!(v["walk"].is_null());
+        assert!(v["feet"]["left"].is_object() && v["feet"]["right"].is_object());
         assert_eq!(v["steps"], 2);
         assert_eq!(v["samples"], r.samples.len());
         assert_eq!(v["impacts"].as_array().unwrap().len(), 1);

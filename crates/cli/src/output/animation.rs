@@ -11,12 +11,19 @@
 //! (6012 samples, ROMEO's 32 bodies: 721 frames) make a page of about 0.5 MB, and no sample
 //! count makes it much larger.
 //!
+//! A walk (standing to standing) is shown with its phases: in double support both feet are
+//! stance feet (highlighted, drawn to their ankles) and the page says "double support"; the
+//! footprints are both feet's of every phase, each highlighted while it is on the ground;
+//! each foot's CoP is a dot in its colour; a strip at the bottom of the view shows the phases
+//! (double supports grey, single supports in the stance foot's colour) and the time.
+//!
 //! The page can be opened at a given time, paused: `animation.html#t=1.25`. Once it has
 //! drawn its first frame it sets `data-status="ok ..."` on `<body>` (or `"error: ..."`,
 //! shown on the page too), which the rendering test reads.
 
+use super::feet::{cop_world, phase_kind_name, phase_stance_name, walk_footprints};
 use super::{OutputError, write_text};
-use egait_gait::GaitResult;
+use egait_gait::{GaitResult, Stance, Support};
 use std::fmt::Write;
 use std::path::Path;
 
@@ -212,6 +219,10 @@ fn data_json(r: &GaitResult, spec_name: &str) -> String {
     for &k in &frames {
         o.push(if s(k).stance == egait_gait::Stance::Left { 'L' } else { 'R' });
     }
+    o.push_str("\",\"support\":\"");
+    for &k in &frames {
+        o.push(if s(k).support == Support::Double { 'D' } else { 'S' });
+    }
     o.push_str("\",\"bodies\":");
     nums(&mut o, frames.iter().flat_map(|&k| s(k).body_positions.iter().flatten().copied()));
     o.push_str(",\"com\":");
@@ -220,19 +231,77 @@ fn data_json(r: &GaitResult, spec_name: &str) -> String {
     nums(&mut o, frames.iter().flat_map(|&k| s(k).zmp));
     o.push_str(",\"zmp_des\":");
     nums(&mut o, frames.iter().flat_map(|&k| s(k).zmp_desired));
-    o.push_str(",\"feet\":[");
-    for (i, f) in shown_footprints(r, &frames).into_iter().enumerate() {
+    match &r.walk {
+        Some(_) => walk_json(&mut o, r, &frames),
+        None => periodic_feet_json(&mut o, r, &frames),
+    }
+    o.push('}');
+    o
+}
+
+/// The footprints of a periodic gait: `"feet": [{"step", "stance", "sole", "poly"}, ...]`,
+/// and `"walk": null`.
+fn periodic_feet_json(o: &mut String, r: &GaitResult, frames: &[usize]) {
+    o.push_str(",\"walk\":null,\"feet\":[");
+    for (i, f) in shown_footprints(r, frames).into_iter().enumerate() {
         if i > 0 {
             o.push(',');
         }
         let _ = write!(o, "{{\"step\":{},\"stance\":\"{}\",\"sole\":", f.step, f.stance.name());
-        nums(&mut o, [f.sole.x, f.sole.y, f.sole.yaw]);
+        nums(o, [f.sole.x, f.sole.y, f.sole.yaw]);
         o.push_str(",\"poly\":");
-        nums(&mut o, f.polygon.iter().flatten().copied());
+        nums(o, f.polygon.iter().flatten().copied());
         o.push('}');
     }
-    o.push_str("]}");
-    o
+    o.push(']');
+}
+
+/// A walk's phases, footprints and each foot's CoP per frame:
+/// `"walk": {"phases": [{"kind", "stance", "t0", "t1"}, ...]}`, `"feet": [{"n", "stance",
+/// "sole", "poly", "on", "off"}, ...]` (every place a foot stood, numbered in order, on the
+/// ground from `on` to `off`; at most [`MAX_FOOTPRINTS`], evenly thinned), `"cop_left"`,
+/// `"cop_right"` (x, y per frame, `null` when the foot carries no load).
+fn walk_json(o: &mut String, r: &GaitResult, frames: &[usize]) {
+    let Some(walk) = &r.walk else { return };
+    o.push_str(",\"walk\":{\"phases\":[");
+    for (i, p) in walk.phases.iter().enumerate() {
+        if i > 0 {
+            o.push(',');
+        }
+        let _ = write!(
+            o,
+            "{{\"kind\":\"{}\",\"stance\":\"{}\",\"t0\":",
+            phase_kind_name(p.support),
+            phase_stance_name(p.support)
+        );
+        num(o, p.t0);
+        o.push_str(",\"t1\":");
+        num(o, p.t1);
+        o.push('}');
+    }
+    o.push_str("]},\"feet\":[");
+    let all = walk_footprints(r, walk);
+    let stride = all.len().div_ceil(MAX_FOOTPRINTS).max(1);
+    for (i, (n, f)) in all.iter().enumerate().step_by(stride).enumerate() {
+        if i > 0 {
+            o.push(',');
+        }
+        let _ = write!(o, "{{\"n\":{n},\"stance\":\"{}\",\"sole\":", f.foot.name());
+        nums(o, [f.sole.x, f.sole.y, f.sole.yaw]);
+        o.push_str(",\"poly\":");
+        nums(o, f.polygon.iter().flatten().copied());
+        o.push_str(",\"on\":");
+        num(o, f.t_on);
+        o.push_str(",\"off\":");
+        num(o, f.t_off);
+        o.push('}');
+    }
+    o.push(']');
+    for (key, foot) in [("cop_left", Stance::Left), ("cop_right", Stance::Right)] {
+        let _ = write!(o, ",\"{key}\":");
+        let nan = [f64::NAN; 2];
+        nums(o, frames.iter().flat_map(|&k| cop_world(&r.samples[k], foot).unwrap_or(nan)));
+    }
 }
 
 const TEMPLATE: &str = r##"<!DOCTYPE html>
@@ -288,6 +357,8 @@ const TEMPLATE: &str = r##"<!DOCTYPE html>
     <div><span class="sw" style="border-color:#2ca02c"></span>ZMP desired</div>
     <div><span class="box" style="background:rgba(47,111,223,0.25); border-color:#2f6fdf"></span>left footprint
       <span class="box" style="background:rgba(224,80,58,0.25); border-color:#e0503a"></span>right</div>
+    <div id="legend-walk" style="display:none"><span class="box" style="background:#143c96; border-color:#143c96"></span>left foot CoP
+      <span class="box" style="background:#c46e00; border-color:#c46e00"></span>right</div>
   </div>
   <div id="help" class="panel">drag: orbit &middot; wheel: zoom &middot; space: play/pause &middot; &larr; &rarr;: step a frame</div>
   <div id="error" class="panel"></div>
@@ -410,6 +481,36 @@ function trace(arr, dim, k0, k1, breakAtSteps) {
   return pts;
 }
 
+// Whether footprint f is under a stance foot at time tau: for a walk while it stands on
+// the ground (both feet in double support), for a periodic gait the current step's.
+function standing(f, tau, stepNow) {
+  if (!D.walk) return f.step === stepNow;
+  return tau >= num(f.on) - 1e-9 && tau <= num(f.off) + 1e-9;
+}
+// The index of the walk's phase at tau (the later one at a boundary).
+function phaseAt(tau) {
+  const ph = D.walk.phases;
+  let i = 0;
+  while (i + 1 < ph.length && tau >= num(ph[i + 1].t0)) i++;
+  return i;
+}
+const COP_COLOR = { left: "#143c96", right: "#c46e00" };
+const PHASE_COLOR = { both: "#8c96a8", left: "#2f6fdf", right: "#e0503a" };
+// The walk's phases along the bottom of the view (above the help line): double supports grey, single supports in
+// the stance foot's colour, the current time a dark tick.
+function drawPhaseStrip(tau) {
+  const x0 = 0.1 * W, x1 = 0.9 * W, y = H - 50, h = 8, span = T1 > T0 ? T1 - T0 : 1;
+  const at = function (t) { return x0 + (x1 - x0) * (num(t) - T0) / span; };
+  ctx.fillStyle = "#ffffff"; ctx.fillRect(x0 - 1, y - 1, x1 - x0 + 2, h + 2);
+  for (const p of D.walk.phases) {
+    ctx.fillStyle = PHASE_COLOR[p.stance] || "#8c96a8";
+    ctx.fillRect(at(p.t0), y, Math.max(1, at(p.t1) - at(p.t0)), h);
+  }
+  ctx.fillStyle = "#1d2733"; ctx.fillRect(at(tau) - 1, y - 4, 3, h + 8);
+  ctx.font = "11px system-ui, sans-serif"; ctx.textBaseline = "bottom"; ctx.textAlign = "left";
+  ctx.fillText("phases (grey: double support)", x0, y - 3);
+}
+
 function draw(tau) {
   const [k, a] = locate(tau);
   const comX = lerp(D.com, 3, k, a, 0), comY = lerp(D.com, 3, k, a, 1), comZ = lerp(D.com, 3, k, a, 2);
@@ -439,7 +540,7 @@ function draw(tau) {
     const pts = [];
     for (let i = 0; i < f.poly.length; i += 2) pts.push(project(num(f.poly[i]), num(f.poly[i + 1]), 0.001));
     if (pts.some(function (p) { return !p; }) || pts.length < 3) continue;
-    const left = f.stance === "left", cur = f.step === stepNow;
+    const left = f.stance === "left", cur = standing(f, tau, stepNow);
     ctx.beginPath(); ctx.moveTo(pts[0][0], pts[0][1]);
     for (const p of pts.slice(1)) ctx.lineTo(p[0], p[1]);
     ctx.closePath();
@@ -449,12 +550,18 @@ function draw(tau) {
     ctx.strokeStyle = left ? "#2f6fdf" : "#e0503a"; ctx.lineWidth = cur ? 2 : 1; ctx.stroke();
   }
 
-  // The stance foot: from the body nearest the sole origin (the ankle) to the sole's corners.
-  const foot = D.feet.find(function (f) { return f.step === stepNow; });
-  let ankle = -1, best = Infinity;
-  if (foot) for (let b = 0; b < NB; b++) {
-    const d = Math.hypot(bodyAt(k, a, b, 0) - num(foot.sole[0]), bodyAt(k, a, b, 1) - num(foot.sole[1]), bodyAt(k, a, b, 2));
-    if (d < best) { best = d; ankle = b; }
+  // The stance feet (both in double support): from the body nearest each sole origin (the
+  // ankle) to the sole's corners.
+  const stanceFeet = [];
+  for (const foot of D.feet) {
+    if (!standing(foot, tau, stepNow)) continue;
+    let ankle = -1, best = Infinity;
+    for (let b = 0; b < NB; b++) {
+      const d = Math.hypot(bodyAt(k, a, b, 0) - num(foot.sole[0]), bodyAt(k, a, b, 1) - num(foot.sole[1]), bodyAt(k, a, b, 2));
+      if (d < best) { best = d; ankle = b; }
+    }
+    stanceFeet.push({ foot: foot, ankle: ankle, best: best });
+    if (!D.walk) break;
   }
 
   // Traces: all of it faint, the past strong.
@@ -489,7 +596,9 @@ function draw(tau) {
     line(P[b], P[p], "#28313b", w + 2);
     line(P[b], P[p], SIDE_COLOR[side], w);
   }
-  if (ankle >= 0 && best < 0.25 && P[ankle]) {
+  for (const sf of stanceFeet) {
+    const foot = sf.foot, ankle = sf.ankle;
+    if (!(ankle >= 0 && sf.best < 0.25 && P[ankle])) continue;
     const col = SIDE_COLOR[foot.stance === "left" ? "L" : "R"];
     for (let i = 0; i < foot.poly.length; i += 2) {
       line(P[ankle], project(num(foot.poly[i]), num(foot.poly[i + 1]), 0.001), col, 2.5);
@@ -515,10 +624,19 @@ function draw(tau) {
   if (zd) { ctx.beginPath(); ctx.arc(zd[0], zd[1], 7, 0, 2 * Math.PI); ctx.strokeStyle = "#2ca02c"; ctx.lineWidth = 2.5; ctx.stroke(); }
   const z = project(lerp(D.zmp, 2, k, a, 0), lerp(D.zmp, 2, k, a, 1), 0.002);
   if (z) { ctx.beginPath(); ctx.arc(z[0], z[1], 4, 0, 2 * Math.PI); ctx.fillStyle = "#d62728"; ctx.fill(); }
+  // Each foot's CoP (a walk): a square in the foot's colour.
+  if (D.walk) for (const [arr, col] of [[D.cop_left, COP_COLOR.left], [D.cop_right, COP_COLOR.right]]) {
+    const p = project(lerp(arr, 2, k, a, 0), lerp(arr, 2, k, a, 1), 0.002);
+    if (!p || !isFinite(p[0]) || !isFinite(p[1])) continue;
+    ctx.fillStyle = col; ctx.fillRect(p[0] - 4, p[1] - 4, 8, 8);
+    ctx.strokeStyle = "#ffffff"; ctx.lineWidth = 1; ctx.strokeRect(p[0] - 4, p[1] - 4, 8, 8);
+  }
+  if (D.walk) drawPhaseStrip(tau);
 
-  const stance = D.stance[k] === "L" ? "left" : "right";
+  const support = D.support[k] === "D" ? "double support" : (D.stance[k] === "L" ? "left" : "right") + " stance";
+  const phase = D.walk ? " \u00b7 phase " + (phaseAt(tau) + 1) + "/" + D.walk.phases.length : "";
   document.getElementById("now").textContent =
-    "t = " + tau.toFixed(3) + " s \u00b7 step " + stepNow + " \u00b7 " + stance + " stance";
+    "t = " + tau.toFixed(3) + " s \u00b7 step " + stepNow + phase + " \u00b7 " + support;
 }
 
 // Controls and playback.
@@ -526,8 +644,10 @@ const play = document.getElementById("play"), slider = document.getElementById("
       speed = document.getElementById("speed"), follow = document.getElementById("follow"),
       timeLabel = document.getElementById("time");
 document.getElementById("title").textContent = D.spec + " \u2014 " + D.robot;
+if (D.walk) document.getElementById("legend-walk").style.display = "block";
 document.getElementById("info").textContent = D.model + " model, phase " + D.phase + ", " + D.steps + " steps, " +
-  (D.converged ? "periodic (" + D.method + ")" : "NOT converged") +
+  (D.walk ? D.walk.phases.length + " phases, " + (D.converged ? D.method : "NOT converged")
+          : (D.converged ? "periodic (" + D.method + ")" : "NOT converged")) +
   (D.zmp_max_error !== null ? ", max ZMP error " + Number(D.zmp_max_error).toExponential(1) + " m" : "");
 let tNow = T0, playing = true, last = null;
 const hash = /[#&]t=([0-9.eE+-]+)/.exec(window.location.hash);

@@ -1,11 +1,13 @@
 //! `trajectory.csv`: one header row, then one row per sample (DESIGN.md, "Output files").
 //!
-//! Columns, in this order: `t, step, stance` (`left` | `right`), `sole_x, sole_y, sole_yaw`
-//! (stance sole in the world), `base_x, base_y, base_z, base_qw, base_qx, base_qy, base_qz`
+//! Columns, in this order: `t, step, stance` (`left` | `right` in single support, `double`
+//! in a walk's double support), `sole_x, sole_y, sole_yaw` (stance sole in the world; in
+//! double support the sole Sigma0 is rooted at: the stance of the next single support, or
+//! for the final double support the last stance), `base_x, base_y, base_z, base_qw, base_qx, base_qy, base_qz`
 //! (URDF root link in the world), `com_x, com_y, com_z`, `zmp_x, zmp_y, zmp_des_x, zmp_des_y`
-//! (world), `fx, fy, fz, mx, my, mz` (total ground wrench in Sigma0, about its origin),
-//! `left_fx, ..., left_mz, right_fx, ..., right_mz` (each foot's ground wrench at its own sole
-//! origin, in its own sole axes; zeros for a foot in the air), then `q_<joint>` for every
+//! (world), `fx, fy, fz, mx, my, mz` (total ground wrench of both feet in Sigma0, about its
+//! origin), `left_fx, ..., left_mz, right_fx, ..., right_mz` (each foot's ground wrench at its
+//! own sole origin, in its own sole axes; zeros for a foot in the air), then `q_<joint>` for every
 //! joint in URDF order, then `dq_<joint>`, `ddq_<joint>`, `tau_<joint>`.
 //!
 //! Numbers are written in their shortest form that parses back to the same `f64` (Rust's
@@ -15,7 +17,7 @@
 //! as floats. Nothing is allocated per number.
 
 use super::{FileSink, OutputError};
-use egait_gait::{GaitResult, Sample};
+use egait_gait::{GaitResult, Sample, Support};
 use std::io::Write;
 use std::path::Path;
 
@@ -108,7 +110,7 @@ fn write_rows(result: &GaitResult, w: &mut impl Write) -> std::io::Result<()> {
 
 fn write_row(s: &Sample, w: &mut impl Write) -> std::io::Result<()> {
     write_number(w, s.t)?;
-    write!(w, ",{},{}", s.step, s.stance.name())?;
+    write!(w, ",{},{}", s.step, stance_cell(s))?;
     let sole = [s.sole.x, s.sole.y, s.sole.yaw];
     let wrench = s.wrench.to_array();
     let (left, right) = (s.foot_wrenches.left.to_array(), s.foot_wrenches.right.to_array());
@@ -127,6 +129,15 @@ fn write_row(s: &Sample, w: &mut impl Write) -> std::io::Result<()> {
         write_number(w, x)?;
     }
     w.write_all(b"\n")
+}
+
+/// The `stance` column: the foot in single support, `double` when both feet carry the robot
+/// (the sole columns then say which sole Sigma0 is rooted at).
+pub fn stance_cell(s: &Sample) -> &'static str {
+    match s.support {
+        Support::Single => s.stance.name(),
+        Support::Double => "double",
+    }
 }
 
 /// The shortest exact decimal of `x`: plain from 1e-4 to 1e16, scientific outside.

@@ -11,6 +11,7 @@
 
 pub mod animation;
 pub mod csv;
+pub mod feet;
 pub mod folder;
 pub mod interrupt;
 pub mod plots;

@@ -11,6 +11,12 @@
 //! - `torques.svg`: the joint torques against time: every leg joint, and the upper-body
 //!   joints with the largest peaks.
 //!
+//! A walk (standing to standing) is drawn with its phases: its double supports shaded on
+//! the time plots (with dashed lines at every lift-off and touchdown), each foot's F_z
+//! beside the total, and a top view with both footprints of every phase and each foot's
+//! centre of pressure (from its own wrench and sole pose) beside the ZMP. A periodic gait's
+//! plots are as they were.
+//!
 //! Lines are drawn per step (the exchange is instantaneous: the values jump between the last
 //! sample of a step and the first of the next), decimated for drawing to about two points
 //! per pixel of the whole series, whatever the sample and step counts, while keeping each
@@ -19,7 +25,8 @@
 //! and ZMP of at most [`MAX_TOP_VIEW_STEPS`] steps (every k-th, said in the caption).
 
 use super::OutputError;
-use egait_gait::{GaitResult, Sample, Side};
+use super::feet::{WalkFootprint, cop_world, double_supports, walk_footprints};
+use egait_gait::{GaitResult, PhaseSupport, Sample, Side, Stance, WalkReport};
 use plotters::coord::Shift;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
@@ -48,6 +55,13 @@ const RIGHT: RGBColor = RGBColor(224, 80, 58);
 const GREEN_PALE: RGBColor = RGBColor(139, 203, 139);
 const BROWN: RGBColor = RGBColor(140, 86, 75);
 const GREY: RGBColor = RGBColor(140, 140, 140);
+/// The shading of a walk's double supports on the time plots.
+const DOUBLE_SUPPORT: RGBColor = RGBColor(120, 130, 150);
+/// A walk's total normal force, under each foot's.
+const TOTAL_GREY: RGBColor = RGBColor(150, 150, 150);
+/// Each foot's CoP on a walk's top view: darker than its footprint, dashed.
+const LEFT_COP: RGBColor = RGBColor(20, 60, 150);
+const RIGHT_COP: RGBColor = RGBColor(196, 110, 0);
 const INK: RGBColor = RGBColor(30, 30, 30);
 const PALETTE: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
@@ -237,7 +251,33 @@ const MAX_EXCHANGE_LINES: usize = 60;
 
 /// Whether the support exchanges are drawn on the time plots.
 fn exchanges_drawn(result: &GaitResult) -> bool {
-    step_ranges(&result.samples).len() <= MAX_EXCHANGE_LINES + 1
+    match &result.walk {
+        None => step_ranges(&result.samples).len() <= MAX_EXCHANGE_LINES + 1,
+        Some(w) => w.phases.len() <= MAX_EXCHANGE_LINES + 1,
+    }
+}
+
+/// The times of the support exchanges: the start of every step but the first for a
+/// periodic gait; for a walk every phase change (a lift-off or a touchdown).
+fn exchange_times(result: &GaitResult) -> Vec<f64> {
+    match &result.walk {
+        None => boundaries(result),
+        Some(w) => w.phases.iter().skip(1).map(|p| p.t0).filter(|t| t.is_finite()).collect(),
+    }
+}
+
+/// The legend entries of what the time plots draw behind the curves: the exchange lines
+/// (when drawn) and, for a walk with double supports of finite duration, their shading.
+fn phase_keys(result: &GaitResult) -> Vec<(Key, String)> {
+    let mut keys = Vec::new();
+    if exchanges_drawn(result) {
+        let label = if result.walk.is_some() { "lift-off / touchdown" } else { "support exchange" };
+        keys.push((Key::Line { color: GREY, dashed: true, width: 1 }, label.into()));
+    }
+    if double_supports(result).iter().any(|(t0, t1)| t1 > t0) {
+        keys.push((Key::Patch(DOUBLE_SUPPORT), "double support".into()));
+    }
+    keys
 }
 
 /// A padded range of the finite values in `values`.
@@ -322,7 +362,8 @@ fn draw_legend(area: &Area, heading: Option<&str>, entries: &[(Key, String)]) ->
     Ok(())
 }
 
-/// One time plot: curves against t with dashed grey lines at the step exchanges.
+/// One time plot: curves against t with dashed grey lines at the step exchanges (and a
+/// walk's double supports shaded).
 fn time_panel(
     area: &Area,
     caption: &str,
@@ -352,7 +393,15 @@ fn time_panel(
         .x_label_formatter(&ticks_for(&t))
         .y_label_formatter(&ticks_for(&y))
         .draw()?;
-    let exchanges = if exchanges_drawn(result) { boundaries(result) } else { Vec::new() };
+    for (t0, t1) in double_supports(result) {
+        if t1 > t0 {
+            chart.draw_series(std::iter::once(Rectangle::new(
+                [(t0, y.start), (t1, y.end)],
+                DOUBLE_SUPPORT.mix(0.14).filled(),
+            )))?;
+        }
+    }
+    let exchanges = if exchanges_drawn(result) { exchange_times(result) } else { Vec::new() };
     for b in exchanges {
         chart.draw_series(DashedLineSeries::new(
             [(b, y.start), (b, y.end)],
@@ -408,9 +457,7 @@ pub fn write_com_velocity(result: &GaitResult, spec_name: &str, path: &Path) -> 
         let (plot, legend) = with_legend(&top);
         time_panel(&plot, "forward", "ẋ [m/s]", result, &xdot, false)?;
         let mut keys = legend_of(&xdot);
-        if exchanges_drawn(result) {
-            keys.push((Key::Line { color: GREY, dashed: true, width: 1 }, "support exchange".into()));
-        }
+        keys.extend(phase_keys(result));
         draw_legend(&legend, None, &keys)?;
         let (plot, legend) = with_legend(&bottom);
         time_panel(&plot, "lateral", "ẏ [m/s]", result, &ydot, true)?;
@@ -436,8 +483,19 @@ pub fn write_ground_forces(result: &GaitResult, spec_name: &str, path: &Path) ->
     };
     let weight = result.mass * 9.81;
     let t = time_range(result);
-    let normal = [
-        curve("normal force F_z".into(), TAB_BLUE, false, &|s| s.wrench.normal()),
+    let walk = result.walk.is_some();
+    // A walk's total is drawn wide and grey under each foot's share, in the foot's colour.
+    let total = if walk {
+        Curve {
+            color: TOTAL_GREY,
+            width: 4,
+            ..curve("normal force F_z (both feet)".into(), TAB_BLUE, false, &|s| s.wrench.normal())
+        }
+    } else {
+        curve("normal force F_z".into(), TAB_BLUE, false, &|s| s.wrench.normal())
+    };
+    let mut normal = vec![
+        total,
         Curve {
             label: format!("weight m g = {weight:.1} N"),
             color: BROWN,
@@ -450,20 +508,27 @@ pub fn write_ground_forces(result: &GaitResult, spec_name: &str, path: &Path) ->
             },
         },
     ];
+    if walk {
+        // Each foot's share (zero in the air): the load passing from one foot to the other.
+        normal.push(curve("left foot F_z".into(), LEFT, false, &|s| s.foot_wrenches.left.normal()));
+        normal.push(curve("right foot F_z".into(), RIGHT, true, &|s| s.foot_wrenches.right.normal()));
+    }
     let tangential = [
         curve("tangential |F_tan|".into(), TAB_GREEN, false, &|s| s.wrench.tangential()),
         curve(format!("friction limit μ F_z (μ = {mu})"), TAB_RED, true, &|s| mu * s.wrench.normal()),
     ];
     write_svg(path, (WIDTH, 760), |root| {
-        let body =
-            root.titled(&format!("{spec_name}: ground reaction force on the stance foot"), font(TITLE))?;
+        let what = if walk {
+            "ground reaction forces (both feet)"
+        } else {
+            "ground reaction force on the stance foot"
+        };
+        let body = root.titled(&format!("{spec_name}: {what}"), font(TITLE))?;
         let (top, bottom) = body.split_vertically(body.dim_in_pixel().1 / 2);
         let (plot, legend) = with_legend(&top);
         time_panel(&plot, "normal", "F_z [N]", result, &normal, true)?;
         let mut keys = legend_of(&normal);
-        if exchanges_drawn(result) {
-            keys.push((Key::Line { color: GREY, dashed: true, width: 1 }, "support exchange".into()));
-        }
+        keys.extend(phase_keys(result));
         draw_legend(&legend, None, &keys)?;
         let (plot, legend) = with_legend(&bottom);
         time_panel(&plot, "tangential, and the friction cone", "force [N]", result, &tangential, true)?;
@@ -779,6 +844,9 @@ fn decimate_path(points: &[(f64, f64)], max: usize) -> Vec<(f64, f64)> {
 /// from above at equal scale, the whole walk and, when it has more than two steps, its
 /// first two steps enlarged (the paper's Figs. 8, 11b, 13b).
 pub fn write_top_view(result: &GaitResult, spec_name: &str, path: &Path) -> Result<(), OutputError> {
+    if let Some(walk) = &result.walk {
+        return write_walk_top_view(result, walk, spec_name, path);
+    }
     let n_steps = result.samples.last().map_or(0, |s| s.step + 1).max(result.footprints.len());
     let plot_w = WIDTH - LEGEND_WIDTH - Y_LABELS - 2 * MARGIN;
     let (x, y) = extent(result, 0..usize::MAX);
@@ -814,6 +882,265 @@ pub fn write_top_view(result: &GaitResult, spec_name: &str, path: &Path) -> Resu
         top_panel(&all, &caption, result, 0..usize::MAX, stride)?;
         if zoom {
             top_panel(&rest, "the first two steps", result, 0..2, 1)?;
+        }
+        Ok(())
+    })
+}
+
+// ---------------------------------------------------------------------------------------
+// top_view.svg of a walk
+
+/// The most footprints a walk's top-view panel draws; a longer walk has every k-th drawn
+/// (the caption says so), its paths whole.
+const MAX_WALK_FOOTPRINTS: usize = 2 * MAX_TOP_VIEW_STEPS;
+
+/// The samples of `window` (times), each path broken where the time repeats (both ends of
+/// an instantaneous exchange are samples: the values jump there) and at non-finite points.
+fn walk_runs(
+    result: &GaitResult,
+    window: &Range<f64>,
+    f: impl Fn(&Sample) -> Option<[f64; 2]>,
+) -> Vec<Vec<(f64, f64)>> {
+    let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
+    let mut last_t = f64::NAN;
+    for s in result.samples.iter().filter(|s| s.t >= window.start && s.t <= window.end) {
+        let point = f(s).filter(|p| p[0].is_finite() && p[1].is_finite());
+        let jump = s.t == last_t;
+        last_t = s.t;
+        match point {
+            Some(p) => {
+                if jump && !runs.last().unwrap().is_empty() {
+                    runs.push(Vec::new());
+                }
+                runs.last_mut().unwrap().push((p[0], p[1]));
+            }
+            None if !runs.last().unwrap().is_empty() => runs.push(Vec::new()),
+            None => {}
+        }
+    }
+    runs.retain(|r| !r.is_empty());
+    runs
+}
+
+/// The box holding `footprints` and the CoM and ZMP paths of the samples in `window`.
+fn walk_extent(
+    result: &GaitResult,
+    footprints: &[&WalkFootprint],
+    window: &Range<f64>,
+) -> (Range<f64>, Range<f64>) {
+    let mut xs = Vec::new();
+    let mut ys = Vec::new();
+    for p in footprints.iter().flat_map(|f| &f.polygon) {
+        xs.push(p[0]);
+        ys.push(p[1]);
+    }
+    for s in result.samples.iter().filter(|s| s.t >= window.start && s.t <= window.end) {
+        for p in [[s.com[0], s.com[1]], s.zmp, s.zmp_desired] {
+            xs.push(p[0]);
+            ys.push(p[1]);
+        }
+    }
+    let span = |v: &[f64]| {
+        let lo = v.iter().copied().filter(|x| x.is_finite()).fold(f64::INFINITY, f64::min);
+        let hi = v.iter().copied().filter(|x| x.is_finite()).fold(f64::NEG_INFINITY, f64::max);
+        if lo.is_finite() { (lo - 0.04)..(hi + 0.04) } else { -0.5..0.5 }
+    };
+    (span(&xs), span(&ys))
+}
+
+/// The footprints of `numbered`, without their numbers.
+fn shown<'a>(numbered: &[(usize, &'a WalkFootprint)]) -> Vec<&'a WalkFootprint> {
+    numbered.iter().map(|(_, f)| *f).collect()
+}
+
+/// The footprints of a walk standing during `window`, numbered in the order they are first
+/// stood on, every `stride`-th.
+fn footprints_in<'a>(
+    all: &'a [WalkFootprint],
+    window: &Range<f64>,
+    stride: usize,
+) -> Vec<(usize, &'a WalkFootprint)> {
+    all.iter()
+        .enumerate()
+        .filter(|(i, f)| i.is_multiple_of(stride) && f.t_on <= window.end && f.t_off >= window.start)
+        .collect()
+}
+
+/// One top-view panel of a walk: the footprints standing during `window` (both feet of
+/// every phase), the desired and computed ZMP, each foot's CoP and the CoM path of its
+/// samples, at equal scale.
+fn walk_top_panel(
+    area: &Area,
+    caption: &str,
+    result: &GaitResult,
+    footprints: &[(usize, &WalkFootprint)],
+    window: Range<f64>,
+) -> PlotResult {
+    let (x, y) = walk_extent(result, &shown(footprints), &window);
+    let area = area.titled(caption, font(CAPTION))?;
+    let (x, y) = equal_scale(&area, x, y)?;
+    let mut chart = ChartBuilder::on(&area)
+        .margin(MARGIN)
+        .x_label_area_size(X_LABELS)
+        .y_label_area_size(Y_LABELS)
+        .build_cartesian_2d(x.clone(), y.clone())?;
+    chart
+        .configure_mesh()
+        .x_desc("x [m] (world)")
+        .y_desc("y [m]")
+        .label_style(font(TICKS))
+        .axis_desc_style(font(AXIS))
+        .light_line_style(RGBColor(246, 246, 246))
+        .bold_line_style(RGBColor(218, 218, 218))
+        .x_labels(14)
+        .y_labels(10)
+        .x_label_formatter(&ticks_for(&x))
+        .y_label_formatter(&ticks_for(&y))
+        .draw()?;
+    let finite = |f: &WalkFootprint| {
+        f.polygon.len() >= 3
+            && f.polygon.iter().flatten().chain([&f.sole.x, &f.sole.y]).all(|v| v.is_finite())
+    };
+    for (number, f) in footprints.iter().filter(|(_, f)| finite(f)) {
+        let c = if f.foot == Stance::Left { LEFT } else { RIGHT };
+        let pts: Vec<(f64, f64)> = f.polygon.iter().map(|p| (p[0], p[1])).collect();
+        chart.draw_series(std::iter::once(Polygon::new(pts.clone(), c.mix(0.13).filled())))?;
+        let mut closed = pts;
+        closed.push(closed[0]);
+        chart.draw_series(LineSeries::new(closed, c.stroke_width(1)))?;
+        chart.draw_series(std::iter::once(Cross::new((f.sole.x, f.sole.y), 4, c.stroke_width(1))))?;
+        // The footstep number beside the sole, on its outer side.
+        let (lo, hi) = f
+            .polygon
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| (lo.min(p[1]), hi.max(p[1])));
+        let (at, v) = if f.foot == Stance::Left { (hi, VPos::Bottom) } else { (lo, VPos::Top) };
+        chart.draw_series(std::iter::once(Text::new(
+            format!("{number}"),
+            (f.sole.x, at),
+            (FONT, 14).into_font().color(&c).pos(Pos::new(HPos::Center, v)),
+        )))?;
+    }
+    let (plot_w, _) = chart.plotting_area().dim_in_pixel();
+    let budget = 4 * plot_w as usize;
+    let desired = walk_runs(result, &window, |s| Some(s.zmp_desired));
+    for (run, max) in desired.iter().zip(shares(budget, &desired)) {
+        // A dot too: a constant desired ZMP (standing) is a path of zero length.
+        chart.draw_series(std::iter::once(Circle::new(run[0], 3, GREEN_PALE.filled())))?;
+        chart.draw_series(LineSeries::new(decimate_path(run, max), GREEN_PALE.stroke_width(5)))?;
+    }
+    let zmp = walk_runs(result, &window, |s| Some(s.zmp));
+    for (run, max) in zmp.iter().zip(shares(budget, &zmp)) {
+        chart.draw_series(LineSeries::new(decimate_path(run, max), TAB_RED.stroke_width(1)))?;
+    }
+    for (foot, color) in [(Stance::Left, LEFT_COP), (Stance::Right, RIGHT_COP)] {
+        let cop = walk_runs(result, &window, |s| cop_world(s, foot));
+        for (run, max) in cop.iter().zip(shares(budget, &cop)) {
+            chart.draw_series(std::iter::once(Circle::new(run[0], 2, color.filled())))?;
+            chart.draw_series(LineSeries::new(
+                decimate_path(run, max),
+                color.mix(DASH_ALPHA).stroke_width(2),
+            ))?;
+        }
+    }
+    let com = walk_runs(result, &window, |s| Some([s.com[0], s.com[1]]));
+    for (run, max) in com.iter().zip(shares(budget, &com)) {
+        chart.draw_series(LineSeries::new(decimate_path(run, max), TAB_BLUE.stroke_width(2)))?;
+    }
+    let (first, last) = (result.samples.first(), result.samples.last());
+    for (s, start) in [(first, true), (last, false)] {
+        let Some(s) = s.filter(|s| s.t >= window.start && s.t <= window.end) else { continue };
+        let p = (s.com[0], s.com[1]);
+        if !(p.0.is_finite() && p.1.is_finite()) {
+            continue;
+        }
+        if start {
+            chart.draw_series(std::iter::once(Circle::new(p, 6, TAB_BLUE.stroke_width(2))))?;
+        } else {
+            chart.draw_series(std::iter::once(Cross::new(p, 6, TAB_BLUE.stroke_width(2))))?;
+        }
+    }
+    Ok(())
+}
+
+/// The time window of the start of a walk: standing, then its first two steps and the
+/// double support after them (the whole walk when it has at most two steps).
+fn walk_start_window(walk: &WalkReport) -> Range<f64> {
+    let t0 = walk.phases.first().map_or(0.0, |p| p.t0);
+    let singles: Vec<usize> = walk
+        .phases
+        .iter()
+        .enumerate()
+        .filter(|(_, p)| matches!(p.support, PhaseSupport::Single(_)))
+        .map(|(i, _)| i)
+        .collect();
+    let end = match singles.get(1) {
+        Some(&i) => {
+            let next = walk.phases.get(i + 1).filter(|p| p.support == PhaseSupport::Double);
+            next.unwrap_or(&walk.phases[i]).t1
+        }
+        None => walk.phases.last().map_or(t0, |p| p.t1),
+    };
+    t0..end
+}
+
+/// Writes the `top_view.svg` of a walk: both footprints of every phase with their sole
+/// polygons, the CoM path, the desired and computed ZMP and each foot's CoP, seen from above
+/// at equal scale; the whole walk and, when it has more than two steps, its start (standing,
+/// the first two steps) enlarged.
+fn write_walk_top_view(
+    result: &GaitResult,
+    walk: &WalkReport,
+    spec_name: &str,
+    path: &Path,
+) -> Result<(), OutputError> {
+    let n_steps = walk.phases.iter().filter(|p| matches!(p.support, PhaseSupport::Single(_))).count();
+    let footprints = walk_footprints(result, walk);
+    let all = time_range(result);
+    let all = all.start.min(walk.phases.first().map_or(all.start, |p| p.t0))
+        ..all.end.max(walk.phases.last().map_or(all.end, |p| p.t1));
+    let stride = footprints.len().div_ceil(MAX_WALK_FOOTPRINTS).max(1);
+    let whole = footprints_in(&footprints, &all, stride);
+    let zoom = n_steps > 2;
+    let start = walk_start_window(walk);
+    let first = footprints_in(&footprints, &start, 1);
+    let plot_w = WIDTH - LEGEND_WIDTH - Y_LABELS - 2 * MARGIN;
+    let (x, y) = walk_extent(result, &shown(&whole), &all);
+    let h_all = panel_height(&x, &y, plot_w);
+    let h_zoom = if zoom {
+        let (x, y) = walk_extent(result, &shown(&first), &start);
+        panel_height(&x, &y, plot_w)
+    } else {
+        0
+    };
+    let keys = [
+        (Key::Patch(LEFT), "left footprint".to_owned()),
+        (Key::Patch(RIGHT), "right footprint".to_owned()),
+        (Key::Cross(GREY), "sole origin, footstep number".to_owned()),
+        (Key::Line { color: TAB_BLUE, dashed: false, width: 2 }, "CoM".to_owned()),
+        (Key::Circle(TAB_BLUE), "CoM standing at the start".to_owned()),
+        (Key::Cross(TAB_BLUE), "CoM standing at the end".to_owned()),
+        (Key::Line { color: GREEN_PALE, dashed: false, width: 5 }, "ZMP desired".to_owned()),
+        (Key::Line { color: TAB_RED, dashed: false, width: 1 }, "ZMP (complete model)".to_owned()),
+        (Key::Line { color: LEFT_COP, dashed: true, width: 2 }, "left foot CoP".to_owned()),
+        (Key::Line { color: RIGHT_COP, dashed: true, width: 2 }, "right foot CoP".to_owned()),
+    ];
+    write_svg(path, (WIDTH, 48 + h_all + h_zoom), |root| {
+        let body = root.titled(&format!("{spec_name}: top view (equal axes)"), font(TITLE))?;
+        let (left, legend) = with_legend(&body);
+        draw_legend(&legend, None, &keys)?;
+        let (top, rest) = left.split_vertically(h_all);
+        let phases = walk.phases.len();
+        let caption = if stride > 1 {
+            format!(
+                "the whole walk, standing to standing: {n_steps} steps, {phases} phases (every {stride}th footprint)"
+            )
+        } else {
+            format!("the whole walk, standing to standing: {n_steps} steps, {phases} phases")
+        };
+        walk_top_panel(&top, &caption, result, &whole, all.clone())?;
+        if zoom {
+            walk_top_panel(&rest, "the start: standing, the first two steps", result, &first, start.clone())?;
         }
         Ok(())
     })

@@ -4,9 +4,17 @@
 //! ```text
 //! { "spec", "robot": {"name", "dof", "mass"}, "model", "phase",
 //!   "periodic": {"converged", "residual", "iterations", "method", "residual_history",
-//!                "start_state", "end_state"},
-//!   "lip_end_state", "zmp_max_error", "zmp_min_margin", "fz_min", "friction_ratio_max",
-//!   "friction", "torque_max_abs": {joint: N m, ...},
+//!                "start_state", "end_state"},                     // null for a walk
+//!   "walk": {"phases": [{"kind": "double" | "single", "stance": "left" | "right" | "both",
+//!                        "t0", "t1", "left_sole": [x, y, yaw], "right_sole": [x, y, yaw]}, ...],
+//!            "start_state", "end_state",                          // CoM [x, y, xdot, ydot], world
+//!            "rest_residual", "iterations",
+//!            "converged", "residual", "residual_history", "zmp_max_shift"},  // null for a periodic gait
+//!   "lip_end_state",                                              // null for a walk
+//!   "zmp_max_error", "zmp_min_margin", "fz_min", "friction_ratio_max", "friction",
+//!   "feet": {"left": {"samples", "cop_min_margin", "fz_min", "friction_ratio_max"},
+//!            "right": {...}},
+//!   "torque_max_abs": {joint: N m, ...},
 //!   "swing_min_height", "torque_over_limit": {joint: {"max_abs", "limit"}, ...},
 //!   "joint_limit_excursions": {joint: rad, ...},
 //!   "impacts": [{"normal_impulse", "friction_ratio", "takeoff_velocity"}, ...],
@@ -14,11 +22,16 @@
 //! ```
 //!
 //! Objects keyed by joint keep URDF order. `friction` is the coefficient the friction
-//! figures were checked against. JSON has no NaN or infinity: a non-finite number is
-//! written `null` (e.g. `"residual": null` for a search that diverged).
+//! figures were checked against. The figures are over every sample of the gait (for a walk,
+//! from the first standing sample to the last); `feet` gives each foot's own contact figures
+//! over the samples it is on the ground (its CoP margin inside its sole polygon less the
+//! margin, its least normal force, its largest friction ratio). JSON has no NaN or
+//! infinity: a non-finite number is written `null` (e.g. `"residual": null` for a search
+//! that diverged, `"cop_min_margin": null` for a foot that never carries load).
 
 use super::OutputError;
-use egait_gait::{GaitResult, ImpactCheck};
+use super::feet::{phase_kind_name, phase_stance_name};
+use egait_gait::{FootFeasibility, GaitResult, GroundPose, ImpactCheck, WalkPhase, WalkReport};
 use serde::Serialize;
 use serde::ser::{SerializeMap, Serializer};
 use std::path::Path;
@@ -30,12 +43,14 @@ struct Summary<'a> {
     model: &'a str,
     phase: &'a str,
     periodic: Option<Periodic>,
+    walk: Option<Walk>,
     lip_end_state: Option<[Num; 4]>,
     zmp_max_error: Num,
     zmp_min_margin: Num,
     fz_min: Num,
     friction_ratio_max: Num,
     friction: Num,
+    feet: Feet,
     torque_max_abs: JointMap<'a, Num>,
     swing_min_height: Num,
     torque_over_limit: JointMap<'a, OverLimit>,
@@ -62,6 +77,44 @@ struct Periodic {
     residual_history: Vec<Num>,
     start_state: [Num; 4],
     end_state: [Num; 4],
+}
+
+/// The `walk` block: the contract's fields (DESIGN.md), then the solver's figures.
+#[derive(Serialize)]
+struct Walk {
+    phases: Vec<Phase>,
+    start_state: [Num; 4],
+    end_state: [Num; 4],
+    rest_residual: Num,
+    iterations: usize,
+    converged: bool,
+    residual: Num,
+    residual_history: Vec<Num>,
+    zmp_max_shift: Num,
+}
+
+#[derive(Serialize)]
+struct Phase {
+    kind: &'static str,
+    stance: &'static str,
+    t0: Num,
+    t1: Num,
+    left_sole: [Num; 3],
+    right_sole: [Num; 3],
+}
+
+#[derive(Serialize)]
+struct Feet {
+    left: Foot,
+    right: Foot,
+}
+
+#[derive(Serialize)]
+struct Foot {
+    samples: usize,
+    cop_min_margin: Num,
+    fz_min: Num,
+    friction_ratio_max: Num,
 }
 
 #[derive(Serialize)]
@@ -121,12 +174,14 @@ fn summary<'a>(r: &'a GaitResult, spec_name: &'a str) -> Summary<'a> {
             start_state: nums(p.start_state.to_array()),
             end_state: nums(p.end_state.to_array()),
         }),
+        walk: r.walk.as_ref().map(walk),
         lip_end_state: r.lip_end_state.map(|s| nums(s.to_array())),
         zmp_max_error: Num(f.zmp_max_error),
         zmp_min_margin: Num(f.zmp_min_margin),
         fz_min: Num(f.fz_min),
         friction_ratio_max: Num(f.friction_ratio_max),
         friction: Num(f.friction),
+        feet: Feet { left: foot(&f.feet.left), right: foot(&f.feet.right) },
         torque_max_abs: JointMap(f.torque_max_abs.iter().map(|(j, t)| (j.as_str(), Num(*t))).collect()),
         swing_min_height: Num(f.swing_min_height),
         torque_over_limit: JointMap(
@@ -142,6 +197,41 @@ fn summary<'a>(r: &'a GaitResult, spec_name: &'a str) -> Summary<'a> {
         steps: r.steps,
         samples: r.samples.len(),
         solve_seconds: Num(r.solve_seconds),
+    }
+}
+
+fn walk(w: &WalkReport) -> Walk {
+    Walk {
+        phases: w.phases.iter().map(phase).collect(),
+        start_state: nums(w.start_state.to_array()),
+        end_state: nums(w.end_state.to_array()),
+        rest_residual: Num(w.rest_residual),
+        iterations: w.iterations,
+        converged: w.converged,
+        residual: Num(w.residual),
+        residual_history: w.residual_history.iter().copied().map(Num).collect(),
+        zmp_max_shift: Num(w.zmp_max_shift),
+    }
+}
+
+fn phase(p: &WalkPhase) -> Phase {
+    let sole = |g: &GroundPose| nums([g.x, g.y, g.yaw]);
+    Phase {
+        kind: phase_kind_name(p.support),
+        stance: phase_stance_name(p.support),
+        t0: Num(p.t0),
+        t1: Num(p.t1),
+        left_sole: sole(&p.left_sole),
+        right_sole: sole(&p.right_sole),
+    }
+}
+
+fn foot(f: &FootFeasibility) -> Foot {
+    Foot {
+        samples: f.samples,
+        cop_min_margin: Num(f.cop_min_margin),
+        fz_min: Num(f.fz_min),
+        friction_ratio_max: Num(f.friction_ratio_max),
     }
 }
 
