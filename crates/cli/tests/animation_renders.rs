@@ -105,8 +105,9 @@ fn near(a: [u8; 3], b: [u8; 3], tol: i32) -> bool {
     (0..3).all(|i| (a[i] as i32 - b[i] as i32).abs() <= tol)
 }
 
-#[test]
-fn animation_page_renders_a_robot_and_its_controls() {
+/// The browser, or `None` after a loud SKIPPED message (a failure when
+/// `EGAIT_REQUIRE_CHROMIUM=1`).
+fn browser_or_skip() -> Option<PathBuf> {
     let Some(browser) = chromium() else {
         let msg = "chromium not found (/usr/bin/chromium or $CHROMIUM): install Debian's package \
                    `chromium` (apt-get install -y chromium) to check that animation.html renders";
@@ -116,14 +117,34 @@ fn animation_page_renders_a_robot_and_its_controls() {
         eprintln!(
             "\n==================== SKIPPED ====================\n{msg}\n=================================================\n"
         );
-        return;
+        return None;
     };
-    let scratch = egait_test_support::files::scratch_dir("egait-render", "page");
-    let page = scratch.join("animation.html");
-    let result = synthetic::walk(4, 0.5, 0.005);
-    output::write_animation(&result, "synthetic_walk", &page).unwrap();
+    Some(browser)
+}
+
+#[test]
+fn animation_page_renders_a_robot_and_its_controls() {
+    let Some(browser) = browser_or_skip() else { return };
     // Opened paused in the middle of the second step.
-    let url = format!("file://{}#t=0.75", page.display());
+    render_and_check(&browser, &synthetic::walk(4, 0.5, 0.005), "page", 0.75, "left stance");
+}
+
+#[test]
+fn a_walk_renders_standing_on_both_feet_in_double_support() {
+    let Some(browser) = browser_or_skip() else { return };
+    // Opened paused in the double support after the first step.
+    let walk = synthetic::standing_walk(3, 0.005);
+    render_and_check(&browser, &walk, "walk", 0.9, "phase 3/7 \u{b7} double support");
+}
+
+/// Writes the page of `result`, opens it paused at `t` and checks that it drew the frame
+/// (its status line saying `now`) and that the screenshot shows a robot and the controls.
+fn render_and_check(browser: &Path, result: &egait_gait::GaitResult, tag: &str, t: f64, now: &str) {
+    let scratch = egait_test_support::files::scratch_dir("egait-render", tag);
+    let page = scratch.join("animation.html");
+    output::write_animation(result, "synthetic_walk", &page).unwrap();
+    let url = format!("file://{}#t={t}", page.display());
+    let browser = browser.to_owned();
 
     let dom = run_chromium(&browser, &scratch, "dom", &["--dump-dom".to_owned()], &url);
     let status = dom
@@ -132,7 +153,8 @@ fn animation_page_renders_a_robot_and_its_controls() {
         .and_then(|s| s.split('"').next())
         .unwrap_or_else(|| panic!("no data-status in the DOM:\n{}", &dom[..dom.len().min(2000)]));
     assert!(status.starts_with("ok frames="), "the page reports: {status}");
-    assert!(dom.contains("t = 0.750 s"), "the page did not draw t = 0.75 s");
+    assert!(dom.contains(&format!("t = {t:.3} s")), "the page did not draw t = {t} s");
+    assert!(dom.contains(now), "the page does not say {now:?}");
 
     let shot = scratch.join("screenshot.png");
     run_chromium(&browser, &scratch, "shot", &[format!("--screenshot={}", shot.display())], &url);
@@ -176,8 +198,8 @@ fn animation_page_renders_a_robot_and_its_controls() {
     if let Some(keep) = std::env::var_os("EGAIT_KEEP_RENDER") {
         let keep = PathBuf::from(keep);
         std::fs::create_dir_all(&keep).unwrap();
-        std::fs::copy(&page, keep.join("animation.html")).unwrap();
-        std::fs::copy(&shot, keep.join("animation.png")).unwrap();
+        std::fs::copy(&page, keep.join(format!("animation-{tag}.html"))).unwrap();
+        std::fs::copy(&shot, keep.join(format!("animation-{tag}.png"))).unwrap();
     }
     std::fs::remove_dir_all(&scratch).unwrap();
 }

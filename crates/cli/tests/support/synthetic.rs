@@ -7,11 +7,18 @@
 //! figure and the plots look like a walking robot. The ZMP columns are made up (the desired
 //! ZMP near the sole origin, the "computed" one a millimetre off it) and the ground moments
 //! are set to match them; the periodic report is fake.
+//!
+//! [`standing_walk`] is a walk from standing to standing made of the same steps: the robot
+//! stands still in double support, walks, with a double support of finite duration between
+//! the steps (the pose held, the load passing linearly from one foot to the other: each
+//! foot's CoP at its sole origin, so the ZMP moves on the line between them), and stands
+//! still at the end. Its per-foot wrenches sum to the total; its walk report is fake.
 
 use egait_gait::problem::{Phase, ReducedModel, SearchMethod};
 use egait_gait::{
-    CoMState, Feasibility, FeetFeasibility, FootWrenches, Footprint, GaitResult, GroundPose, ImpactCheck,
-    JointSide, PeriodicReport, Pose, RobotSetup, Sample, Side, Stance, Support, WalkingRobot, Wrench,
+    CoMState, Feasibility, FeetFeasibility, FootFeasibility, FootWrenches, Footprint, GaitResult, GroundPose,
+    ImpactCheck, JointSide, PeriodicReport, PhaseSupport, Pose, RobotSetup, Sample, Side, Stance, Support,
+    WalkPhase, WalkReport, WalkingRobot, Wrench,
 };
 use egait_rbd::spatial::rotation::{from_rpy, to_quaternion};
 use egait_rbd::{Data, Model, Rooting, center_of_mass, forward_kinematics, frame_pose, rnea};
@@ -137,91 +144,202 @@ fn sole_polygon(stance: Stance) -> Vec<[f64; 2]> {
     }
 }
 
-/// `steps` steps of `duration` seconds, sampled every `dt` (rounded to divide the step),
-/// both ends of every step included.
-pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
-    let r = Romeo::load();
-    let n = (duration / dt).round().max(1.0) as usize;
-    let body_names = r.canonical.body_names().to_vec();
-    let nj = r.canonical.nq();
-    let mut samples = Vec::with_capacity(steps * (n + 1));
-    let mut footprints = Vec::new();
-    let h = 1e-4;
-    for k in 0..steps {
-        let stance = if k % 2 == 0 { Stance::Right } else { Stance::Left };
-        let sole = GroundPose { x: k as f64 * STEP, y: if k % 2 == 0 { 0.0 } else { WIDTH }, yaw: 0.0 };
-        let side = if stance == Stance::Right { 1.0 } else { -1.0 };
-        let polygon = sole_polygon(stance).iter().map(|&p| sole.to_world(p)).collect();
-        footprints.push(Footprint { step: k, stance, sole, polygon });
+/// What one step's sampling needs: the model rooted at its stance sole and its frames.
+struct StepKit<'a> {
+    model: &'a Model,
+    data: Data,
+    frames: Vec<usize>,
+    base: usize,
+    swing_frame: usize,
+}
+
+impl<'a> StepKit<'a> {
+    fn new(r: &'a Romeo, body_names: &[String], stance: Stance) -> StepKit<'a> {
         let model = if stance == Stance::Right { &r.right } else { &r.left };
-        let mut data = Data::new(model);
+        let data = Data::new(model);
         let frames: Vec<usize> = body_names.iter().map(|b| model.frame_id(b).unwrap()).collect();
         let base = model.frame_id(&body_names[0]).unwrap();
         let swing_frame = model.frame_id(if stance == Stance::Right { "l_sole" } else { "r_sole" }).unwrap();
-        for i in 0..=n {
-            let s = i as f64 / n as f64;
-            let t = k as f64 * duration + duration * s;
-            let q = stance_q(&r, stance, s);
-            let (qp, qm) = (stance_q(&r, stance, s + h / duration), stance_q(&r, stance, s - h / duration));
+        StepKit { model, data, frames, base, swing_frame }
+    }
+}
+
+/// The robot at phase `s` of a step on `stance` standing at `sole`: moving through the
+/// step of `duration` seconds, or (`None`) held still in that pose.
+struct Posed {
+    q: Vec<f64>,
+    dq: Vec<f64>,
+    ddq: Vec<f64>,
+    tau: Vec<f64>,
+    /// The ground wrench on the stance sole (Sigma0), RNEA's: force, and moment about z.
+    force: [f64; 3],
+    moment_z: f64,
+    /// CoM in Sigma0 and in the world, CoM velocity in Sigma0.
+    com_local: [f64; 2],
+    com: [f64; 3],
+    com_velocity: [f64; 2],
+    body_positions: Vec<[f64; 3]>,
+    base_position: [f64; 3],
+    base_quaternion: [f64; 4],
+    /// The other sole: in the world, and in Sigma0 (x, y, yaw).
+    swing_sole: Pose,
+    swing_local: [f64; 3],
+}
+
+fn pose(
+    r: &Romeo,
+    kit: &mut StepKit,
+    stance: Stance,
+    sole: GroundPose,
+    s: f64,
+    duration: Option<f64>,
+) -> Posed {
+    let h = 1e-4;
+    let model = kit.model;
+    let data = &mut kit.data;
+    let nj = model.nq();
+    let q = stance_q(r, stance, s);
+    let (dq, ddq, qp, qm) = match duration {
+        Some(duration) => {
+            let (qp, qm) = (stance_q(r, stance, s + h / duration), stance_q(r, stance, s - h / duration));
             let dq: Vec<f64> = (0..nj).map(|j| (qp[j] - qm[j]) / (2.0 * h)).collect();
             let ddq: Vec<f64> = (0..nj).map(|j| (qp[j] - 2.0 * q[j] + qm[j]) / (h * h)).collect();
-            let tau = rnea(model, &mut data, &q, &dq, &ddq).to_vec();
-            let ground = data.root_wrench;
-            // The CoM velocity by central differences of the synthetic motion.
-            let (com_p, com_m) =
-                (center_of_mass(model, &mut data, &qp), center_of_mass(model, &mut data, &qm));
-            let com_velocity = [(com_p.x() - com_m.x()) / (2.0 * h), (com_p.y() - com_m.y()) / (2.0 * h)];
-            forward_kinematics(model, &mut data, &q);
-            let com = center_of_mass(model, &mut data, &q);
-            let to_world = |p: egait_rbd::Vec3| {
-                let [x, y] = sole.to_world([p.x(), p.y()]);
-                [x, y, p.z()]
-            };
-            let body_positions =
-                frames.iter().map(|&f| to_world(frame_pose(model, &data, f).trans)).collect();
-            let base_pose = frame_pose(model, &data, base);
-            let base_rot = from_rpy(0.0, 0.0, sole.yaw) * base_pose.rot;
-            let swing_pose = frame_pose(model, &data, swing_frame);
-            let swing_rot = from_rpy(0.0, 0.0, sole.yaw) * swing_pose.rot;
-            // Desired ZMP: a little forward drift over the sole origin; "computed": 1 mm off.
-            let zmp_local = [0.01 * (s - 0.5), 0.0];
-            let err = [1e-3 * (7.0 * s).sin(), side * 5e-4 * (5.0 * s).cos()];
-            let zmp_desired = sole.to_world(zmp_local);
-            let zmp = sole.to_world([zmp_local[0] + err[0], zmp_local[1] + err[1]]);
-            let fz = ground.linear.z();
-            let (zx, zy) = (zmp_local[0] + err[0], zmp_local[1] + err[1]);
-            let wrench = Wrench {
-                force: [ground.linear.x(), ground.linear.y(), fz],
-                moment: [zy * fz, -zx * fz, ground.angular.z()],
-            };
-            samples.push(Sample {
-                t,
-                step: k,
-                stance,
-                support: Support::Single,
-                sole,
-                base_position: to_world(base_pose.trans),
-                base_quaternion: to_quaternion(&base_rot),
-                com: to_world(com),
-                com_state: CoMState { position: [com.x(), com.y()], velocity: com_velocity },
-                swing_sole: Pose {
-                    position: to_world(swing_pose.trans),
-                    quaternion: to_quaternion(&swing_rot),
-                },
-                zmp,
-                zmp_desired,
-                wrench,
-                foot_wrenches: FootWrenches::single(stance, wrench),
-                q,
-                dq,
-                ddq,
-                tau,
-                body_positions,
-            });
+            (dq, ddq, Some(qp), Some(qm))
         }
+        None => (vec![0.0; nj], vec![0.0; nj], None, None),
+    };
+    let tau = rnea(model, data, &q, &dq, &ddq).to_vec();
+    let ground = data.root_wrench;
+    // The CoM velocity by central differences of the synthetic motion.
+    let com_velocity = match (qp, qm) {
+        (Some(qp), Some(qm)) => {
+            let (com_p, com_m) = (center_of_mass(model, data, &qp), center_of_mass(model, data, &qm));
+            [(com_p.x() - com_m.x()) / (2.0 * h), (com_p.y() - com_m.y()) / (2.0 * h)]
+        }
+        _ => [0.0, 0.0],
+    };
+    forward_kinematics(model, data, &q);
+    let com = center_of_mass(model, data, &q);
+    let to_world = |p: egait_rbd::Vec3| {
+        let [x, y] = sole.to_world([p.x(), p.y()]);
+        [x, y, p.z()]
+    };
+    let body_positions = kit.frames.iter().map(|&f| to_world(frame_pose(model, data, f).trans)).collect();
+    let base_pose = frame_pose(model, data, kit.base);
+    let base_rot = from_rpy(0.0, 0.0, sole.yaw) * base_pose.rot;
+    let swing_pose = frame_pose(model, data, kit.swing_frame);
+    let swing_rot = from_rpy(0.0, 0.0, sole.yaw) * swing_pose.rot;
+    let m = &swing_pose.rot.0;
+    Posed {
+        q,
+        dq,
+        ddq,
+        tau,
+        force: [ground.linear.x(), ground.linear.y(), ground.linear.z()],
+        moment_z: ground.angular.z(),
+        com_local: [com.x(), com.y()],
+        com: to_world(com),
+        com_velocity,
+        body_positions,
+        base_position: to_world(base_pose.trans),
+        base_quaternion: to_quaternion(&base_rot),
+        swing_sole: Pose { position: to_world(swing_pose.trans), quaternion: to_quaternion(&swing_rot) },
+        swing_local: [swing_pose.trans.x(), swing_pose.trans.y(), m[1][0].atan2(m[0][0])],
     }
-    let joint_names: Vec<String> = r.canonical.joints().iter().map(|j| j.name.clone()).collect();
-    let sides = Sides {
+}
+
+/// Where step `k` stands: its stance foot and sole.
+fn step_sole(k: usize) -> (Stance, GroundPose) {
+    let even = k.is_multiple_of(2);
+    let stance = if even { Stance::Right } else { Stance::Left };
+    (stance, GroundPose { x: k as f64 * STEP, y: if even { 0.0 } else { WIDTH }, yaw: 0.0 })
+}
+
+/// A single-support sample of step `k` at phase `s`, with the made-up ZMP of the module.
+fn single_support_sample(r: &Romeo, kit: &mut StepKit, k: usize, s: f64, t: f64, duration: f64) -> Sample {
+    let (stance, sole) = step_sole(k);
+    let side = if stance == Stance::Right { 1.0 } else { -1.0 };
+    let p = pose(r, kit, stance, sole, s, Some(duration));
+    // Desired ZMP: a little forward drift over the sole origin; "computed": 1 mm off.
+    let zmp_local = [0.01 * (s - 0.5), 0.0];
+    let err = [1e-3 * (7.0 * s).sin(), side * 5e-4 * (5.0 * s).cos()];
+    let zmp_desired = sole.to_world(zmp_local);
+    let zmp = sole.to_world([zmp_local[0] + err[0], zmp_local[1] + err[1]]);
+    let fz = p.force[2];
+    let (zx, zy) = (zmp_local[0] + err[0], zmp_local[1] + err[1]);
+    let wrench = Wrench { force: p.force, moment: [zy * fz, -zx * fz, p.moment_z] };
+    Sample {
+        t,
+        step: k,
+        stance,
+        support: Support::Single,
+        sole,
+        base_position: p.base_position,
+        base_quaternion: p.base_quaternion,
+        com: p.com,
+        com_state: CoMState { position: p.com_local, velocity: p.com_velocity },
+        swing_sole: p.swing_sole,
+        zmp,
+        zmp_desired,
+        wrench,
+        foot_wrenches: FootWrenches::single(stance, wrench),
+        q: p.q,
+        dq: p.dq,
+        ddq: p.ddq,
+        tau: p.tau,
+        body_positions: p.body_positions,
+    }
+}
+
+/// A double-support sample: the pose of step `k` at phase `s` held still, Sigma0 on step
+/// `k`'s stance sole, which carries the fraction `load` of the weight (the other foot the
+/// rest). Each foot's CoP is at its sole origin; the total is their sum at Sigma0's origin.
+fn double_support_sample(r: &Romeo, kit: &mut StepKit, k: usize, s: f64, t: f64, load: f64) -> Sample {
+    let (stance, sole) = step_sole(k);
+    let p = pose(r, kit, stance, sole, s, None);
+    let [rx, ry, yaw] = p.swing_local;
+    let f = p.force;
+    let other = f.map(|c| (1.0 - load) * c);
+    // The other foot's force in its own sole axes (rotated by minus its heading in Sigma0).
+    let (sy, cy) = yaw.sin_cos();
+    let other_local = [cy * other[0] + sy * other[1], -sy * other[0] + cy * other[1], other[2]];
+    let own = Wrench { force: f.map(|c| load * c), moment: [0.0, 0.0, load * p.moment_z] };
+    let theirs = Wrench { force: other_local, moment: [0.0, 0.0, (1.0 - load) * p.moment_z] };
+    // r x f of the other foot's force at its origin (rx, ry, 0), plus both moments about z.
+    let moment = [ry * other[2], -rx * other[2], rx * other[1] - ry * other[0] + p.moment_z];
+    let wrench = Wrench { force: f, moment };
+    let zmp_local = [-moment[1] / f[2], moment[0] / f[2]];
+    let zmp = sole.to_world(zmp_local);
+    let foot_wrenches = match stance {
+        Stance::Left => FootWrenches { left: own, right: theirs },
+        Stance::Right => FootWrenches { left: theirs, right: own },
+    };
+    Sample {
+        t,
+        step: k,
+        stance,
+        support: Support::Double,
+        sole,
+        base_position: p.base_position,
+        base_quaternion: p.base_quaternion,
+        com: p.com,
+        com_state: CoMState { position: p.com_local, velocity: [0.0, 0.0] },
+        swing_sole: p.swing_sole,
+        zmp,
+        zmp_desired: zmp,
+        wrench,
+        foot_wrenches,
+        q: p.q,
+        dq: p.dq,
+        ddq: p.ddq,
+        tau: p.tau,
+        body_positions: p.body_positions,
+    }
+}
+
+/// The joint and body sides, as the solver reports them.
+fn sides(r: &Romeo) -> Sides {
+    Sides {
         joints: r.joint_sides.clone(),
         bodies: (0..r.canonical.n_bodies())
             .map(|b| match r.canonical.body_q_indices()[b] {
@@ -229,7 +347,30 @@ pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
                 j => r.joint_sides[j].side,
             })
             .collect(),
-    };
+    }
+}
+
+/// `steps` steps of `duration` seconds, sampled every `dt` (rounded to divide the step),
+/// both ends of every step included.
+pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
+    let r = Romeo::load();
+    let n = (duration / dt).round().max(1.0) as usize;
+    let body_names = r.canonical.body_names().to_vec();
+    let mut samples = Vec::with_capacity(steps * (n + 1));
+    let mut footprints = Vec::new();
+    for k in 0..steps {
+        let (stance, sole) = step_sole(k);
+        let polygon = sole_polygon(stance).iter().map(|&p| sole.to_world(p)).collect();
+        footprints.push(Footprint { step: k, stance, sole, polygon });
+        let mut kit = StepKit::new(&r, &body_names, stance);
+        for i in 0..=n {
+            let s = i as f64 / n as f64;
+            let t = k as f64 * duration + duration * s;
+            samples.push(single_support_sample(&r, &mut kit, k, s, t, duration));
+        }
+    }
+    let joint_names: Vec<String> = r.canonical.joints().iter().map(|j| j.name.clone()).collect();
+    let sides = sides(&r);
     let feasibility = feasibility(&r.canonical, &samples, steps);
     let first = &samples[0];
     let last = &samples[n.min(samples.len() - 1)];
@@ -261,6 +402,152 @@ pub fn walk(steps: usize, duration: f64, dt: f64) -> GaitResult {
         steps,
         solve_seconds: 0.42,
     }
+}
+
+/// Duration of the double support at either end of [`standing_walk`], standing [s].
+pub const STANDING: f64 = 0.3;
+/// Duration of each double support between its steps [s].
+pub const DOUBLE_SUPPORT: f64 = 0.2;
+/// Duration of each of its steps (single support) [s].
+pub const SINGLE_SUPPORT: f64 = 0.5;
+
+/// A walk from standing to standing: standing ([`STANDING`] s, the load passing from both
+/// feet to the first stance), `steps` steps of [`SINGLE_SUPPORT`] s with a double support of
+/// [`DOUBLE_SUPPORT`] s between them (the load passing from the old stance to the new), and
+/// standing at the end (from the last stance back to both feet). Sampled every `dt`
+/// (rounded to divide each phase), both ends of every phase included. Each sample's step is
+/// the step whose stance sole Sigma0 is rooted at: a double support belongs to the step
+/// after it, the final one to the last step.
+pub fn standing_walk(steps: usize, dt: f64) -> GaitResult {
+    assert!(steps >= 1);
+    let r = Romeo::load();
+    let body_names = r.canonical.body_names().to_vec();
+    let mut samples = Vec::new();
+    let mut footprints = Vec::new();
+    let mut phases = Vec::new();
+    // Where the feet stand: the left one starts a step behind the right (step 0's pose).
+    let (mut left, mut right) = (GroundPose { x: -STEP, y: WIDTH, yaw: 0.0 }, step_sole(0).1);
+    let mut t = 0.0;
+    let mut phase = |samples: &mut Vec<Sample>,
+                     phases: &mut Vec<WalkPhase>,
+                     support,
+                     duration: f64,
+                     left: GroundPose,
+                     right: GroundPose,
+                     sample: &mut dyn FnMut(f64, f64) -> Sample| {
+        let n = (duration / dt).round().max(1.0) as usize;
+        for i in 0..=n {
+            let u = i as f64 / n as f64;
+            samples.push(sample(u, t + duration * u));
+        }
+        phases.push(WalkPhase { support, t0: t, t1: t + duration, left_sole: left, right_sole: right });
+        t += duration;
+    };
+    for k in 0..steps {
+        let (stance, sole) = step_sole(k);
+        let polygon = sole_polygon(stance).iter().map(|&p| sole.to_world(p)).collect();
+        footprints.push(Footprint { step: k, stance, sole, polygon });
+        let mut kit = StepKit::new(&r, &body_names, stance);
+        // The double support before step k: standing at the start (half the weight on each
+        // foot, passing to the stance), else the load passing from the old stance (lifting
+        // with none) to the new one (landed with none).
+        let (duration, start_load) = if k == 0 { (STANDING, 0.5) } else { (DOUBLE_SUPPORT, 0.0) };
+        phase(&mut samples, &mut phases, PhaseSupport::Double, duration, left, right, &mut |u, t| {
+            double_support_sample(&r, &mut kit, k, 0.0, t, start_load + (1.0 - start_load) * u)
+        });
+        let (l, rr) = (left, right);
+        phase(&mut samples, &mut phases, PhaseSupport::Single(stance), SINGLE_SUPPORT, l, rr, &mut |u, t| {
+            single_support_sample(&r, &mut kit, k, u, t, SINGLE_SUPPORT)
+        });
+        // The swing foot lands where step k + 1 stands.
+        let landing = step_sole(k + 1).1;
+        match stance {
+            Stance::Right => left = landing,
+            Stance::Left => right = landing,
+        }
+        if k + 1 == steps {
+            // Standing at the end: from the last stance back to half the weight on each foot.
+            phase(&mut samples, &mut phases, PhaseSupport::Double, STANDING, left, right, &mut |u, t| {
+                double_support_sample(&r, &mut kit, k, 1.0, t, 1.0 - 0.5 * u)
+            });
+        }
+    }
+    let joint_names: Vec<String> = r.canonical.joints().iter().map(|j| j.name.clone()).collect();
+    let sides = sides(&r);
+    let mut feasibility = feasibility(&r.canonical, &samples, 0);
+    feasibility.feet = feet_feasibility(&samples);
+    let at_rest = |s: &Sample| CoMState { position: [s.com[0], s.com[1]], velocity: [0.0, 0.0] };
+    let (first, last) = (at_rest(&samples[0]), at_rest(samples.last().unwrap()));
+    GaitResult {
+        robot: r.canonical.name().to_owned(),
+        joint_names,
+        body_names,
+        body_parents: r.canonical.parents().to_vec(),
+        mass: r.canonical.total_mass(),
+        joint_sides: sides.joints,
+        body_sides: sides.bodies,
+        model: ReducedModel::Essential,
+        phase: Phase::Time,
+        periodic: None,
+        walk: Some(WalkReport {
+            converged: true,
+            phases,
+            start_state: first,
+            end_state: last,
+            rest_residual: 2.5e-13,
+            residual: 4.1e-12,
+            iterations: 5,
+            residual_history: vec![3.0e-2, 1.1e-3, 2.0e-6, 7.7e-10, 4.1e-12],
+            zmp_max_shift: 0.0042,
+        }),
+        lip_end_state: None,
+        samples,
+        footprints,
+        feasibility,
+        steps,
+        solve_seconds: 0.37,
+    }
+}
+
+/// The margin of the sole polygon the feet figures are measured against [m].
+pub const SOLE_MARGIN: f64 = 0.005;
+
+/// Each foot's figures over the samples it is on the ground: its CoP's least distance
+/// inside its (rectangular) sole polygon less [`SOLE_MARGIN`] where it carries load, its
+/// least normal force, its largest friction ratio where it carries load.
+fn feet_feasibility(samples: &[Sample]) -> FeetFeasibility {
+    let mut feet = FeetFeasibility::default();
+    for s in samples {
+        for foot in [Stance::Left, Stance::Right] {
+            if s.support == Support::Single && s.stance != foot {
+                continue;
+            }
+            let w = match foot {
+                Stance::Left => s.foot_wrenches.left,
+                Stance::Right => s.foot_wrenches.right,
+            };
+            let f: &mut FootFeasibility = feet.of_mut(foot);
+            f.samples += 1;
+            let fz = w.normal();
+            f.fz_min = f.fz_min.min(fz);
+            if fz > 1e-9 {
+                let cop = [-w.moment[1] / fz, w.moment[0] / fz];
+                let poly = sole_polygon(foot);
+                let (x0, x1) = (
+                    poly.iter().map(|p| p[0]).fold(f64::INFINITY, f64::min),
+                    poly.iter().map(|p| p[0]).fold(f64::NEG_INFINITY, f64::max),
+                );
+                let (y0, y1) = (
+                    poly.iter().map(|p| p[1]).fold(f64::INFINITY, f64::min),
+                    poly.iter().map(|p| p[1]).fold(f64::NEG_INFINITY, f64::max),
+                );
+                let inside = (cop[0] - x0).min(x1 - cop[0]).min(cop[1] - y0).min(y1 - cop[1]);
+                f.cop_min_margin = f.cop_min_margin.min(inside - SOLE_MARGIN);
+                f.friction_ratio_max = f.friction_ratio_max.max(w.tangential() / fz);
+            }
+        }
+    }
+    feet
 }
 
 fn feasibility(model: &Model, samples: &[Sample], steps: usize) -> Feasibility {
