@@ -1,10 +1,13 @@
-//! `egait run`: spec -> periodic gait -> files.
+//! `egait run`: spec -> gait (a periodic gait, or a walk from standing to standing) ->
+//! files. The writers take any [`GaitResult`]: [`write_into`] writes the CSV, the summary
+//! (with its `periodic` or `walk` block), the plots and the animation of either.
 
 use crate::exit::CliError;
 use crate::output::{OutputFolder, interrupt, write_into};
 use crate::progress::Progress;
-use egait_gait::GaitResult;
-use egait_gait::spec::{DEFAULT_SPEC, DEFAULT_SPEC_NAME, load_spec, load_spec_str};
+use egait_gait::spec::{DEFAULT_SPEC, DEFAULT_SPEC_NAME, GaitSpec, load_spec, load_spec_str};
+use egait_gait::{GaitResult, PhaseSupport};
+use egait_rbd::UrdfRobot;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 
@@ -32,21 +35,33 @@ pub fn run(spec: Option<&Path>, out: Option<&Path>, quiet: bool) -> Result<Strin
     let dir = out.map_or_else(|| PathBuf::from("out").join(&name), Path::to_owned);
     let protect: Vec<&Path> = spec_path.into_iter().collect();
     let folder = OutputFolder::prepare(&dir, &name, &protect).inspect_err(|_| progress.finish())?;
-    progress.stage("finding the periodic gait and sampling it on the complete model");
-    let problem = spec.to_problem(&robot).map_err(|source| {
-        progress.finish();
-        CliError::Problem { spec: name.clone(), source: Box::new(source) }
-    })?;
-    let result = egait_gait::run::generate(&problem).map_err(|source| {
-        progress.finish();
-        CliError::Gait { spec: name.clone(), source: Box::new(source) }
-    })?;
+    let result = solve(&spec, &robot, &name, &progress).inspect_err(|_| progress.finish())?;
     progress.stage("writing the outputs");
     let files = write_into(folder, &result, &spec.draw).inspect_err(|_| progress.finish())?;
     progress.finish();
     Ok(if quiet { String::new() } else { report(&name, &result, &dir, &files) })
 }
 
+/// Builds the spec's problem on its robot and solves it.
+///
+/// The one place that knows which solver a spec asks for: a walk spec (standing to
+/// standing) connects here, its result written by the same [`write_into`].
+fn solve(
+    spec: &GaitSpec,
+    robot: &UrdfRobot,
+    name: &str,
+    progress: &Progress,
+) -> Result<GaitResult, CliError> {
+    let problem = spec
+        .to_problem(robot)
+        .map_err(|source| CliError::Problem { spec: name.to_owned(), source: Box::new(source) })?;
+    progress.stage("finding the periodic gait and sampling it on the complete model");
+    egait_gait::run::generate(&problem)
+        .map_err(|source| CliError::Gait { spec: name.to_owned(), source: Box::new(source) })
+}
+
+/// What `egait run` prints: the model, the orbit or the walk, the contact figures (each
+/// foot's too) and where the files went.
 fn report(name: &str, r: &GaitResult, dir: &Path, files: &[PathBuf]) -> String {
     let mut s = String::new();
     let f = &r.feasibility;
@@ -76,14 +91,24 @@ fn report(name: &str, r: &GaitResult, dir: &Path, files: &[PathBuf]) -> String {
         let _ = writeln!(s, "  3D LIP x-* (same step)     {}", v(&lip.to_array()));
     }
     if let Some(w) = &r.walk {
+        let singles = w.phases.iter().filter(|p| matches!(p.support, PhaseSupport::Single(_))).count();
+        let duration = match (w.phases.first(), w.phases.last()) {
+            (Some(a), Some(b)) => b.t1 - a.t0,
+            _ => 0.0,
+        };
         let _ = writeln!(
             s,
-            "walk: {} phases, {} ({:.2e} rest residual after {} iterations)",
+            "walk: {} phases ({singles} steps, {} double supports) over {duration:.3} s, {}: \
+             rest residual {:.2e}, residual {:.2e} after {} iterations",
             w.phases.len(),
-            if w.converged { "from rest to rest" } else { "NOT converged" },
+            w.phases.len() - singles,
+            if w.converged { "standing to standing" } else { "NOT converged" },
             w.rest_residual,
+            w.residual,
             w.iterations
         );
+        let _ = writeln!(s, "  CoM at the start (world)   {}", v(&w.start_state.to_array()));
+        let _ = writeln!(s, "  CoM at the end (world)     {}", v(&w.end_state.to_array()));
     }
     let _ = writeln!(
         s,
@@ -95,6 +120,15 @@ fn report(name: &str, r: &GaitResult, dir: &Path, files: &[PathBuf]) -> String {
         "contact: Fz >= {:.1} N, |F_tan|/Fz <= {:.3} (mu = {}), swing sole >= {:.4} m",
         f.fz_min, f.friction_ratio_max, f.friction, f.swing_min_height
     );
+    for (name, foot) in [("left", &f.feet.left), ("right", &f.feet.right)] {
+        if foot.samples > 0 {
+            let _ = writeln!(
+                s,
+                "  {name} foot: {} samples on the ground, CoP margin >= {:.4} m, Fz >= {:.1} N, |F_tan|/Fz <= {:.3}",
+                foot.samples, foot.cop_min_margin, foot.fz_min, foot.friction_ratio_max
+            );
+        }
+    }
     if !f.impacts.is_empty() {
         let worst = f.impacts.iter().map(|i| i.normal_impulse).fold(f64::INFINITY, f64::min);
         let _ = writeln!(s, "impacts: {}, min normal impulse {:.4} N s", f.impacts.len(), worst);
@@ -119,4 +153,59 @@ fn report(name: &str, r: &GaitResult, dir: &Path, files: &[PathBuf]) -> String {
         dir.display()
     );
     s
+}
+
+/// The synthetic results of the writers' tests (ROMEO, real kinematics and dynamics).
+#[cfg(test)]
+#[allow(dead_code)]
+#[path = "../tests/support/synthetic.rs"]
+mod synthetic;
+
+#[cfg(test)]
+mod tests {
+    use super::{report, synthetic};
+    use std::path::{Path, PathBuf};
+
+    fn files() -> Vec<PathBuf> {
+        vec![PathBuf::from("out/x/trajectory.csv"); 7]
+    }
+
+    #[test]
+    fn a_walk_report_gives_its_phases_duration_rest_and_each_foot() {
+        let r = synthetic::standing_walk(3, 0.01);
+        let text = report("romeo_walk", &r, Path::new("out/romeo_walk"), &files());
+        let line = |start: &str| {
+            text.lines()
+                .find(|l| l.trim_start().starts_with(start))
+                .unwrap_or_else(|| panic!("{start}: {text}"))
+        };
+        assert_eq!(
+            line("walk:"),
+            "walk: 7 phases (3 steps, 4 double supports) over 2.500 s, standing to standing: \
+             rest residual 2.50e-13, residual 4.10e-12 after 5 iterations"
+        );
+        assert!(line("CoM at the start (world)").ends_with(", 0.000000, 0.000000]"), "{text}");
+        let f = &r.feasibility.feet;
+        for (name, foot) in [("left", &f.left), ("right", &f.right)] {
+            let expected = format!(
+                "{name} foot: {} samples on the ground, CoP margin >= {:.4} m, Fz >= {:.1} N, |F_tan|/Fz <= {:.3}",
+                foot.samples, foot.cop_min_margin, foot.fz_min, foot.friction_ratio_max
+            );
+            assert_eq!(line(&format!("{name} foot:")).trim_start(), expected);
+        }
+        assert!(!text.contains("periodic orbit") && !text.contains("3D LIP"), "{text}");
+        assert!(text.contains("3 steps, "), "{text}");
+    }
+
+    #[test]
+    fn a_periodic_report_is_unchanged_by_walks() {
+        let r = synthetic::walk(2, 0.5, 0.05);
+        let text = report("case1", &r, Path::new("out/case1"), &files());
+        assert!(
+            text.contains("periodic orbit: converged (mirror), residual 3.20e-12 after 4 iterations"),
+            "{text}"
+        );
+        // Its feet report no samples of their own: no per-foot lines.
+        assert!(!text.contains("walk:") && !text.contains(" foot: "), "{text}");
+    }
 }
