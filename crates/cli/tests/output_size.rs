@@ -67,6 +67,15 @@ fn ten_thousand_short_steps_make_small_files() {
     assert_small(&sizes(&r, "many_steps"), "10,000 steps");
 }
 
+/// A walk of 1,000 steps from standing to standing (2,001 phases, 1,002 footprints): its
+/// double supports, footprints and foot CoPs do not grow the files past the bounds either.
+#[test]
+fn a_thousand_step_walk_makes_small_files() {
+    let r = synthetic::standing_walk(1000, 0.01);
+    assert_eq!(r.walk.as_ref().unwrap().phases.len(), 2001);
+    assert_small(&sizes(&r, "long_walk"), "1,000-step walk");
+}
+
 /// A one-sample torque spike among 20k samples survives the decimation: the torque axis
 /// reaches 1000 N m (the synthetic gait's torques stay under 100 N m). Tick labels are SVG
 /// text elements with the label on a line of its own.

@@ -22,7 +22,10 @@
 //! per pixel of the whole series, whatever the sample and step counts, while keeping each
 //! bucket's minimum and maximum. A long walk's plots stay small: with more than
 //! [`MAX_EXCHANGE_LINES`] exchanges none is drawn, and its top view draws the footprints
-//! and ZMP of at most [`MAX_TOP_VIEW_STEPS`] steps (every k-th, said in the caption).
+//! and ZMP of at most [`MAX_TOP_VIEW_STEPS`] steps (every k-th, said in the caption); a
+//! walk with more than [`MAX_SHADED_DOUBLE_SUPPORTS`] double supports has none shaded, and
+//! its top view draws at most [`MAX_WALK_FOOTPRINTS`] footprints and each path in one piece
+//! when it would break into more than [`MAX_PATH_PIECES`].
 
 use super::OutputError;
 use super::feet::{WalkFootprint, cop_world, double_supports, walk_footprints};
@@ -274,10 +277,25 @@ fn phase_keys(result: &GaitResult) -> Vec<(Key, String)> {
         let label = if result.walk.is_some() { "lift-off / touchdown" } else { "support exchange" };
         keys.push((Key::Line { color: GREY, dashed: true, width: 1 }, label.into()));
     }
-    if double_supports(result).iter().any(|(t0, t1)| t1 > t0) {
+    if !shaded_double_supports(result).is_empty() {
         keys.push((Key::Patch(DOUBLE_SUPPORT), "double support".into()));
     }
     keys
+}
+
+/// The most double supports shaded on a time plot: with more, each would be narrower than
+/// a pixel or two and together they would only grow the file, so none is shaded.
+const MAX_SHADED_DOUBLE_SUPPORTS: usize = 300;
+
+/// The double supports of finite duration shaded on the time plots (none past
+/// [`MAX_SHADED_DOUBLE_SUPPORTS`]).
+fn shaded_double_supports(result: &GaitResult) -> Vec<(f64, f64)> {
+    let mut shaded: Vec<(f64, f64)> =
+        double_supports(result).into_iter().filter(|(t0, t1)| t1 > t0).collect();
+    if shaded.len() > MAX_SHADED_DOUBLE_SUPPORTS {
+        shaded.clear();
+    }
+    shaded
 }
 
 /// A padded range of the finite values in `values`.
@@ -393,13 +411,11 @@ fn time_panel(
         .x_label_formatter(&ticks_for(&t))
         .y_label_formatter(&ticks_for(&y))
         .draw()?;
-    for (t0, t1) in double_supports(result) {
-        if t1 > t0 {
-            chart.draw_series(std::iter::once(Rectangle::new(
-                [(t0, y.start), (t1, y.end)],
-                DOUBLE_SUPPORT.mix(0.14).filled(),
-            )))?;
-        }
+    for (t0, t1) in shaded_double_supports(result) {
+        chart.draw_series(std::iter::once(Rectangle::new(
+            [(t0, y.start), (t1, y.end)],
+            DOUBLE_SUPPORT.mix(0.14).filled(),
+        )))?;
     }
     let exchanges = if exchanges_drawn(result) { exchange_times(result) } else { Vec::new() };
     for b in exchanges {
@@ -894,8 +910,14 @@ pub fn write_top_view(result: &GaitResult, spec_name: &str, path: &Path) -> Resu
 /// (the caption says so), its paths whole.
 const MAX_WALK_FOOTPRINTS: usize = 2 * MAX_TOP_VIEW_STEPS;
 
-/// The samples of `window` (times), each path broken where the time repeats (both ends of
-/// an instantaneous exchange are samples: the values jump there) and at non-finite points.
+/// The most pieces a path of a walk's top view is drawn in: a longer walk's path (a
+/// thousand steps whose ZMP jumps at every instantaneous exchange) is drawn as one polyline,
+/// its jumps as straight strokes, so that the file stays small.
+const MAX_PATH_PIECES: usize = 120;
+
+/// The samples of `window` (times), each path broken where it jumps (both ends of an
+/// instantaneous exchange are samples at one time, with two values) and at non-finite
+/// points; in one piece when it would have more than [`MAX_PATH_PIECES`].
 fn walk_runs(
     result: &GaitResult,
     window: &Range<f64>,
@@ -905,11 +927,13 @@ fn walk_runs(
     let mut last_t = f64::NAN;
     for s in result.samples.iter().filter(|s| s.t >= window.start && s.t <= window.end) {
         let point = f(s).filter(|p| p[0].is_finite() && p[1].is_finite());
-        let jump = s.t == last_t;
+        let repeated = s.t == last_t;
         last_t = s.t;
         match point {
             Some(p) => {
-                if jump && !runs.last().unwrap().is_empty() {
+                let run = runs.last_mut().unwrap();
+                let jump = repeated && run.last().is_some_and(|&q| q != (p[0], p[1]));
+                if jump {
                     runs.push(Vec::new());
                 }
                 runs.last_mut().unwrap().push((p[0], p[1]));
@@ -919,6 +943,9 @@ fn walk_runs(
         }
     }
     runs.retain(|r| !r.is_empty());
+    if runs.len() > MAX_PATH_PIECES {
+        runs = vec![runs.concat()];
+    }
     runs
 }
 
