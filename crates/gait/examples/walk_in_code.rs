@@ -25,6 +25,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
     }
     let mut step = Step::new(0.3, 0.15, 0.5, 0.65, 0.05);
+    if let Ok(x) = std::env::var("ZMPX") {
+        let x: Vec<f64> = x.split(',').map(|v| v.parse()).collect::<Result<_, _>>()?;
+        step = step.with_zmp(egait_gait::problem::DesiredZmp::Path { x: [x[0], x[1]], y: [0.0; 3] });
+    }
     for (joint, q) in [
         ("RShoulderPitch", 1.7),
         ("RShoulderYaw", 0.2),
