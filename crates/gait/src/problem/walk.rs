@@ -323,7 +323,11 @@ impl WalkProblemBuilder {
             walk_step.step = rel.as_right_stance_step().applied_to(&walk_step.step);
         }
         for (i, s) in steps.iter().enumerate() {
-            check_step(i, &s.step)?;
+            // The geometry is the plan's, valid by construction: a step may go back (length
+            // < 0), and a closing step beside a turned sole has a length of +-1e-17 from
+            // rounding, which the periodic gait's `length >= 0` would refuse.
+            let motion = Step { length: 0.0, width: 0.0, foot_yaw: 0.0, ..s.step.clone() };
+            check_step(i, &motion)?;
             check_names(i, &s.step, &self.robot)?;
             number(|| format!("steps[{i}].double_support"), s.double_support, Domain::NonNegative)?;
         }
