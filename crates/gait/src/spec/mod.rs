@@ -33,6 +33,8 @@ mod source;
 mod structure;
 pub mod types;
 mod validate;
+mod walk;
+mod walk_validate;
 
 pub use crate::problem::{MAX_OUTPUT_STEPS, MAX_SEGMENTS};
 pub use cost::{MAX_SAMPLE_MEMORY, MAX_SAMPLES, OutputEstimate, human_bytes, output_estimate};
@@ -44,3 +46,4 @@ pub use problem::BuildError;
 pub use structure::{LEG_JOINTS, RobotFacts, robot_facts};
 pub use types::*;
 pub use validate::validate;
+pub use walk::SpecProblem;

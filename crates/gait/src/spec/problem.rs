@@ -2,6 +2,7 @@
 //! shapes (RON tuples, `impact: bool`, `ZmpSpec`) into [`crate::problem`] types.
 
 use super::types::{GaitSpec, SoleFrame as SpecSole, StepSpec, ZmpSpec};
+use crate::footsteps::FootstepError;
 use crate::problem::{
     Contact, DesiredZmp, GaitProblem, ImpactModel, PelvisTarget, ProblemError, Sampling, Step, Swing,
 };
@@ -18,6 +19,37 @@ pub enum BuildError {
     /// get here).
     #[error(transparent)]
     Problem(#[from] ProblemError),
+    /// A periodic gait was asked of a walk spec.
+    #[error(
+        "the spec is a walk (it has a `walk` block): it has no periodic gait; build it with `GaitSpec::to_run` (or `walk_on`)"
+    )]
+    IsAWalk,
+    /// A walk was asked of a spec without a `walk` block.
+    #[error(
+        "the spec has no `walk` block: it is a periodic gait; build it with `GaitSpec::to_run` (or `to_problem`)"
+    )]
+    NotAWalk,
+    /// A walk spec sets a field a walk does not take (a periodic gait's), or an override that
+    /// does not fit the plan.
+    #[error("`{field}` = {value}: {message}; accepted: {accepted}")]
+    Walk {
+        /// The spec field.
+        field: String,
+        /// Its value.
+        value: String,
+        /// What is wrong.
+        message: String,
+        /// What would be accepted.
+        accepted: String,
+    },
+    /// The footstep plan cannot be made.
+    #[error("`{field}`: {source}")]
+    Footsteps {
+        /// The spec field the error is about (`walk.footsteps.steps[2]`).
+        field: String,
+        /// Why.
+        source: FootstepError,
+    },
 }
 
 impl GaitSpec {
@@ -38,45 +70,65 @@ impl GaitSpec {
         }
     }
 
-    /// The problem the spec describes, on `urdf` (the robot the spec names, loaded).
+    /// The periodic gait the spec describes, on `urdf` (the robot the spec names, loaded).
+    /// A walk spec is refused ([`BuildError::IsAWalk`]): [`GaitSpec::to_run`] builds either.
     pub fn to_problem(&self, urdf: &UrdfRobot) -> Result<GaitProblem, BuildError> {
+        if self.is_walk() {
+            return Err(BuildError::IsAWalk);
+        }
         let robot = WalkingRobot::new(urdf, &self.robot_setup())?;
-        Ok(self.problem_on(robot)?)
+        self.problem_on(robot)
     }
 
-    /// The problem the spec describes, on a robot already set up (e.g. shared between the
-    /// problems of a sweep). The robot's set-up stands: the spec's pelvis, soles, gravity and
-    /// mirror pairs ([`GaitSpec::robot_setup`]) are not read again.
+    /// The periodic gait the spec describes, on a robot already set up (e.g. shared between
+    /// the problems of a sweep). The robot's set-up stands: the spec's pelvis, soles, gravity
+    /// and mirror pairs ([`GaitSpec::robot_setup`]) are not read again. A walk spec is
+    /// refused ([`BuildError::IsAWalk`]; [`GaitSpec::walk_on`] builds it).
     pub fn problem_on(
         &self,
         robot: impl Into<std::sync::Arc<WalkingRobot>>,
-    ) -> Result<GaitProblem, ProblemError> {
+    ) -> Result<GaitProblem, BuildError> {
+        if self.is_walk() {
+            return Err(BuildError::IsAWalk);
+        }
         let steps: Vec<Step> = self.steps.iter().map(step).collect();
         let builder = GaitProblem::builder(robot);
         let builder = match steps.as_slice() {
             [one] => builder.step(one.clone()),
             [first, second] => builder.steps(first.clone(), second.clone()),
-            _ => return Err(ProblemError::Count { field: "steps", value: steps.len(), min: 1, max: 2 }),
+            _ => {
+                return Err(ProblemError::Count { field: "steps", value: steps.len(), min: 1, max: 2 }.into());
+            }
         };
-        builder
+        Ok(builder
             .first_stance(self.first_stance)
             .phase(self.phase)
             .model(self.model)
-            .impact(if self.impact { ImpactModel::Rigid } else { ImpactModel::KeepVelocities })
+            .impact(impact(self.impact))
             .solver(self.solver.clone())
-            .contact(Contact {
-                sole_polygon: self.sole_polygon.iter().map(|&(x, y)| [x, y]).collect(),
-                zmp_margin: self.zmp_margin,
-                friction: self.friction,
-            })
+            .contact(contact(self))
             .sampling(Sampling { period: self.sample_period, steps: self.output_steps })
             .enforce(self.fail_on)
-            .build()
+            .build()?)
+    }
+}
+
+/// `impact: bool` as the exchange's model.
+pub(super) fn impact(rigid: bool) -> ImpactModel {
+    if rigid { ImpactModel::Rigid } else { ImpactModel::KeepVelocities }
+}
+
+/// The spec's sole polygon, margin and friction.
+pub(super) fn contact(spec: &GaitSpec) -> Contact {
+    Contact {
+        sole_polygon: spec.sole_polygon.iter().map(|&(x, y)| [x, y]).collect(),
+        zmp_margin: spec.zmp_margin,
+        friction: spec.friction,
     }
 }
 
 /// A spec step as a problem step.
-fn step(s: &StepSpec) -> Step {
+pub(super) fn step(s: &StepSpec) -> Step {
     Step {
         length: s.length,
         width: s.width,

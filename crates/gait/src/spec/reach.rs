@@ -8,7 +8,7 @@
 use super::error::SpecError;
 use super::structure::RobotFacts;
 use super::types::{GaitSpec, ZmpSpec};
-use super::validate::{Check, num};
+use super::validate::{Check, CheckedStep, checked_steps, num};
 use crate::polygon::edge_line_depth;
 use crate::problem::SwingShape;
 use egait_essential::trajectory::Polynomial;
@@ -38,17 +38,21 @@ fn zmp_points(zmp: &ZmpSpec) -> Vec<(f64, (f64, f64))> {
 
 impl Check<'_> {
     /// Every pre-solve impossibility, step by step.
+    /// A walk's template step and overrides are checked here too, but for their span: the
+    /// footstep plan gives a walk's step geometry (`walk_reach`).
     pub(super) fn reach(&mut self, spec: &GaitSpec, facts: &RobotFacts) -> Result<(), SpecError> {
-        for (i, _) in spec.steps.iter().enumerate() {
-            self.zmp_in_sole(spec, i)?;
-            self.com_height(spec, facts, i)?;
-            self.step_span(spec, facts, i)?;
+        for checked in &checked_steps(spec) {
+            self.zmp_in_sole(spec, checked)?;
+            self.com_height(facts, checked)?;
+            if !spec.is_walk() {
+                self.step_span(facts, checked)?;
+            }
         }
         Ok(())
     }
 
-    fn zmp_in_sole(&mut self, spec: &GaitSpec, i: usize) -> Result<(), SpecError> {
-        let step = &spec.steps[i];
+    fn zmp_in_sole(&mut self, spec: &GaitSpec, checked: &CheckedStep<'_>) -> Result<(), SpecError> {
+        let step = &*checked.step;
         // A step is written standing on the right foot, whose polygon is the left one mirrored.
         let right: Vec<(f64, f64)> = spec.sole_polygon.iter().rev().map(|&(x, y)| (x, -y)).collect();
         let right_points: Vec<[f64; 2]> = right.iter().map(|&(x, y)| [x, y]).collect();
@@ -72,10 +76,10 @@ impl Check<'_> {
         let ((x0, x1), (y0, y1)) = (span(&xs), span(&ys));
         let (field, value, at) = match &step.zmp {
             ZmpSpec::Fixed(..) => {
-                (format!("steps[{i}].zmp"), format!("Fixed({}, {})", num(x), num(y)), String::new())
+                (checked.path("zmp"), format!("Fixed({}, {})", num(x), num(y)), String::new())
             }
             ZmpSpec::Path { x: px, y: py } => (
-                format!("steps[{i}].zmp"),
+                checked.path("zmp"),
                 format!(
                     "Path(x: ({}, {}), y: ({}, {}, {}))",
                     num(px.0),
@@ -102,6 +106,9 @@ impl Check<'_> {
         // Inside the polygon the foot does not tip: the margin is a report threshold unless
         // the run is told to fail on it.
         if d >= 0.0 && !spec.fail_on.zmp_outside {
+            if !checked.owns(&["zmp"]) {
+                return Ok(());
+            }
             self.warn(
                 &field,
                 format!(
@@ -130,14 +137,14 @@ impl Check<'_> {
         ))
     }
 
-    fn com_height(&self, spec: &GaitSpec, facts: &RobotFacts, i: usize) -> Result<(), SpecError> {
-        let step = &spec.steps[i];
+    fn com_height(&self, facts: &RobotFacts, checked: &CheckedStep<'_>) -> Result<(), SpecError> {
+        let step = &*checked.step;
         let limit = facts.straight_leg_com_height;
         let bump = if step.swing == SwingShape::Polynomial { step.com_bump.max(0.0) } else { 0.0 };
         let why = "the CoM height with straight legs (the CoM above the stance sole at the zero pose): the legs cannot reach it";
         if step.com_height >= limit {
             return Err(self.error(
-                &format!("steps[{i}].com_height"),
+                &checked.path("com_height"),
                 num(step.com_height),
                 format!("com_height {} m is at or above {limit:.3} m, {why}", num(step.com_height)),
                 format!("a com_height below {limit:.3} m (a few cm below leaves the knees bent)"),
@@ -145,7 +152,7 @@ impl Check<'_> {
         }
         if step.com_height + bump >= limit {
             return Err(self.error(
-                &format!("steps[{i}].com_bump"),
+                &checked.path("com_bump"),
                 num(step.com_bump),
                 format!(
                     "com_height + com_bump = {:.3} m at mid-step is at or above {limit:.3} m, {why}",
@@ -161,8 +168,8 @@ impl Check<'_> {
         Ok(())
     }
 
-    fn step_span(&self, spec: &GaitSpec, facts: &RobotFacts, i: usize) -> Result<(), SpecError> {
-        let step = &spec.steps[i];
+    fn step_span(&self, facts: &RobotFacts, checked: &CheckedStep<'_>) -> Result<(), SpecError> {
+        let step = &*checked.step;
         let span = step.length.hypot(step.width);
         let reach = facts.sole_reach;
         if !(reach.is_finite() && span > reach) {
@@ -171,7 +178,7 @@ impl Check<'_> {
         let field = if step.length >= step.width { "length" } else { "width" };
         let value = if field == "length" { step.length } else { step.width };
         Err(self.error(
-            &format!("steps[{i}].{field}"),
+            &checked.path(field),
             num(value),
             format!(
                 "the swing sole would land {span:.3} m from the stance sole (length {}, width {}); the legs span at most {reach:.3} m from sole to sole, straight",

@@ -102,6 +102,19 @@ fn sole_link(sole: &SoleFrame) -> &str {
     }
 }
 
+/// The left sole's origin in the right sole's frame at the robot's zero pose \[m\] (NaN
+/// when the sole frame is missing): where an explicit walk plan stands by default.
+pub(super) fn left_sole_at_zero_pose(robot: &WalkingRobot) -> [f64; 3] {
+    let right = robot.right.task.model();
+    let mut data = Data::new(right);
+    forward_kinematics(right, &mut data, &vec![0.0; right.nq()]);
+    right
+        .frame_id(&robot.sole_names[0])
+        .ok()
+        .map(|f| frame_pose(right, &data, f).trans)
+        .map_or([f64::NAN; 3], |p| [p.x(), p.y(), p.z()])
+}
+
 /// Zero-pose figures on the stance models.
 fn measure(robot: &WalkingRobot, legs: [Vec<String>; 2]) -> RobotFacts {
     let com_height = |model: &Model| {
@@ -212,8 +225,13 @@ impl Check<'_> {
         Ok(())
     }
 
-    /// The structural checks; returns the zero-pose figures.
-    pub(super) fn structure(&mut self, spec: &GaitSpec, urdf: &UrdfRobot) -> Result<RobotFacts, SpecError> {
+    /// The structural checks; returns the robot as the spec sets it up and its zero-pose
+    /// figures.
+    pub(super) fn structure(
+        &mut self,
+        spec: &GaitSpec,
+        urdf: &UrdfRobot,
+    ) -> Result<(WalkingRobot, RobotFacts), SpecError> {
         self.chain_between_soles(spec, urdf)?;
         let legs = leg_joints(spec, urdf).unwrap_or_default();
         self.leg_counts(spec, urdf, &legs)?;
@@ -223,7 +241,7 @@ impl Check<'_> {
         let facts = measure(&robot, [names(&legs[0]), names(&legs[1])]);
         self.sides(spec, &robot, &facts)?;
         self.default_joint_warnings(spec, urdf, &legs);
-        Ok(facts)
+        Ok((robot, facts))
     }
 
     /// The pelvis lies on the tree path from one sole to the other.
@@ -496,7 +514,11 @@ impl Check<'_> {
     /// Joints off the legs stay at 0 unless a step sets them: warn when 0 is outside a
     /// joint's limits (iCub's elbows: [0.096, 1.85]).
     fn default_joint_warnings(&mut self, spec: &GaitSpec, urdf: &UrdfRobot, legs: &[Vec<usize>; 2]) {
-        for (i, step) in spec.steps.iter().enumerate() {
+        for checked in &super::validate::checked_steps(spec) {
+            let step = &*checked.step;
+            if !checked.owns(&["upper_body"]) {
+                continue;
+            }
             let outside: Vec<String> = urdf
                 .joints
                 .iter()
@@ -513,7 +535,7 @@ impl Check<'_> {
                 .collect();
             if !outside.is_empty() {
                 self.warn(
-                    &format!("steps[{i}].upper_body"),
+                    &checked.path("upper_body"),
                     format!(
                         "the joints it does not list stay at 0, outside their URDF limits: {}; give each a target inside its limits (reported by the run, fatal with `fail_on.joint_limits`)",
                         listing(&outside, 24)

@@ -1,5 +1,6 @@
-//! The gait spec: one declarative description of a periodic gait (RON). Every field, its
-//! unit and default is documented in `specs/README.md`.
+//! The gait spec: one declarative description of a periodic gait, or of a walk from
+//! standing to standing (RON). Every field, its unit and default is documented in
+//! `specs/README.md`.
 
 use crate::problem::{Enforce, JointTarget, Phase, ReducedModel, SolverOptions, SwingShape};
 use crate::result::Stance;
@@ -71,6 +72,222 @@ pub struct GaitSpec {
     /// What to draw.
     #[serde(default)]
     pub draw: Draw,
+    /// A walk from standing to standing along a footstep plan, `steps[0]` the template step
+    /// of every footstep; `None`: the periodic gait.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub walk: Option<WalkSpec>,
+}
+
+/// A walk from standing to standing: an initial double support at rest, each footstep's
+/// single support followed by a double support, the final double support ending at rest.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WalkSpec {
+    /// Where the feet land.
+    pub footsteps: FootstepsSpec,
+    /// What one generated step may do (generated plans only; default: the template step's
+    /// length and width, [`defaults::max_turn`], the left foot first).
+    #[serde(default)]
+    pub limits: Option<LimitsSpec>,
+    /// Duration of the double support after each footstep but the last \[s\] (0: the
+    /// instantaneous exchange).
+    #[serde(default = "defaults::double_support")]
+    pub double_support: f64,
+    /// Duration of the initial double support, at rest at its start \[s\].
+    #[serde(default = "defaults::rest_double_support")]
+    pub start_double_support: f64,
+    /// Duration of the final double support, at rest at its end \[s\].
+    #[serde(default = "defaults::rest_double_support")]
+    pub end_double_support: f64,
+    /// Footsteps that differ from the template step, by index (from 0).
+    #[serde(default)]
+    pub overrides: Vec<OverrideSpec>,
+}
+
+/// A footstep plan: explicit footsteps, or generated from a path of the midpoint between the
+/// soles (which starts at the origin facing +x) within `limits`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum FootstepsSpec {
+    /// Footsteps in the world, from standing at `start`.
+    Explicit {
+        /// The soles before the first footstep.
+        #[serde(default)]
+        start: StartSpec,
+        /// The footsteps, the feet alternating.
+        steps: Vec<FootstepSpec>,
+    },
+    /// Straight ahead by `distance` \[m\] (>= 0), then the trailing foot beside the leading one.
+    Straight {
+        /// \[m\]
+        distance: f64,
+    },
+    /// Along a circle of `radius` \[m\] (> width / 2) through `angle` \[rad\] (positive: to
+    /// the left).
+    Arc {
+        /// \[m\]
+        radius: f64,
+        /// \[rad\]
+        angle: f64,
+    },
+    /// On the spot by `angle` \[rad\] (positive: to the left).
+    TurnInPlace {
+        /// \[rad\]
+        angle: f64,
+    },
+    /// Along a polyline of (x, y) points \[m\], from standing at the first facing the first
+    /// segment, turning on the spot at each corner.
+    Waypoints(Vec<(f64, f64)>),
+}
+
+/// Where an explicit plan stands before its first footstep.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum StartSpec {
+    /// The soles as they stand at the robot's zero pose, their midpoint at the origin facing +x.
+    #[default]
+    ZeroPose,
+    /// The soles side by side this far apart \[m\], their midpoint at the origin facing +x.
+    Width(f64),
+    /// Each sole in the world.
+    Soles {
+        /// The left sole.
+        left: PoseSpec,
+        /// The right sole.
+        right: PoseSpec,
+    },
+}
+
+/// A sole on the ground, in the world.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PoseSpec {
+    /// \[m\]
+    pub x: f64,
+    /// \[m\]
+    pub y: f64,
+    /// Heading \[rad\].
+    #[serde(default)]
+    pub yaw: f64,
+}
+
+/// One explicit footstep: `foot` lifts and lands at (x, y, yaw) in the world.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FootstepSpec {
+    /// The foot that moves.
+    pub foot: Stance,
+    /// \[m\]
+    pub x: f64,
+    /// \[m\]
+    pub y: f64,
+    /// Heading of the landing sole \[rad\].
+    #[serde(default)]
+    pub yaw: f64,
+}
+
+/// The limits of a generated plan's steps, each measured in the stance sole's frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LimitsSpec {
+    /// Largest step ahead or behind \[m\] (default: the template step's `length`).
+    #[serde(default)]
+    pub max_length: Option<f64>,
+    /// Lateral distance between the soles \[m\] (default: the template step's `width`).
+    #[serde(default)]
+    pub width: Option<f64>,
+    /// Largest turn of a step \[rad\], in (0, pi/2] (default [`defaults::max_turn`]).
+    #[serde(default)]
+    pub max_turn: Option<f64>,
+    /// The foot that moves first (default `left`: the paper's first stance is the right foot).
+    #[serde(default)]
+    pub first_foot: Option<Stance>,
+}
+
+/// A footstep whose motion differs from the template step: every field given replaces the
+/// template's for footstep `footstep`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OverrideSpec {
+    /// The footstep (from 0).
+    pub footstep: usize,
+    /// Single-support duration \[s\].
+    #[serde(default)]
+    pub duration: Option<f64>,
+    /// Duration of the double support after this footstep \[s\] (not the last footstep's:
+    /// that is `end_double_support`).
+    #[serde(default)]
+    pub double_support: Option<f64>,
+    /// CoM height at the start and end of the step \[m\].
+    #[serde(default)]
+    pub com_height: Option<f64>,
+    /// Extra CoM height at mid-step \[m\].
+    #[serde(default)]
+    pub com_bump: Option<f64>,
+    /// Swing-sole height at mid-step \[m\].
+    #[serde(default)]
+    pub swing_height: Option<f64>,
+    /// Vertical swing-sole velocity at landing \[m/s\].
+    #[serde(default)]
+    pub landing_velocity: Option<f64>,
+    /// Shape of the desired trajectories.
+    #[serde(default)]
+    pub swing: Option<SwingShape>,
+    /// Desired ZMP in the stance frame.
+    #[serde(default)]
+    pub zmp: Option<ZmpSpec>,
+    /// Pelvis roll, pitch, yaw at the end of the step \[rad\].
+    #[serde(default)]
+    pub pelvis_end: Option<(f64, f64, f64)>,
+    /// Upper-body targets (replacing the template's list as a whole).
+    #[serde(default)]
+    pub upper_body: Option<Vec<(String, JointTarget)>>,
+}
+
+impl OverrideSpec {
+    /// The template step with this override's fields in place.
+    pub fn applied_to(&self, template: &StepSpec) -> StepSpec {
+        let mut s = template.clone();
+        let set = |slot: &mut f64, v: Option<f64>| {
+            if let Some(v) = v {
+                *slot = v;
+            }
+        };
+        set(&mut s.duration, self.duration);
+        set(&mut s.com_height, self.com_height);
+        set(&mut s.com_bump, self.com_bump);
+        set(&mut s.swing_height, self.swing_height);
+        set(&mut s.landing_velocity, self.landing_velocity);
+        if let Some(swing) = self.swing {
+            s.swing = swing;
+        }
+        if let Some(zmp) = &self.zmp {
+            s.zmp = zmp.clone();
+        }
+        if let Some(pelvis) = self.pelvis_end {
+            s.pelvis_end = pelvis;
+        }
+        if let Some(upper) = &self.upper_body {
+            s.upper_body = upper.clone();
+        }
+        s
+    }
+
+    /// Whether this override sets the step field `field` (a [`StepSpec`] field name).
+    pub fn sets(&self, field: &str) -> bool {
+        match field {
+            "duration" => self.duration.is_some(),
+            "com_height" => self.com_height.is_some(),
+            "com_bump" => self.com_bump.is_some(),
+            "swing_height" => self.swing_height.is_some(),
+            "landing_velocity" => self.landing_velocity.is_some(),
+            "swing" => self.swing.is_some(),
+            "zmp" => self.zmp.is_some(),
+            "pelvis_end" => self.pelvis_end.is_some(),
+            "upper_body" => self.upper_body.is_some(),
+            _ => false,
+        }
+    }
 }
 
 /// Where the robot description comes from.
@@ -245,5 +462,17 @@ pub mod defaults {
     /// `true`.
     pub fn yes() -> bool {
         true
+    }
+    /// 0.2 s between two steps of a walk.
+    pub fn double_support() -> f64 {
+        crate::problem::DEFAULT_DOUBLE_SUPPORT
+    }
+    /// 1 s at rest at both ends of a walk.
+    pub fn rest_double_support() -> f64 {
+        crate::problem::DEFAULT_REST_DOUBLE_SUPPORT
+    }
+    /// The largest turn of a generated step: 0.3 rad (17 degrees).
+    pub fn max_turn() -> f64 {
+        0.3
     }
 }

@@ -4,13 +4,14 @@
 use super::error::{NameKind, SpecError, SpecWarning, closest};
 use super::fields::accepted;
 use super::source::{LineCol, SourceMap, strip_bom};
-use super::types::{GaitSpec, SoleFrame, StepSpec, ZmpSpec};
+use super::types::{GaitSpec, OverrideSpec, SoleFrame, StepSpec, ZmpSpec};
 use crate::problem::{
     JointTarget, MAX_OUTPUT_STEPS, MAX_SEGMENTS, Phase, PolygonDefect, ReducedModel, SwingShape,
     SymmetryMethod, polygon_defect,
 };
 use crate::tree_path::{parent_joints, path};
 use egait_rbd::urdf::{JointType, UrdfRobot};
+use std::borrow::Cow;
 use std::path::Path;
 
 /// Validates a parsed spec against `robot`, the URDF it names. `file` and `text` (the spec
@@ -40,20 +41,80 @@ pub fn validate(
     let text = strip_bom(text);
     let mut check = Check { file, text, map: SourceMap::new(text), warnings: Vec::new() };
     check.name(spec)?;
+    check.walk_kind(spec)?;
     check.step_count(spec)?;
     check.numbers(spec)?;
+    check.walk_numbers(spec)?;
     check.polygon(spec)?;
     check.options(spec)?;
     check.robot_defaults(spec, robot)?;
     check.robot_names(spec, robot)?;
     check.foot_yaw(spec)?;
-    let facts = check.structure(spec, robot)?;
-    // The cost from the model the run builds: the same figures `egait check` prints.
-    check.cost(spec, facts.joints, facts.bodies)?;
+    let (walking, facts) = check.structure(spec, robot)?;
+    if spec.is_walk() {
+        let plan = check.walk_plan(spec, &walking)?;
+        check.walk_cost(spec, &plan, facts.joints, facts.bodies)?;
+        check.walk_reach(spec, &plan, &facts)?;
+    } else {
+        // The cost from the model the run builds: the same figures `egait check` prints.
+        check.cost(spec, facts.joints, facts.bodies)?;
+    }
     check.reach(spec, &facts)?;
     check.limit_warnings(spec, robot);
     check.sampling_warnings(spec);
+    if spec.is_walk() {
+        check.walk_builds(spec, walking)?;
+    }
     Ok(check.warnings)
+}
+
+/// A step as validation sees it: the path its fields are written under and the values it
+/// runs with. A periodic spec's steps (`steps[i]`); a walk's template step (`steps[0]`) and
+/// each override on it (`walk.overrides[j]`, the template's values where it sets none).
+pub(super) struct CheckedStep<'a> {
+    prefix: String,
+    pub(super) step: Cow<'a, StepSpec>,
+    over: Option<&'a OverrideSpec>,
+}
+
+impl CheckedStep<'_> {
+    /// The path of the step's field `field`: the override's when it sets it, else the
+    /// template's (where the value comes from).
+    pub(super) fn path(&self, field: &str) -> String {
+        match self.over {
+            Some(o) if !o.sets(field.split(['.', '[']).next().unwrap_or(field)) => {
+                format!("steps[0].{field}")
+            }
+            _ => format!("{}.{field}", self.prefix),
+        }
+    }
+
+    /// Whether the step's own text sets one of `fields` (always for a written step; for an
+    /// override, the fields it gives): warnings about the template are not repeated on every
+    /// override.
+    pub(super) fn owns(&self, fields: &[&str]) -> bool {
+        self.over.is_none_or(|o| fields.iter().any(|f| o.sets(f)))
+    }
+}
+
+/// The steps to check, in order: see [`CheckedStep`].
+pub(super) fn checked_steps(spec: &GaitSpec) -> Vec<CheckedStep<'_>> {
+    let mut steps: Vec<CheckedStep<'_>> = spec
+        .steps
+        .iter()
+        .enumerate()
+        .map(|(i, s)| CheckedStep { prefix: format!("steps[{i}]"), step: Cow::Borrowed(s), over: None })
+        .collect();
+    if let (Some(walk), Some(template)) = (&spec.walk, spec.steps.first()) {
+        for (j, o) in walk.overrides.iter().enumerate() {
+            steps.push(CheckedStep {
+                prefix: format!("walk.overrides[{j}]"),
+                step: Cow::Owned(o.applied_to(template)),
+                over: Some(o),
+            });
+        }
+    }
+    steps
 }
 
 /// How a number must lie.
@@ -197,11 +258,12 @@ impl Check<'_> {
         self.number("friction", spec.friction, Positive)?;
         self.number("gravity", spec.gravity, Positive)?;
         self.number("sample_period", spec.sample_period, Positive)?;
-        for (i, step) in spec.steps.iter().enumerate() {
-            self.step_numbers(i, step)?;
+        for step in &checked_steps(spec) {
+            self.step_numbers(step)?;
         }
         let shortest = spec.steps.iter().map(|s| s.duration).fold(f64::INFINITY, f64::min);
-        if spec.sample_period > shortest {
+        // A walk's shortest phase may be a double support: `walk_numbers` checks the period.
+        if !spec.is_walk() && spec.sample_period > shortest {
             return Err(self.error(
                 "sample_period",
                 num(spec.sample_period),
@@ -231,9 +293,10 @@ impl Check<'_> {
         Ok(())
     }
 
-    fn step_numbers(&self, i: usize, step: &StepSpec) -> Result<(), SpecError> {
+    fn step_numbers(&self, checked: &CheckedStep<'_>) -> Result<(), SpecError> {
         use Range::*;
-        let p = |f: &str| format!("steps[{i}].{f}");
+        let step = &*checked.step;
+        let p = |f: &str| checked.path(f);
         self.number(&p("length"), step.length, NonNegative)?;
         self.number(&p("width"), step.width, NonNegative)?;
         self.number(&p("duration"), step.duration, Positive)?;
@@ -332,9 +395,10 @@ impl Check<'_> {
                 "`TwoStep` or `MirrorThenTwoStep` with two steps (or a single step with `Mirror`)",
             ));
         }
-        for (i, step) in spec.steps.iter().enumerate() {
+        for checked in &checked_steps(spec) {
+            let step = &*checked.step;
             let cycloid = step.swing == SwingShape::Cycloid;
-            let swing = format!("steps[{i}].swing");
+            let swing = checked.path("swing");
             if spec.phase == Phase::Com && cycloid {
                 return Err(self.error(
                     &swing,
@@ -343,7 +407,7 @@ impl Check<'_> {
                     "`swing: Polynomial` with `phase: Com`, or `phase: Time`",
                 ));
             }
-            if cycloid && spec.impact {
+            if cycloid && spec.impact && checked.owns(&["swing"]) {
                 self.warn(
                     "impact",
                     format!(
@@ -351,18 +415,18 @@ impl Check<'_> {
                     ),
                 );
             }
-            if cycloid && step.com_bump != 0.0 {
+            if cycloid && step.com_bump != 0.0 && checked.owns(&["swing", "com_bump"]) {
                 self.warn(
-                    &format!("steps[{i}].com_bump"),
+                    &checked.path("com_bump"),
                     format!(
                         "ignored with `swing: Cycloid` (the CoM height stays at com_height); it is {}",
                         num(step.com_bump)
                     ),
                 );
             }
-            if cycloid && step.landing_velocity != 0.0 {
+            if cycloid && step.landing_velocity != 0.0 && checked.owns(&["swing", "landing_velocity"]) {
                 self.warn(
-                    &format!("steps[{i}].landing_velocity"),
+                    &checked.path("landing_velocity"),
                     format!(
                         "ignored with `swing: Cycloid` (the cycloid lands with zero velocity); it is {}",
                         num(step.landing_velocity)
@@ -371,7 +435,7 @@ impl Check<'_> {
             }
             if spec.model == ReducedModel::Lip && step.com_bump != 0.0 && !cycloid {
                 self.warn(
-                    &format!("steps[{i}].com_bump"),
+                    &checked.path("com_bump"),
                     "the 3D LIP assumes a constant CoM height: with a CoM bump, the LIP's CoM no longer puts the complete model's ZMP where asked".into(),
                 );
             }
@@ -440,9 +504,13 @@ impl Check<'_> {
             .collect();
         let all_joints: Vec<String> = robot.joints.iter().map(|j| j.name.clone()).collect();
         let joint_index = |name: &str| robot.joints.iter().position(|j| j.name == name);
-        for (i, step) in spec.steps.iter().enumerate() {
+        for checked in &checked_steps(spec) {
+            let step = &*checked.step;
+            if !checked.owns(&["upper_body"]) {
+                continue;
+            }
             for (k, (name, _)) in step.upper_body.iter().enumerate() {
-                let path = format!("steps[{i}].upper_body[{k}]");
+                let path = checked.path(&format!("upper_body[{k}]"));
                 let Some(j) = joint_index(name) else {
                     return Err(self.unknown(
                         &path,
@@ -476,7 +544,10 @@ impl Check<'_> {
                     return Err(self.error(
                         &path,
                         format!("{name:?}"),
-                        format!("given twice in this step (also at steps[{i}].upper_body[{first}])"),
+                        format!(
+                            "given twice in this step (also at {})",
+                            checked.path(&format!("upper_body[{first}]"))
+                        ),
                         "each joint at most once per step",
                     ));
                 }
@@ -528,11 +599,15 @@ impl Check<'_> {
     }
 
     fn sampling_warnings(&mut self, spec: &GaitSpec) {
-        for (i, step) in spec.steps.iter().enumerate() {
+        for checked in &checked_steps(spec) {
+            let step = &*checked.step;
+            if !checked.owns(&["duration"]) {
+                continue;
+            }
             let r = step.duration / spec.sample_period;
             if (r - r.round()).abs() > 1e-6 * r.max(1.0) {
                 self.warn(
-                    &format!("steps[{i}].duration"),
+                    &checked.path("duration"),
                     format!(
                         "{} s is not a whole number of sample periods ({} s): the last sample of the step falls short of its end",
                         num(step.duration),
@@ -546,7 +621,11 @@ impl Check<'_> {
     /// Upper-body targets outside the URDF's joint limits (reported by the run, fatal only
     /// with `fail_on.joint_limits`).
     fn limit_warnings(&mut self, spec: &GaitSpec, robot: &UrdfRobot) {
-        for (i, step) in spec.steps.iter().enumerate() {
+        for checked in &checked_steps(spec) {
+            let step = &*checked.step;
+            if !checked.owns(&["upper_body"]) {
+                continue;
+            }
             for (k, (name, target)) in step.upper_body.iter().enumerate() {
                 let Some(limits) = robot.joints.iter().find(|j| &j.name == name).and_then(|j| j.limits)
                 else {
@@ -559,7 +638,7 @@ impl Check<'_> {
                 for v in values {
                     if v < limits.lower || v > limits.upper {
                         self.warn(
-                            &format!("steps[{i}].upper_body[{k}]"),
+                            &checked.path(&format!("upper_body[{k}]")),
                             format!(
                                 "target {} rad of `{name}` is outside its URDF limits [{}, {}]; reported by the run, fatal with `fail_on.joint_limits`",
                                 num(v),
