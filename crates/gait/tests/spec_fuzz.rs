@@ -1,22 +1,30 @@
 //! Mutated shipped specs and random text never make parsing or validation panic: the
 //! answer is a spec or a [`SpecError`] with a message. Validation builds the robot (the
 //! structural checks, the cost and reach checks), so the robot-level mutations below run
-//! those too.
+//! those too. A walk spec that validates also builds its walk problem (`GaitSpec::to_run`).
 
-use egait_gait::spec::{SpecError, parse_spec, validate};
+use egait_gait::spec::{SpecError, SpecProblem, parse_spec, validate};
 use egait_test_support::romeo;
 use proptest::prelude::*;
 use std::path::Path;
 use std::sync::OnceLock;
 
+/// The shipped specs mutated below: the periodic ones, then the walks.
+const SHIPPED: [&str; 7] = [
+    "romeo_case1.ron",
+    "romeo_case1_lip.ron",
+    "romeo_case2.ron",
+    "romeo_case3.ron",
+    "romeo_walk.ron",
+    "romeo_walk_turn.ron",
+    "romeo_walk_speeds.ron",
+];
+
 fn shipped() -> &'static [String] {
     static TEXTS: OnceLock<Vec<String>> = OnceLock::new();
     TEXTS.get_or_init(|| {
         let dir = egait_test_support::files::specs_dir();
-        ["romeo_case1.ron", "romeo_case1_lip.ron", "romeo_case2.ron", "romeo_case3.ron"]
-            .iter()
-            .map(|f| std::fs::read_to_string(dir.join(f)).expect("shipped spec"))
-            .collect()
+        SHIPPED.iter().map(|f| std::fs::read_to_string(dir.join(f)).expect("shipped spec")).collect()
     })
 }
 
@@ -70,6 +78,26 @@ const TOKENS: &[&str] = &[
     "steps: [",
     "duration: ",
     "upper_body: [",
+    "walk: (",
+    "walk: None",
+    "footsteps: ",
+    "Straight(distance: ",
+    "Arc(radius: ",
+    "TurnInPlace(angle: ",
+    "Waypoints([",
+    "Explicit(steps: [",
+    "(foot: left, x: ",
+    "(foot: right, y: ",
+    "start: Width(",
+    "ZeroPose",
+    "Soles(left: (x: ",
+    "limits: (",
+    "max_turn: ",
+    "first_foot: ",
+    "overrides: [(footstep: ",
+    "double_support: ",
+    "end_double_support: ",
+    "99999999",
 ];
 
 /// One edit of a text held as characters (so every cut is on a character boundary).
@@ -187,6 +215,16 @@ fn apply(chars: &mut Vec<char>, e: &Edit) {
 fn check(text: &str) {
     let file = Path::new("fuzz.ron");
     let result = parse_spec(text, file).and_then(|spec| validate(&spec, romeo(), file, text).map(|_| spec));
+    if let Ok(spec) = &result
+        && spec.is_walk()
+    {
+        // A walk that passes `check` builds in `run`.
+        match spec.to_run(romeo()) {
+            Ok(SpecProblem::Walk(_)) => {}
+            Ok(SpecProblem::Periodic(_)) => panic!("a walk spec built a periodic gait"),
+            Err(e) => panic!("a validated walk does not build: {e}\n{text}"),
+        }
+    }
     if let Err(e) = result {
         let message = e.to_string();
         assert!(!message.is_empty());
@@ -205,7 +243,7 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 256, failure_persistence: None, ..ProptestConfig::default() })]
 
     #[test]
-    fn mutated_shipped_specs_never_panic(which in 0..4usize, edits in prop::collection::vec(edit(), 1..5)) {
+    fn mutated_shipped_specs_never_panic(which in 0..SHIPPED.len(), edits in prop::collection::vec(edit(), 1..5)) {
         let mut chars: Vec<char> = shipped()[which].chars().collect();
         for e in &edits {
             apply(&mut chars, e);
@@ -215,7 +253,7 @@ proptest! {
 
     #[test]
     fn bad_numbers_in_shipped_specs_are_reported(
-        which in 0..4usize,
+        which in 0..SHIPPED.len(),
         edits in prop::collection::vec((any::<usize>(), 0..BAD_NUMBERS.len()), 1..4),
     ) {
         let mut chars: Vec<char> = shipped()[which].chars().collect();
@@ -323,5 +361,90 @@ proptest! {
     #[test]
     fn robot_level_mutations_never_panic(e in robot_edit()) {
         check(&robot_text(&e));
+    }
+}
+
+/// A walk block of any kind, with numbers from ordinary to absurd.
+fn walk_block() -> impl Strategy<Value = String> {
+    let number = prop_oneof![
+        4 => -1.0..3.0f64,
+        1 => prop::sample::select(vec![0.0, -0.0, 1e-9, 1e-300, 1e6, 1e300, f64::NAN, f64::INFINITY, -f64::INFINITY]),
+    ];
+    let footsteps = prop_oneof![
+        number.clone().prop_map(|d| format!("Straight(distance: {d:?})")),
+        (number.clone(), number.clone()).prop_map(|(r, a)| format!("Arc(radius: {r:?}, angle: {a:?})")),
+        number.clone().prop_map(|a| format!("TurnInPlace(angle: {a:?})")),
+        prop::collection::vec((number.clone(), number.clone()), 0..5).prop_map(|points| {
+            let p: Vec<String> = points.iter().map(|(x, y)| format!("({x:?}, {y:?})")).collect();
+            format!("Waypoints([{}])", p.join(", "))
+        }),
+        (
+            prop::sample::select(vec![
+                "",
+                "start: ZeroPose, ",
+                "start: Width(0.15), ",
+                "start: Width(-1.0), ",
+                "start: Soles(left: (x: 0.0, y: 0.1), right: (x: 0.0, y: -0.1)), "
+            ]),
+            prop::collection::vec((any::<bool>(), number.clone(), number.clone(), number.clone()), 0..6),
+        )
+            .prop_map(|(start, steps)| {
+                let s: Vec<String> = steps
+                    .iter()
+                    .map(|(left, x, y, yaw)| {
+                        let foot = if *left { "left" } else { "right" };
+                        format!("(foot: {foot}, x: {x:?}, y: {y:?}, yaw: {yaw:?})")
+                    })
+                    .collect();
+                format!("Explicit({start}steps: [{}])", s.join(", "))
+            }),
+    ];
+    let limits = prop::option::of((number.clone(), number.clone(), number.clone(), any::<bool>()));
+    let overrides = prop::collection::vec(
+        (
+            0..12usize,
+            prop::option::of(number.clone()),
+            prop::option::of(number.clone()),
+            prop::option::of(number.clone()),
+        ),
+        0..3,
+    );
+    (footsteps, limits, number.clone(), number.clone(), overrides).prop_map(|(footsteps, limits, ds, rest, overrides)| {
+        let limits = limits.map_or(String::new(), |(l, w, t, left)| {
+            let foot = if left { "left" } else { "right" };
+            format!("limits: (max_length: {l:?}, width: {w:?}, max_turn: {t:?}, first_foot: {foot}), ")
+        });
+        let o: Vec<String> = overrides
+            .iter()
+            .map(|(k, d, ds, z)| {
+                let mut fields = vec![format!("footstep: {k}")];
+                if let Some(d) = d {
+                    fields.push(format!("duration: {d:?}"));
+                }
+                if let Some(ds) = ds {
+                    fields.push(format!("double_support: {ds:?}"));
+                }
+                if let Some(z) = z {
+                    fields.push(format!("com_height: {z:?}"));
+                }
+                format!("({})", fields.join(", "))
+            })
+            .collect();
+        format!(
+            "walk: (footsteps: {footsteps}, {limits}double_support: {ds:?}, end_double_support: {rest:?}, overrides: [{}]),",
+            o.join(", ")
+        )
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn random_walk_blocks_never_panic(block in walk_block()) {
+        let text = format!(
+            "(\n    steps: [(length: 0.3, width: 0.15, duration: 0.5, com_height: 0.65, swing_height: 0.05)],\n    {block}\n)\n"
+        );
+        check(&text);
     }
 }
