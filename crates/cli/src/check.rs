@@ -1,14 +1,27 @@
-//! `egait check`: parse and validate a spec, and say what would run.
+//! `egait check`: parse and validate a spec, and say what would run: a periodic gait's
+//! steps and output, or a walk's footstep plan and phases.
 
 use crate::exit::CliError;
-use egait_gait::problem::{JointTarget, Phase, ReducedModel, SwingShape};
-use egait_gait::spec::{RobotSource, ZmpSpec, human_bytes, load_spec, output_estimate, robot_facts};
+use egait_gait::problem::{JointTarget, Phase, ReducedModel, SwingShape, WalkProblem};
+use egait_gait::result::PhaseSupport;
+use egait_gait::spec::{
+    BuildError, FootstepsSpec, GaitSpec, RobotSource, SpecProblem, StepSpec, ZmpSpec, human_bytes, load_spec,
+    output_estimate, robot_facts, walk_output_estimate,
+};
+use egait_rbd::urdf::UrdfRobot;
 use std::fmt::Write;
 use std::path::Path;
 
 /// Validates the spec at `path`; returns the description to print.
 pub fn check(path: &Path) -> Result<String, CliError> {
     let (spec, robot, warnings) = load_spec(path)?;
+    if spec.is_walk() {
+        let mut s = check_walk(path, &spec, &robot)?;
+        for w in &warnings {
+            let _ = writeln!(s, "{w}");
+        }
+        return Ok(s);
+    }
     let mut s = String::new();
     let name = spec.name.clone().unwrap_or_default();
     let robot_source = match &spec.robot {
@@ -33,14 +46,7 @@ pub fn check(path: &Path) -> Result<String, CliError> {
     );
     let _ = writeln!(s, "first stance: {}; pelvis `{}`", spec.first_stance.name(), spec.pelvis);
     for (i, st) in spec.steps.iter().enumerate() {
-        let shape = match st.swing {
-            SwingShape::Cycloid => "cycloid",
-            SwingShape::Polynomial => "polynomial",
-        };
-        let zmp = match &st.zmp {
-            ZmpSpec::Fixed(x, y) => format!("fixed ({x}, {y})"),
-            ZmpSpec::Path { x, y } => format!("path x {:?}, y {:?}", x, y),
-        };
+        let (shape, zmp) = (shape(st), zmp(st));
         let _ = writeln!(
             s,
             "step {}: S {} m, D {} m, T {} s, z0 {} m, hz {} m, yaw end {:.4} rad, bump {} m, landing {} m/s, {shape}, ZMP {zmp}",
@@ -54,17 +60,7 @@ pub fn check(path: &Path) -> Result<String, CliError> {
             st.com_bump,
             st.landing_velocity
         );
-        let targets: Vec<String> = st
-            .upper_body
-            .iter()
-            .map(|(j, t)| match t {
-                JointTarget::Constant(v) => format!("{j} {v}"),
-                JointTarget::Ramp(a, b) => format!("{j} {a} -> {b}"),
-            })
-            .collect();
-        if !targets.is_empty() {
-            let _ = writeln!(s, "  upper body: {}", targets.join(", "));
-        }
+        upper_body(&mut s, st);
     }
     // The spec passed validation, which built this robot already: this cannot fail.
     let (_, facts) = robot_facts(&spec, &robot).map_err(|e| CliError::Problem {
@@ -96,4 +92,208 @@ pub fn check(path: &Path) -> Result<String, CliError> {
         let _ = writeln!(s, "{w}");
     }
     Ok(s)
+}
+
+fn shape(st: &StepSpec) -> &'static str {
+    match st.swing {
+        SwingShape::Cycloid => "cycloid",
+        SwingShape::Polynomial => "polynomial",
+    }
+}
+
+fn zmp(st: &StepSpec) -> String {
+    match &st.zmp {
+        ZmpSpec::Fixed(x, y) => format!("fixed ({x}, {y})"),
+        ZmpSpec::Path { x, y } => format!("path x {:?}, y {:?}", x, y),
+    }
+}
+
+/// `  upper body: TrunkYaw 0.1, ...` when the step sets any.
+fn upper_body(s: &mut String, st: &StepSpec) {
+    let targets: Vec<String> = st
+        .upper_body
+        .iter()
+        .map(|(j, t)| match t {
+            JointTarget::Constant(v) => format!("{j} {v}"),
+            JointTarget::Ramp(a, b) => format!("{j} {a} -> {b}"),
+        })
+        .collect();
+    if !targets.is_empty() {
+        let _ = writeln!(s, "  upper body: {}", targets.join(", "));
+    }
+}
+
+/// The motion of a step, without its geometry (a walk's plan gives that).
+fn motion(st: &StepSpec) -> String {
+    format!(
+        "T {} s, z0 {} m, hz {} m, bump {} m, landing {} m/s, {}, ZMP {}",
+        st.duration,
+        st.com_height,
+        st.swing_height,
+        st.com_bump,
+        st.landing_velocity,
+        shape(st),
+        zmp(st)
+    )
+}
+
+/// How a walk spec's footsteps are made, in words.
+fn plan_source(spec: &GaitSpec, walk: &WalkProblem) -> String {
+    let Some(w) = &spec.walk else { return String::new() };
+    let limits = || {
+        let l = w.limits.unwrap_or_default();
+        let t = &spec.steps[0];
+        format!(
+            "; limits: steps of at most {} m, soles {} m apart, turns of at most {} rad, the {} foot first",
+            l.max_length.unwrap_or(t.length),
+            l.width.unwrap_or(t.width),
+            l.max_turn.unwrap_or_else(egait_gait::spec::defaults::max_turn),
+            l.first_foot.unwrap_or(egait_gait::Stance::Left).name()
+        )
+    };
+    let [l, r] = walk.footsteps().start();
+    let start = format!(
+        "standing on the left sole at ({:.3}, {:.3}, yaw {:.4}) and the right at ({:.3}, {:.3}, yaw {:.4})",
+        l.x, l.y, l.yaw, r.x, r.y, r.yaw
+    );
+    match &w.footsteps {
+        FootstepsSpec::Explicit { .. } => format!("explicit, from {start}"),
+        FootstepsSpec::Straight { distance } => format!("straight ahead {distance} m{}", limits()),
+        FootstepsSpec::Arc { radius, angle } => {
+            format!("an arc of radius {radius} m through {angle} rad{}", limits())
+        }
+        FootstepsSpec::TurnInPlace { angle } => format!("turning on the spot by {angle} rad{}", limits()),
+        FootstepsSpec::Waypoints(points) => format!("along {} waypoints{}", points.len(), limits()),
+    }
+}
+
+/// A walk spec's description: the template step, the footsteps, the phases with their times,
+/// the robot and the output.
+fn check_walk(path: &Path, spec: &GaitSpec, robot: &UrdfRobot) -> Result<String, CliError> {
+    let name = spec.name.clone().unwrap_or_default();
+    let problem_error =
+        |source: BuildError| CliError::Problem { spec: name.clone(), source: Box::new(source) };
+    // The spec passed validation, which built this walk already: this cannot fail.
+    let walk = match spec.to_run(robot).map_err(problem_error)? {
+        SpecProblem::Walk(walk) => walk,
+        SpecProblem::Periodic(_) => unreachable!("a spec with a walk block is a walk"),
+    };
+    let mut s = String::new();
+    let robot_source = match &spec.robot {
+        RobotSource::Romeo => "the embedded ROMEO".to_owned(),
+        RobotSource::Urdf(p) => p.clone(),
+    };
+    let dof = robot.joints.iter().filter(|j| j.kind != egait_rbd::urdf::JointType::Fixed).count();
+    let _ = writeln!(s, "{}: valid", path.display());
+    let _ =
+        writeln!(s, "walk `{name}` on {} ({robot_source}, {dof} DoF), from standing to standing", robot.name);
+    let _ = writeln!(
+        s,
+        "essential model, time-based (theta = x, y, t), {}; pelvis `{}`",
+        if spec.impact { "rigid impact at landing" } else { "no impact" },
+        spec.pelvis
+    );
+    let template = &spec.steps[0];
+    let _ = writeln!(s, "template step: {}", motion(template));
+    upper_body(&mut s, template);
+    let footsteps = walk.footsteps();
+    let _ = writeln!(s, "footsteps: {}, {}", footsteps.len(), plan_source(spec, &walk));
+    let overrides = spec.walk.as_ref().map(|w| w.overrides.as_slice()).unwrap_or_default();
+    for (k, (footstep, rel)) in footsteps.steps().iter().zip(walk.relative_steps()).enumerate() {
+        let p = footstep.pose;
+        let _ = writeln!(
+            s,
+            "  footstep {k}: {} sole to ({:.3}, {:.3}, yaw {:.4}): {:.3} m ahead of the {} sole, {:.3} m beside it, turned {:.4} rad",
+            footstep.foot.name(),
+            p.x,
+            p.y,
+            p.yaw,
+            rel.length,
+            rel.stance.name(),
+            rel.width,
+            rel.yaw
+        );
+        if let Some(o) = overrides.iter().find(|o| o.footstep == k) {
+            let step = o.applied_to(template);
+            let ds = o.double_support.map(|d| format!(", then {d} s of double support")).unwrap_or_default();
+            let _ = writeln!(s, "    overridden: {}{ds}", motion(&step));
+            if o.upper_body.is_some() {
+                upper_body(&mut s, &step);
+            }
+        }
+    }
+    let phases = walk.phases();
+    let _ = writeln!(s, "phases: {}, {:.3} s in all", phases.len(), walk.duration());
+    let mut t = 0.0;
+    for (i, phase) in phases.iter().enumerate() {
+        let what = match (phase.support, phase.footstep) {
+            (PhaseSupport::Double, None) => "double support, from rest".to_owned(),
+            (PhaseSupport::Double, Some(k)) if k + 1 == footsteps.len() => {
+                format!("double support after footstep {k}, to rest")
+            }
+            (PhaseSupport::Double, Some(k)) => format!("double support after footstep {k}"),
+            (PhaseSupport::Single(stance), Some(k)) => {
+                format!("single support on the {} sole, footstep {k}", stance.name())
+            }
+            (PhaseSupport::Single(stance), None) => format!("single support on the {} sole", stance.name()),
+        };
+        let _ = writeln!(s, "  {i}: {:.3} -> {:.3} s ({} s): {what}", t, t + phase.duration, phase.duration);
+        t += phase.duration;
+    }
+    let (_, facts) = robot_facts(spec, robot).map_err(|e| problem_error(BuildError::Robot(e)))?;
+    let [lx, ly, _] = facts.left_sole_in_right;
+    let _ = writeln!(
+        s,
+        "robot: CoM {:.3} m above the stance sole with straight legs (zero pose); left sole at ({lx:.3}, {ly:.3}) m from the right one; legs from the pelvis: left {}, right {}",
+        facts.straight_leg_com_height,
+        facts.legs[0].join(" "),
+        facts.legs[1].join(" ")
+    );
+    let e = walk_output_estimate(&walk);
+    let _ = writeln!(
+        s,
+        "output: the whole walk, {} samples at {} s (at most {} on this robot): about {} of memory, trajectory.csv up to about {} ({} columns)",
+        e.samples,
+        spec.sample_period,
+        e.max_samples,
+        human_bytes(e.memory_bytes),
+        human_bytes(e.csv_bytes),
+        e.csv_columns
+    );
+    let _ = writeln!(s, "rest to rest by Newton on the whole walk, tolerance {:e}", spec.solver.tolerance);
+    Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use egait_test_support::files::specs_dir;
+
+    #[test]
+    fn a_walk_prints_its_footsteps_and_phases() {
+        let text = check(&specs_dir().join("romeo_walk.ron")).unwrap();
+        for part in [
+            "walk `romeo_walk` on romeo (the embedded ROMEO, 31 DoF), from standing to standing",
+            "template step: T 0.5 s, z0 0.65 m, hz 0.05 m, bump 0 m, landing 0 m/s, cycloid, ZMP fixed (0, 0)",
+            "footsteps: 10, straight ahead 2.7 m; limits: steps of at most 0.3 m, soles 0.15 m apart",
+            "  footstep 0: left sole to (0.300, 0.075, yaw 0.0000): 0.300 m ahead of the right sole, 0.150 m beside it",
+            "  footstep 9: right sole to (2.700, -0.075, yaw 0.0000): 0.000 m ahead of the left sole",
+            "phases: 21, 8.800 s in all",
+            "  0: 0.000 -> 1.000 s (1 s): double support, from rest",
+            "  1: 1.000 -> 1.500 s (0.5 s): single support on the right sole, footstep 0",
+            "  2: 1.500 -> 1.700 s (0.2 s): double support after footstep 0",
+            "  20: 7.800 -> 8.800 s (1 s): double support after footstep 9, to rest",
+            "output: the whole walk, 8821 samples at 0.001 s",
+        ] {
+            assert!(text.contains(part), "{part:?} missing from:\n{text}");
+        }
+        assert!(!text.contains("periodicity"), "{text}");
+        let speeds = check(&specs_dir().join("romeo_walk_speeds.ron")).unwrap();
+        assert!(
+            speeds.contains(
+                "footsteps: 6, explicit, from standing on the left sole at (0.000, 0.075, yaw 0.0000)"
+            ),
+            "{speeds}"
+        );
+    }
 }

@@ -6,6 +6,7 @@ use super::error::SpecError;
 use super::structure::RobotFacts;
 use super::types::GaitSpec;
 use super::validate::{Check, num};
+use crate::problem::WalkProblem;
 pub use crate::problem::cost::{MAX_SAMPLE_MEMORY, MAX_SAMPLES};
 use crate::problem::cost::{max_samples, per_sample_bytes, sample_count, step_samples};
 /// CSV columns besides the four per joint (DESIGN.md: t, step, stance, sole 3, base 7, CoM 3,
@@ -53,6 +54,34 @@ pub fn output_estimate(spec: &GaitSpec, joints: usize, bodies: usize) -> OutputE
         csv_columns,
         csv_bytes: samples as f64 * csv_columns as f64 * CSV_BYTES_PER_NUMBER,
         max_samples,
+    }
+}
+
+/// The estimate for a walk: every phase's samples (both ends of each), on its robot.
+///
+/// ```
+/// use egait_gait::spec::{SpecProblem, load_spec, walk_output_estimate};
+///
+/// let specs = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../specs");
+/// let (spec, urdf, _) = load_spec(&specs.join("romeo_walk.ron"))?;
+/// let SpecProblem::Walk(walk) = spec.to_run(&urdf)? else { panic!("a walk") };
+/// // 21 phases: 2 of 1 s, 10 of 0.5 s and 9 of 0.2 s at 1 ms, both ends of each.
+/// assert_eq!(walk_output_estimate(&walk).samples, 2 * 1001 + 10 * 501 + 9 * 201);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
+/// ```
+pub fn walk_output_estimate(walk: &WalkProblem) -> OutputEstimate {
+    let period = walk.sample_period();
+    let samples =
+        walk.phases().iter().fold(0usize, |n, p| n.saturating_add(step_samples(p.duration, period)));
+    let model = walk.robot().left.task.model();
+    let (joints, bodies) = (model.nq(), model.n_bodies());
+    let csv_columns = CSV_FIXED_COLUMNS + 4 * joints;
+    OutputEstimate {
+        samples,
+        memory_bytes: samples as f64 * per_sample_bytes(joints, bodies),
+        csv_columns,
+        csv_bytes: samples as f64 * csv_columns as f64 * CSV_BYTES_PER_NUMBER,
+        max_samples: max_samples(joints, bodies),
     }
 }
 

@@ -37,7 +37,9 @@ mod walk;
 mod walk_validate;
 
 pub use crate::problem::{MAX_OUTPUT_STEPS, MAX_SEGMENTS};
-pub use cost::{MAX_SAMPLE_MEMORY, MAX_SAMPLES, OutputEstimate, human_bytes, output_estimate};
+pub use cost::{
+    MAX_SAMPLE_MEMORY, MAX_SAMPLES, OutputEstimate, human_bytes, output_estimate, walk_output_estimate,
+};
 pub use error::{NameKind, SpecError, SpecWarning};
 pub use load::MAX_SPEC_BYTES;
 pub use load::{DEFAULT_SPEC, DEFAULT_SPEC_NAME, LoadedSpec, load_robot, load_spec, load_spec_str};
