@@ -1,7 +1,9 @@
 //! The gait spec (RON): types, parsing with positions, validation against the robot, and
-//! the one conversion into the typed problem the algorithms take
-//! ([`GaitSpec::to_problem`]). Behind the cargo feature `spec` (on by default), which
-//! brings serde and ron; nothing outside this module names a spec type.
+//! the one conversion into the typed problem the algorithms take ([`GaitSpec::to_run`]: a
+//! [`SpecProblem`], the periodic gait of a spec without a `walk` block or the walk from
+//! standing to standing of one with it; [`GaitSpec::to_problem`] for a periodic spec alone).
+//! Behind the cargo feature `spec` (on by default), which brings serde and ron; nothing
+//! outside this module names a spec type.
 //!
 //! [`load_spec`] reads a spec file, loads the robot it names and validates them together;
 //! [`parse_spec`] and [`validate`] are the two halves. Every error is a [`SpecError`] whose

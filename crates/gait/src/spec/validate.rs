@@ -28,6 +28,15 @@ use std::path::Path;
 /// appears once per step; `mirror_pairs` name joints; `foot_yaw_start`, when given, is the
 /// yaw the previous step lands with.
 ///
+/// A walk (a spec with a `walk` block) is checked as well for what only a periodic gait
+/// takes (two steps, `model: Lip`, `phase: Com`, `output_steps`, `solver.symmetry`,
+/// `first_stance`, the template's foot yaws), the numbers of the walk block, the footstep
+/// plan (its errors placed on their fields), the overrides against the plan, every
+/// override's step as a step, each footstep's span, the sample period against the shortest
+/// phase and the whole walk against the memory cap; last, its
+/// [`WalkProblem`](crate::problem::WalkProblem) is built, so that a walk that validates
+/// builds in the run.
+///
 /// Returns the warnings: `impact: true` with a cycloid swing (which lands with zero velocity:
 /// no impact), fields a cycloid swing ignores, upper-body targets outside the URDF's limits,
 /// durations that are no whole number of sample periods, a desired ZMP inside the sole but
