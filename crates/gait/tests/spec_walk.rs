@@ -581,3 +581,21 @@ fn durations_off_the_sample_grid_and_a_zero_double_support_are_as_documented() {
     assert_eq!(walk.phases().len(), 5);
     assert!((walk.duration() - (1.0 + 1.5 + 1.0005)).abs() < 1e-12);
 }
+
+#[test]
+fn a_walk_spec_writes_back_as_itself_and_walk_none_is_the_periodic_gait() {
+    for name in ["romeo_walk.ron", "romeo_walk_turn.ron", "romeo_walk_speeds.ron"] {
+        let text = std::fs::read_to_string(specs_dir().join(name)).unwrap();
+        let spec = parse_spec(&text, std::path::Path::new(name)).unwrap();
+        let written = ron::to_string(&spec).unwrap();
+        let back = parse_spec(&written, std::path::Path::new(name)).unwrap();
+        assert_eq!(back, spec, "{name}: {written}");
+    }
+    let case1 = std::fs::read_to_string(specs_dir().join("romeo_case1.ron")).unwrap();
+    let spec = parse_spec(&case1, std::path::Path::new("case1.ron")).unwrap();
+    // A periodic spec writes no `walk` field: its RON is what it was before walks.
+    assert!(!ron::to_string(&spec).unwrap().contains("walk"));
+    let none = case1.replacen("    solver:", "    walk: None,\n    solver:", 1);
+    let (spec, _, _) = load_spec_str(&none, FILE).unwrap();
+    assert!(!spec.is_walk());
+}
