@@ -37,7 +37,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         solver.tolerance = rtol * 10.0;
     }
     let problem = WalkProblem::builder(robot, plan, step).double_support(0.2).solver(solver).build()?;
-    println!("{} footsteps, {} phases, {:.2} s", problem.steps().len(), problem.phases().len(), problem.duration());
+    println!(
+        "{} footsteps, {} phases, {:.2} s",
+        problem.steps().len(),
+        problem.phases().len(),
+        problem.duration()
+    );
     let started = Instant::now();
     let (walk, first) = solve_walk(&problem)?;
     println!(

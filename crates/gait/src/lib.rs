@@ -66,11 +66,11 @@ pub mod sampling;
 pub mod search;
 pub mod setup;
 pub mod shooting;
-pub mod walking;
 #[cfg(feature = "spec")]
 pub mod spec;
 pub mod symmetry;
 mod tree_path;
+pub mod walking;
 
 pub use problem::{GaitProblem, Step, WalkProblem};
 pub use result::{

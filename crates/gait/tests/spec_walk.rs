@@ -599,3 +599,25 @@ fn a_walk_spec_writes_back_as_itself_and_walk_none_is_the_periodic_gait() {
     let (spec, _, _) = load_spec_str(&none, FILE).unwrap();
     assert!(!spec.is_walk());
 }
+
+#[test]
+fn a_walks_solver_defaults_are_the_walks_and_written_fields_stand() {
+    let walk = walk_of(&walk_text("Straight(distance: 0.6)", "", ""));
+    assert_eq!(*walk.solver(), egait_gait::problem::SolverOptions::walk());
+    let walk =
+        walk_of(&walk_text("Straight(distance: 0.6)", "", "    solver: (rtol: 1e-11, segments: 2),\n"));
+    let expected = egait_gait::problem::SolverOptions {
+        rtol: 1e-11,
+        segments: 2,
+        ..egait_gait::problem::SolverOptions::walk()
+    };
+    assert_eq!(*walk.solver(), expected);
+    // A periodic spec keeps the periodic search's defaults.
+    let case1 = std::fs::read_to_string(specs_dir().join("romeo_case1.ron")).unwrap();
+    let spec = parse_spec(&case1, std::path::Path::new("case1.ron")).unwrap();
+    let periodic = egait_gait::problem::SolverOptions::default();
+    assert_eq!(
+        (spec.solver.rtol, spec.solver.atol, spec.solver.tolerance),
+        (periodic.rtol, periodic.atol, periodic.tolerance)
+    );
+}

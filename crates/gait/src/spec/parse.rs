@@ -2,14 +2,18 @@
 
 use super::error::{SpecError, closest};
 use super::fields::accepted;
-use super::source::{LineCol, context_at, line_col, offset_of, render, skip_trivia, strip_bom, token_at};
+use super::source::{
+    LineCol, SourceMap, context_at, line_col, offset_of, render, skip_trivia, strip_bom, token_at,
+};
 use super::types::GaitSpec;
+use crate::problem::SolverOptions;
 use ron::error::{Error as RonError, SpannedError};
 use ron::extensions::Extensions;
 use std::path::Path;
 
 /// Parses a gait spec (RON). Optional fields may be written bare (`foot_yaw_start: 0.17`)
-/// or as `Some(0.17)`.
+/// or as `Some(0.17)`. In a walk (a spec with a `walk` block), the `solver` fields not
+/// written take a walk's defaults ([`SolverOptions::walk`]).
 ///
 /// Syntax and type errors carry the file, line and column, the field being written when it
 /// can be told, the offending token and what would be accepted there. This only parses:
@@ -35,7 +39,37 @@ use std::path::Path;
 pub fn parse_spec(text: &str, file: &Path) -> Result<GaitSpec, SpecError> {
     let text = strip_bom(text);
     let options = ron::Options::default().with_default_extension(Extensions::IMPLICIT_SOME);
-    options.from_str::<GaitSpec>(text).map_err(|e| translate(&e, text, file))
+    let mut spec = options.from_str::<GaitSpec>(text).map_err(|e| translate(&e, text, file))?;
+    walk_solver_defaults(&mut spec, text);
+    Ok(spec)
+}
+
+/// A walk's solver settings default to [`SolverOptions::walk`] (its integrator tolerances and
+/// residual), not to the periodic search's: the fields the text does not write are set so.
+fn walk_solver_defaults(spec: &mut GaitSpec, text: &str) {
+    if !spec.is_walk() {
+        return;
+    }
+    let map = SourceMap::new(text);
+    let written = |field: &str| map.find(text, field).is_some_and(|f| f.exact);
+    let walk = SolverOptions::walk();
+    let s = &mut spec.solver;
+    for (field, slot, default) in [
+        ("solver.rtol", &mut s.rtol, walk.rtol),
+        ("solver.atol", &mut s.atol, walk.atol),
+        ("solver.tolerance", &mut s.tolerance, walk.tolerance),
+        ("solver.time_budget", &mut s.time_budget, walk.time_budget),
+    ] {
+        if !written(field) {
+            *slot = default;
+        }
+    }
+    if !written("solver.max_iterations") {
+        s.max_iterations = walk.max_iterations;
+    }
+    if !written("solver.segments") {
+        s.segments = walk.segments;
+    }
 }
 
 /// `a` | `b` | `c`.

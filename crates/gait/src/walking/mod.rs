@@ -65,10 +65,7 @@ impl SolvedWalk {
     /// The largest correction of a double support's ZMP transfer path (distance of its
     /// mid-phase point from the straight line's) \[m\].
     pub fn zmp_max_shift(&self, first_correction: usize) -> f64 {
-        self.unknowns[first_correction..]
-            .chunks(2)
-            .map(|c| c[0].hypot(c[1]))
-            .fold(0.0, f64::max)
+        self.unknowns[first_correction..].chunks(2).map(|c| c[0].hypot(c[1])).fold(0.0, f64::max)
     }
 }
 
@@ -86,19 +83,24 @@ pub fn solve_walk(problem: &WalkProblem) -> Result<(SolvedWalk, usize), WalkSolv
     let debug = std::env::var_os("EGAIT_WALK_DEBUG").is_some();
     let clock = std::time::Instant::now();
     let objective = shooting.objective();
-    let mut unknowns = seed::lip_seed(&shooting.phases, &shooting.layout, rest, problem.gravity(), &objective);
+    let mut unknowns =
+        seed::lip_seed(&shooting.phases, &shooting.layout, rest, problem.gravity(), &objective);
     if debug {
         eprintln!("LIP seed {:.3} s", clock.elapsed().as_secs_f64());
         eprintln!("seed corrections {:?}", &unknowns[first_correction..]);
         for (p, d) in shooting.phases.iter().enumerate() {
-            eprintln!("phase {p}: {:?} T {} K {} frame {:?}", d.planned.support, d.planned.duration, d.segments, d.frame);
+            eprintln!(
+                "phase {p}: {:?} T {} K {} frame {:?}",
+                d.planned.support, d.planned.duration, d.segments, d.frame
+            );
         }
         eprintln!("seed states {:?}", &unknowns[..first_correction]);
     }
     let m = shooting.layout.n_rows();
     let mut residual = vec![0.0; m];
-    let mut evaluated =
-        shooting.residual(&unknowns, &mut residual).map_err(|e| WalkSolveError::InfeasibleSeed(Box::new(e)))?;
+    let mut evaluated = shooting
+        .residual(&unknowns, &mut residual)
+        .map_err(|e| WalkSolveError::InfeasibleSeed(Box::new(e)))?;
     shooting.accept(&evaluated);
     let mut history = vec![max_norm(&residual)];
     let mut last_failure = None;
@@ -165,7 +167,11 @@ pub fn solve_walk(problem: &WalkProblem) -> Result<(SolvedWalk, usize), WalkSolv
         }
         history.push(max_norm(&residual));
         if debug {
-            eprintln!("iteration: residual {:.3e} at {:.3} s", max_norm(&residual), clock.elapsed().as_secs_f64());
+            eprintln!(
+                "iteration: residual {:.3e} at {:.3} s",
+                max_norm(&residual),
+                clock.elapsed().as_secs_f64()
+            );
         }
         let contracted = accepted && lambda == 1.0 && max_norm(&residual) <= CHORD_CONTRACTION * before;
         if !contracted {

@@ -36,8 +36,7 @@ pub(crate) struct WalkPhaseDef {
     pub(crate) com_height: f64,
 }
 
-impl WalkPhaseDef {
-}
+impl WalkPhaseDef {}
 
 /// The phases of `problem`, each with its frame, definition and segments.
 pub(crate) fn resolve_phases(problem: &WalkProblem) -> Vec<WalkPhaseDef> {
@@ -84,7 +83,13 @@ pub(crate) fn slot(foot: Stance) -> usize {
 /// every controlled variable but the CoM horizontal position ends where it starts (the
 /// swing sole is the other foot, flat on the ground; the CoM height, pelvis and upper body
 /// stand still), over `duration`, with the ZMP `zmp`.
-pub(crate) fn hold_still(stance: Stance, task: &TaskModel, xi: &[f64], duration: f64, zmp: DesiredZmp) -> StanceStep {
+pub(crate) fn hold_still(
+    stance: Stance,
+    task: &TaskModel,
+    xi: &[f64],
+    duration: f64,
+    zmp: DesiredZmp,
+) -> StanceStep {
     let model = task.model();
     let mut joint_end = vec![0.0; model.nq()];
     for (i, &j) in task.other_joints().iter().enumerate() {
@@ -150,7 +155,10 @@ impl PhaseZmp {
                         to[i],
                         0.0,
                     )?;
-                    Ok(ControlledVariable { profile: Profile::Polynomial(profile), abscissa: Abscissa::External(0) })
+                    Ok(ControlledVariable {
+                        profile: Profile::Polynomial(profile),
+                        abscissa: Abscissa::External(0),
+                    })
                 };
                 Ok(ZmpPath { x: quartic(0)?, y: quartic(1)? })
             }

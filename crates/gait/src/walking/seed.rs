@@ -90,10 +90,12 @@ impl LipShooting<'_> {
         let mut entries = Vec::new();
         let mut perturbed = u.to_vec();
         for p in 0..n_phases {
-            let mut cols: Vec<usize> = (1..self.layout.segments(p)).flat_map(|j| {
-                let node = self.layout.node(p, j);
-                node..node + 4
-            }).collect();
+            let mut cols: Vec<usize> = (1..self.layout.segments(p))
+                .flat_map(|j| {
+                    let node = self.layout.node(p, j);
+                    node..node + 4
+                })
+                .collect();
             if p + 1 < n_phases {
                 cols.extend(self.layout.end(p)..self.layout.end(p) + 4);
             }
@@ -153,7 +155,8 @@ pub(crate) fn lip_seed(
     let mut u = vec![0.0; layout.n_unknowns()];
     for _ in 0..2 {
         let r = lip.residual(&u);
-        let Some(step) = LeastNormStep::new(&lip.jacobian(&u, &r), r.len(), objective).and_then(|f| f.step(&r, &u))
+        let Some(step) =
+            LeastNormStep::new(&lip.jacobian(&u, &r), r.len(), objective).and_then(|f| f.step(&r, &u))
         else {
             break;
         };

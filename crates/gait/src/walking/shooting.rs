@@ -5,14 +5,15 @@
 
 use super::min_norm::Objective;
 use super::phases::{
-    CORRECTION_DIM, LANDING_COM_WEIGHT, PhaseZmp, WalkPhaseDef, corrections_of, hold_still, in_frame, landing_midpoints,
-    zmp_paths,
+    CORRECTION_DIM, LANDING_COM_WEIGHT, PhaseZmp, WalkPhaseDef, corrections_of, hold_still, in_frame,
+    landing_midpoints, zmp_paths,
 };
 use crate::exchange::{Exchange, exchange, post_exchange_state};
 use crate::guess::{bent_knee_guess, solve_with_continuation};
 use crate::plan::{StanceStep, StepPlan, plan_step};
 use crate::problem::{DesiredZmp, SwingShape};
 use crate::robot::WalkingRobot;
+use crate::shooting::newton::difference_step;
 use crate::shooting::{Budget, EvaluatedStep, Infeasible};
 use egait_essential::ode::Options;
 use egait_essential::{EssentialModel, StepEnd, StepSolution, integrate_step};
@@ -20,7 +21,6 @@ use egait_kinematics::{
     COM_Z, FIRST_JOINT, IkOptions, JointLimitPolicy, PELVIS_PITCH, PELVIS_ROLL, PELVIS_YAW, SWING_X, SWING_Y,
     SWING_YAW, TaskData, joint_velocities, wrap_angle,
 };
-use crate::shooting::newton::difference_step;
 use egait_rbd::Se3;
 use rayon::prelude::*;
 
@@ -207,7 +207,9 @@ impl<'a> WalkShooting<'a> {
         let phase = &self.phases[p];
         let this = self.robot.stance(phase.planned.stance);
         let (start, q_before, qd_before) = match previous {
-            None => (self.rest_start.clone(), self.rest_start.post.q.clone(), self.rest_start.post.qd.clone()),
+            None => {
+                (self.rest_start.clone(), self.rest_start.post.q.clone(), self.rest_start.post.qd.clone())
+            }
             Some(prev) => {
                 let prev_stance = self.robot.stance(self.phases[p - 1].planned.stance);
                 let e = state_at(unknowns, self.layout.end(p - 1));
@@ -241,7 +243,8 @@ impl<'a> WalkShooting<'a> {
         };
         let mut plan = plan_step(&def, &this.task, &start.post, [0.0; 4])
             .map_err(|source| Infeasible::Trajectory { step: p, source })?;
-        plan.zmp = zmp.path(phase.planned.duration).map_err(|source| Infeasible::Trajectory { step: p, source })?;
+        plan.zmp =
+            zmp.path(phase.planned.duration).map_err(|source| Infeasible::Trajectory { step: p, source })?;
         let model = EssentialModel::new(this.task.clone(), plan.desired.clone(), plan.zmp.clone())
             .map_err(|source| Infeasible::Model { step: p, source: Box::new(source) })?;
         let step = EvaluatedStep {
@@ -312,7 +315,9 @@ impl<'a> WalkShooting<'a> {
             let (sol, next) = match self.integrate_segment(p, j, &step.model, &step.plan, start, &warm) {
                 Ok(x) => x,
                 Err(e) => match self.segment_warm[p].get(j) {
-                    Some(w) if j > 0 => self.integrate_segment(p, j, &step.model, &step.plan, start, w).map_err(|_| e)?,
+                    Some(w) if j > 0 => {
+                        self.integrate_segment(p, j, &step.model, &step.plan, start, w).map_err(|_| e)?
+                    }
                     _ => return Err(e),
                 },
             };
@@ -326,7 +331,11 @@ impl<'a> WalkShooting<'a> {
     /// The whole residual. The phases' starts in order (each from the one before: inverse
     /// kinematics and exchange), then every segment of every phase in parallel, each IK
     /// warm-started from the last accepted evaluation's (the first evaluation chains them).
-    pub(crate) fn residual(&mut self, unknowns: &[f64], out: &mut [f64]) -> Result<Vec<EvaluatedPhase>, Infeasible> {
+    pub(crate) fn residual(
+        &mut self,
+        unknowns: &[f64],
+        out: &mut [f64],
+    ) -> Result<Vec<EvaluatedPhase>, Infeasible> {
         let zmp = self.zmp_paths(unknowns);
         let n = self.phases.len();
         if self.segment_warm.iter().any(Vec::is_empty) {
@@ -436,7 +445,9 @@ impl<'a> WalkShooting<'a> {
                     if start_only { Column::Start { p, col } } else { Column::Phase { p, col } }
                 }));
             }
-            tasks.extend(corrections_of(&self.phases, p).map(|c| Column::Phase { p, col: self.layout.n_states() + c }));
+            tasks.extend(
+                corrections_of(&self.phases, p).map(|c| Column::Phase { p, col: self.layout.n_states() + c }),
+            );
             for j in 1..k {
                 tasks.extend((0..4).map(|i| Column::Segment { p, j, col: self.layout.node(p, j) + i }));
             }
@@ -494,24 +505,45 @@ impl<'a> WalkShooting<'a> {
                 perturbed[col] += h;
                 let mut warm = self.end_warm[p].clone();
                 let zmp = zmp_paths(&self.phases, self.layout.corrections(unknowns), self.rest)[p];
-                let (start, _) = self.start_phase(&perturbed, p, Some(&evaluated[p - 1].def), zmp, &mut warm)?;
+                let (start, _) =
+                    self.start_phase(&perturbed, p, Some(&evaluated[p - 1].def), zmp, &mut warm)?;
                 let step = &evaluated[p].step;
-                let (sol, _) =
-                    self.integrate_segment(p, 0, &step.model, &step.plan, start.plan.start, &step.segment_warm_starts[0])?;
+                let (sol, _) = self.integrate_segment(
+                    p,
+                    0,
+                    &step.model,
+                    &step.plan,
+                    start.plan.start,
+                    &step.segment_warm_starts[0],
+                )?;
                 let block = self.segment_residual(unknowns, p, 0, &sol);
                 let row = self.layout.row(p, 0);
-                Ok(block.iter().enumerate().map(|(r, v)| (row + r, col, (v - residual[row + r]) / h)).collect())
+                Ok(block
+                    .iter()
+                    .enumerate()
+                    .map(|(r, v)| (row + r, col, (v - residual[row + r]) / h))
+                    .collect())
             }
             Column::Segment { p, j, col } => {
                 let h = difference_step(unknowns[col]);
                 perturbed[col] += h;
                 let step = &evaluated[p].step;
                 let start = state_at(&perturbed, self.layout.node(p, j));
-                let (sol, _) =
-                    self.integrate_segment(p, j, &step.model, &step.plan, start, &step.segment_warm_starts[j])?;
+                let (sol, _) = self.integrate_segment(
+                    p,
+                    j,
+                    &step.model,
+                    &step.plan,
+                    start,
+                    &step.segment_warm_starts[j],
+                )?;
                 let block = self.segment_residual(unknowns, p, j, &sol);
                 let row = self.layout.row(p, j);
-                Ok(block.iter().enumerate().map(|(r, v)| (row + r, col, (v - residual[row + r]) / h)).collect())
+                Ok(block
+                    .iter()
+                    .enumerate()
+                    .map(|(r, v)| (row + r, col, (v - residual[row + r]) / h))
+                    .collect())
             }
         }
     }
@@ -577,6 +609,7 @@ fn standing_start(
     solve_with_continuation(task, &mut tdata, &xi, &mut q, ik)
         .map_err(|source| Infeasible::EndConfiguration { step: 0, source: Box::new(source) })?;
     let qd = vec![0.0; q.len()];
-    let post = post_exchange_state(stance, &q, &qd).map_err(|source| Infeasible::Exchange { step: 0, source })?;
+    let post =
+        post_exchange_state(stance, &q, &qd).map_err(|source| Infeasible::Exchange { step: 0, source })?;
     Ok(same_rooting(post))
 }
