@@ -5,7 +5,7 @@
 use crate::exit::CliError;
 use crate::output::{OutputFolder, interrupt, write_into};
 use crate::progress::Progress;
-use egait_gait::spec::{DEFAULT_SPEC, DEFAULT_SPEC_NAME, GaitSpec, load_spec, load_spec_str};
+use egait_gait::spec::{DEFAULT_SPEC, DEFAULT_SPEC_NAME, GaitSpec, SpecProblem, load_spec, load_spec_str};
 use egait_gait::{GaitResult, PhaseSupport};
 use egait_rbd::UrdfRobot;
 use std::fmt::Write;
@@ -53,11 +53,19 @@ fn solve(
     progress: &Progress,
 ) -> Result<GaitResult, CliError> {
     let problem = spec
-        .to_problem(robot)
+        .to_run(robot)
         .map_err(|source| CliError::Problem { spec: name.to_owned(), source: Box::new(source) })?;
-    progress.stage("finding the periodic gait and sampling it on the complete model");
-    egait_gait::run::generate(&problem)
-        .map_err(|source| CliError::Gait { spec: name.to_owned(), source: Box::new(source) })
+    let result = match problem {
+        SpecProblem::Periodic(p) => {
+            progress.stage("finding the periodic gait and sampling it on the complete model");
+            egait_gait::run::generate(&p)
+        }
+        SpecProblem::Walk(p) => {
+            progress.stage("solving the walk from standing to standing on the complete model");
+            egait_gait::run::generate_walk(&p)
+        }
+    };
+    result.map_err(|source| CliError::Gait { spec: name.to_owned(), source: Box::new(source) })
 }
 
 /// What `egait run` prints: the model, the orbit or the walk, the contact figures (each

@@ -79,9 +79,9 @@ fn assert_same_plan(got: &FootstepPlan, expected: &FootstepPlan) {
 fn the_shipped_walks_load_and_become_the_walks_their_comments_describe() {
     // (spec, footsteps, phases, total time [s]).
     for (name, footsteps, phases, total) in [
-        ("romeo_walk.ron", 10, 21, 8.8),
-        ("romeo_walk_turn.ron", 7, 15, 6.7),
-        ("romeo_walk_speeds.ron", 6, 13, 6.0),
+        ("romeo_walk.ron", 10, 21, 7.9),
+        ("romeo_walk_turn.ron", 7, 15, 6.1),
+        ("romeo_walk_speeds.ron", 6, 13, 5.5),
     ] {
         let (spec, urdf, warnings) =
             load_spec(&specs_dir().join(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
@@ -101,7 +101,7 @@ fn the_shipped_walks_load_and_become_the_walks_their_comments_describe() {
         assert_eq!((walk.start_double_support(), walk.end_double_support()), (1.0, 1.0));
         for s in walk.steps() {
             assert_eq!((s.step.duration, s.step.com_height, s.step.swing.height), (0.5, 0.65, 0.05));
-            assert_eq!(s.double_support, 0.2);
+            assert_eq!(s.double_support, 0.1);
             assert_eq!(s.step.upper_body.len(), 6);
         }
         // The plan starts and ends standing side by side, 0.15 m apart.

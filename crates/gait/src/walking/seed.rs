@@ -89,7 +89,7 @@ impl LipShooting<'_> {
         let zmp = zmp_paths(self.phases, self.layout.corrections(u), self.rest);
         let mut entries = Vec::new();
         let mut perturbed = u.to_vec();
-        for p in 0..n_phases {
+        for (p, phase_zmp) in zmp.iter().enumerate() {
             let mut cols: Vec<usize> = (1..self.layout.segments(p))
                 .flat_map(|j| {
                     let node = self.layout.node(p, j);
@@ -111,7 +111,7 @@ impl LipShooting<'_> {
                 let z = if col >= self.layout.n_states() {
                     zmp_paths(self.phases, self.layout.corrections(&perturbed), self.rest)[p]
                 } else {
-                    zmp[p]
+                    *phase_zmp
                 };
                 let blocks = self.phase_residual(&perturbed, p, &z);
                 perturbed[col] = u[col];
