@@ -78,25 +78,9 @@ pub fn solve_walk(problem: &WalkProblem) -> Result<(SolvedWalk, usize), WalkSolv
     let mut shooting = WalkShooting::new(problem.robot(), defs.clone(), rest, impact, ode)
         .map_err(|e| WalkSolveError::InfeasibleSeed(Box::new(e)))?;
     let first_correction = shooting.layout.n_states();
-    let debug = std::env::var_os("EGAIT_WALK_DEBUG").is_some();
-    let clock = std::time::Instant::now();
     let objective = shooting.objective();
     let mut unknowns =
         seed::lip_seed(&shooting.phases, &shooting.layout, rest, problem.gravity(), &objective);
-    if debug {
-        eprintln!("LIP seed {:.3} s", clock.elapsed().as_secs_f64());
-        eprintln!("seed corrections {:?}", &unknowns[first_correction..]);
-        for (p, d) in shooting.phases.iter().enumerate() {
-            eprintln!(
-                "phase {p}: {:?} T {} K {} frame {:?}",
-                d.planned.support, d.planned.duration, d.segments, d.frame
-            );
-        }
-        for p in 0..shooting.phases.len() - 1 {
-            let e = shooting.layout.end(p);
-            eprintln!("seed e_{p} = {:?}", &unknowns[e..e + 4]);
-        }
-    }
     let m = shooting.layout.n_rows();
     let mut residual = vec![0.0; m];
     let mut evaluated = shooting
@@ -132,9 +116,6 @@ pub fn solve_walk(problem: &WalkProblem) -> Result<(SolvedWalk, usize), WalkSolv
                 }
             };
             jacobians += 1;
-            if debug {
-                eprintln!("Jacobian {} entries at {:.3} s", entries.len(), clock.elapsed().as_secs_f64());
-            }
             factor = LeastNormStep::new(&entries, m, &objective);
             fresh = true;
         }
@@ -167,13 +148,6 @@ pub fn solve_walk(problem: &WalkProblem) -> Result<(SolvedWalk, usize), WalkSolv
             lambda *= 0.5;
         }
         history.push(max_norm(&residual));
-        if debug {
-            eprintln!(
-                "iteration: residual {:.3e} at {:.3} s",
-                max_norm(&residual),
-                clock.elapsed().as_secs_f64()
-            );
-        }
         let contracted = accepted && lambda == 1.0 && max_norm(&residual) <= CHORD_CONTRACTION * before;
         if !contracted {
             if !accepted && fresh {

@@ -277,31 +277,8 @@ impl<'a> WalkShooting<'a> {
         let mut data = model.data(warm);
         let t0 = self.node_time(p, j);
         let end = StepEnd::Time(self.node_time(p, j + 1));
-        let sol = match integrate_step(model, &mut data, &plan.external, t0, start, end, &self.ode) {
-            Ok(sol) => sol,
-            Err(source) => {
-                if std::env::var_os("EGAIT_WALK_DEBUG").is_some() {
-                    let mut d = model.data(warm);
-                    let mut s = start;
-                    let mut t = t0;
-                    while t < self.node_time(p, j + 1) {
-                        match egait_essential::essential_rhs(model, &mut d, &plan.external, t, &s) {
-                            Ok(f) => {
-                                for i in 0..4 {
-                                    s[i] += 1e-4 * f[i];
-                                }
-                            }
-                            Err(e) => {
-                                eprintln!("phase {p} segment {j}: at t = {t:.4}, state {s:?}: {e}");
-                                break;
-                            }
-                        }
-                        t += 1e-4;
-                    }
-                }
-                return Err(Infeasible::Integration { step: p, segment: j, source: Box::new(source) });
-            }
-        };
+        let sol = integrate_step(model, &mut data, &plan.external, t0, start, end, &self.ode)
+            .map_err(|source| Infeasible::Integration { step: p, segment: j, source: Box::new(source) })?;
         Ok((sol, data.q))
     }
 
