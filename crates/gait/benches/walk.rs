@@ -43,8 +43,12 @@ fn benches(c: &mut Criterion) {
     let mut group = c.benchmark_group("walk");
     // Each iteration takes about a second or more: ten samples of equal iteration counts.
     group.sample_size(10).sampling_mode(SamplingMode::Flat);
-    group.bench_function("romeo_10", |b| b.iter(|| solve_walk(black_box(&ten)).expect("the 10-step walk solves")));
-    group.bench_function("romeo_40", |b| b.iter(|| solve_walk(black_box(&forty)).expect("the 40-step walk solves")));
+    group.bench_function("romeo_10", |b| {
+        b.iter(|| solve_walk(black_box(&ten)).expect("the 10-step walk solves"))
+    });
+    group.bench_function("romeo_40", |b| {
+        b.iter(|| solve_walk(black_box(&forty)).expect("the 40-step walk solves"))
+    });
     group.finish();
 }
 

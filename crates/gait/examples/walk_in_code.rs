@@ -48,7 +48,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         solver.atol = rtol / 10.0;
         solver.tolerance = rtol * 10.0;
     }
+    let mut contact = egait_gait::problem::Contact::default();
+    if let Ok(m) = std::env::var("MARGIN") {
+        contact.zmp_margin = m.parse()?;
+    }
     let problem = WalkProblem::builder(robot, plan, step)
+        .contact(contact)
         .double_support(std::env::var("DS").ok().and_then(|v| v.parse().ok()).unwrap_or(0.2))
         .solver(solver)
         .build()?;
@@ -61,10 +66,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let started = Instant::now();
     let (walk, first) = solve_walk(&problem)?;
     println!(
-        "solved in {:.3} s: {} iterations ({} Jacobians), residual {:.2e}, rest {:.2e}, history {:?}, max ZMP shift {:.4} m",
+        "solved in {:.3} s: {} iterations ({} Jacobians, {} held ZMP points), residual {:.2e}, rest {:.2e}, history {:?}, max ZMP shift {:.4} m",
         started.elapsed().as_secs_f64(),
         walk.iterations,
         walk.jacobians,
+        walk.held_points,
         walk.residual,
         walk.rest_residual,
         walk.residual_history,

@@ -20,6 +20,7 @@ mod min_norm;
 pub(crate) mod phases;
 mod seed;
 mod shooting;
+mod support;
 
 pub use error::WalkSolveError;
 pub use shooting::EvaluatedPhase;
@@ -33,6 +34,8 @@ use shooting::{JacobianStop, WalkShooting};
 
 /// Trials per iteration: the step is halved until the residual drops.
 const TRIALS_PER_ITERATION: usize = 10;
+/// Rounds of holding the double supports' ZMP inside the support hull ([`support`]).
+const MAX_HOLD_ROUNDS: usize = 4;
 /// The chord method keeps its Jacobian while each step divides the residual by at least
 /// this much.
 const CHORD_CONTRACTION: f64 = 0.1;
@@ -52,6 +55,9 @@ pub struct SolvedWalk {
     pub iterations: usize,
     /// Jacobians computed (the chord method reuses one while it contracts fast).
     pub jacobians: usize,
+    /// Points of the double supports' ZMP paths held on the support hull's edge (0 when
+    /// every path stayed inside by itself).
+    pub held_points: usize,
     /// Residual after each iteration (the first is the seed's).
     pub residual_history: Vec<f64>,
     pub(crate) defs: Vec<WalkPhaseDef>,
@@ -81,7 +87,7 @@ pub fn solve_walk(problem: &WalkProblem) -> Result<(SolvedWalk, usize), WalkSolv
     let objective = shooting.objective();
     let mut unknowns =
         seed::lip_seed(&shooting.phases, &shooting.layout, rest, problem.gravity(), &objective);
-    let m = shooting.layout.n_rows();
+    let mut m = shooting.n_rows();
     let mut residual = vec![0.0; m];
     let mut evaluated = shooting
         .residual(&unknowns, &mut residual)
@@ -99,63 +105,94 @@ pub fn solve_walk(problem: &WalkProblem) -> Result<(SolvedWalk, usize), WalkSolv
     let mut factor: Option<LeastNormStep> = None;
     let mut jacobians = 0;
     let mut fresh = false;
-    for _ in 0..solver.max_iterations {
-        if max_norm(&residual) <= solver.tolerance {
-            break;
-        }
-        if budget.is_spent() {
-            return Err(out_of_time(&history));
-        }
-        if factor.is_none() {
-            let entries = match shooting.jacobian(&unknowns, &residual, &evaluated, &budget) {
-                Ok(e) => e,
-                Err(JacobianStop::OutOfTime) => return Err(out_of_time(&history)),
-                Err(JacobianStop::Infeasible(e)) => {
-                    last_failure = Some(Box::new(e));
-                    break;
-                }
-            };
-            jacobians += 1;
-            factor = LeastNormStep::new(&entries, m, &objective);
-            fresh = true;
-        }
-        let Some(step) = factor.as_ref().and_then(|f| f.step(&residual, &unknowns)) else { break };
-        let before = max_norm(&residual);
-        let mut lambda = 1.0;
-        let mut accepted = false;
-        for _ in 0..TRIALS_PER_ITERATION {
+    let mut rounds = 0;
+    loop {
+        for _ in 0..solver.max_iterations {
+            if max_norm(&residual) <= solver.tolerance {
+                break;
+            }
             if budget.is_spent() {
                 return Err(out_of_time(&history));
             }
-            let trial: Vec<f64> = unknowns.iter().zip(&step).map(|(u, d)| u + lambda * d).collect();
-            trial_residual.fill(0.0);
-            match shooting.residual(&trial, &mut trial_residual) {
-                Ok(e) if max_norm(&trial_residual) < before => {
-                    unknowns = trial;
-                    std::mem::swap(&mut residual, &mut trial_residual);
-                    evaluated = e;
-                    shooting.accept(&evaluated);
-                    accepted = true;
+            if factor.is_none() {
+                let entries = match shooting.jacobian(&unknowns, &residual, &evaluated, &budget) {
+                    Ok(e) => e,
+                    Err(JacobianStop::OutOfTime) => return Err(out_of_time(&history)),
+                    Err(JacobianStop::Infeasible(e)) => {
+                        last_failure = Some(Box::new(e));
+                        break;
+                    }
+                };
+                jacobians += 1;
+                factor = LeastNormStep::new(&entries, m, &objective);
+                fresh = true;
+            }
+            let Some(step) = factor.as_ref().and_then(|f| f.step(&residual, &unknowns)) else { break };
+            let before = max_norm(&residual);
+            let mut lambda = 1.0;
+            let mut accepted = false;
+            for _ in 0..TRIALS_PER_ITERATION {
+                if budget.is_spent() {
+                    return Err(out_of_time(&history));
+                }
+                let trial: Vec<f64> = unknowns.iter().zip(&step).map(|(u, d)| u + lambda * d).collect();
+                trial_residual.fill(0.0);
+                match shooting.residual(&trial, &mut trial_residual) {
+                    Ok(e) if max_norm(&trial_residual) < before => {
+                        unknowns = trial;
+                        std::mem::swap(&mut residual, &mut trial_residual);
+                        evaluated = e;
+                        shooting.accept(&evaluated);
+                        accepted = true;
+                        break;
+                    }
+                    Ok(_) => {}
+                    Err(e) => last_failure = Some(Box::new(e)),
+                }
+                // A stale Jacobian gets one full step only: rebuilt before any halving.
+                if !fresh {
                     break;
                 }
-                Ok(_) => {}
-                Err(e) => last_failure = Some(Box::new(e)),
+                lambda *= 0.5;
             }
-            // A stale Jacobian gets one full step only: rebuilt before any halving.
-            if !fresh {
-                break;
+            history.push(max_norm(&residual));
+            let contracted = accepted && lambda == 1.0 && max_norm(&residual) <= CHORD_CONTRACTION * before;
+            if !contracted {
+                if !accepted && fresh {
+                    break;
+                }
+                factor = None;
             }
-            lambda *= 0.5;
+            fresh = false;
         }
+        // Converged: hold every double support's ZMP that left the support hull on its edge, and
+        // solve again from here.
+        if max_norm(&residual) > solver.tolerance || rounds == MAX_HOLD_ROUNDS {
+            break;
+        }
+        let zmp = shooting.zmp_paths(&unknowns);
+        let contact = problem.contact();
+        let held = support::violated_points(
+            &shooting.phases,
+            &zmp,
+            &unknowns,
+            first_correction,
+            &contact.sole_polygon,
+            contact.zmp_margin,
+        );
+        if held.is_empty() {
+            break;
+        }
+        rounds += 1;
+        shooting.hold(held);
+        m = shooting.n_rows();
+        residual = vec![0.0; m];
+        trial_residual = vec![0.0; m];
+        evaluated = shooting
+            .residual(&unknowns, &mut residual)
+            .map_err(|e| WalkSolveError::InfeasibleSeed(Box::new(e)))?;
         history.push(max_norm(&residual));
-        let contracted = accepted && lambda == 1.0 && max_norm(&residual) <= CHORD_CONTRACTION * before;
-        if !contracted {
-            if !accepted && fresh {
-                break;
-            }
-            factor = None;
-        }
-        fresh = false;
+        factor = None;
     }
     let final_residual = max_norm(&residual);
     if final_residual > solver.tolerance {
@@ -167,8 +204,8 @@ pub fn solve_walk(problem: &WalkProblem) -> Result<(SolvedWalk, usize), WalkSolv
             last_failure,
         });
     }
-    let last = residual.len() - 4;
-    let rest_residual = max_norm(&residual[last..]);
+    let last = shooting.layout.rest_rows();
+    let rest_residual = max_norm(&residual[last]);
     Ok((
         SolvedWalk {
             phases: evaluated,
@@ -177,6 +214,7 @@ pub fn solve_walk(problem: &WalkProblem) -> Result<(SolvedWalk, usize), WalkSolv
             rest_residual,
             iterations: history.len() - 1,
             jacobians,
+            held_points: shooting.n_rows() - shooting.layout.n_rows(),
             residual_history: history,
             defs,
             rest,

@@ -8,6 +8,7 @@ use super::phases::{
     CORRECTION_DIM, LANDING_COM_WEIGHT, PhaseZmp, WalkPhaseDef, corrections_of, hold_still, in_frame,
     landing_midpoints, zmp_paths,
 };
+use super::support::HeldPoint;
 use crate::exchange::{Exchange, exchange, post_exchange_state};
 use crate::guess::{bent_knee_guess, solve_with_continuation};
 use crate::plan::{StanceStep, StepPlan, plan_step};
@@ -79,6 +80,12 @@ impl WalkLayout {
     pub(crate) fn segments(&self, p: usize) -> usize {
         self.segments[p]
     }
+    /// The rows of the rest conditions (the last phase's last block).
+    pub(crate) fn rest_rows(&self) -> std::ops::Range<usize> {
+        let p = self.segments.len() - 1;
+        let r = self.row(p, self.segments[p] - 1);
+        r..r + 4
+    }
     /// Index of the first entry of node j (1..K) of phase p.
     pub(crate) fn node(&self, p: usize, j: usize) -> usize {
         debug_assert!(j >= 1 && j < self.segments[p]);
@@ -130,6 +137,9 @@ pub(crate) struct WalkShooting<'a> {
     end_warm: Vec<Vec<f64>>,
     /// Per phase, per segment: IK warm starts of the last accepted evaluation.
     segment_warm: Vec<Vec<Vec<f64>>>,
+    /// Points of double-support ZMP paths held on the support hull's edge: residual rows
+    /// after the layout's.
+    held: Vec<HeldPoint>,
 }
 
 impl<'a> WalkShooting<'a> {
@@ -164,7 +174,25 @@ impl<'a> WalkShooting<'a> {
             ik,
             end_warm,
             segment_warm,
+            held: Vec::new(),
         })
+    }
+
+    /// Number of residuals: the layout's, then the held points'.
+    pub(crate) fn n_rows(&self) -> usize {
+        self.layout.n_rows() + self.held.len()
+    }
+
+    /// Holds more points on the support hull's edge.
+    pub(crate) fn hold(&mut self, points: Vec<HeldPoint>) {
+        self.held.extend(points);
+    }
+
+    fn write_held(&self, unknowns: &[f64], out: &mut [f64]) {
+        let first = self.layout.n_rows();
+        for (i, h) in self.held.iter().enumerate() {
+            out[first + i] = h.residual(unknowns);
+        }
     }
 
     /// What the least-norm steps minimize: the ZMP corrections, and the CoM at the end of
@@ -351,6 +379,7 @@ impl<'a> WalkShooting<'a> {
                 Ok(())
             })();
             self.end_warm = end_warm;
+            self.write_held(unknowns, out);
             return result.map(|()| evaluated);
         }
         let mut starts: Vec<(EvaluatedStep, StanceStep)> = Vec::with_capacity(n);
@@ -389,6 +418,7 @@ impl<'a> WalkShooting<'a> {
             step.segment_warm_starts.push(warm);
             step.segments.push(sol);
         }
+        self.write_held(unknowns, out);
         Ok(evaluated)
     }
 
@@ -462,6 +492,11 @@ impl<'a> WalkShooting<'a> {
             })
             .collect::<Result<_, _>>()?;
         entries.extend(columns.into_iter().flatten());
+        let first = self.layout.n_rows();
+        for (i, h) in self.held.iter().enumerate() {
+            entries.push((first + i, h.first, h.coefficients[0]));
+            entries.push((first + i, h.first + 1, h.coefficients[1]));
+        }
         Ok(entries)
     }
 
