@@ -140,7 +140,7 @@ mod tests {
         // unknowns' residual reads.
         let polygon = Contact::default().sole_polygon;
         let (phase, zmp, u) = transfer([0.0, 0.1]);
-        let held = violated_points(&[phase.clone()], &[zmp], &u, 0, &polygon, 0.0);
+        let held = violated_points(std::slice::from_ref(&phase), &[zmp], &u, 0, &polygon, 0.0);
         assert_eq!(held.len(), 1);
         let row = held[0];
         assert!(row.residual(&u) > 0.0, "the pushed path breaks the row: {row:?}");
@@ -150,7 +150,7 @@ mod tests {
         let c = [k[0] * scale, k[1] * scale];
         assert!(row.residual(&c).abs() < 1e-15);
         let (phase, zmp, u) = transfer(c);
-        assert!(violated_points(&[phase.clone()], &[zmp], &u, 0, &polygon, 0.0).is_empty());
+        assert!(violated_points(std::slice::from_ref(&phase), &[zmp], &u, 0, &polygon, 0.0).is_empty());
         let planes = hull_planes(&phase, &polygon, 0.0);
         let PhaseZmp::Transfer { from, to, .. } = zmp else { unreachable!() };
         let worst = (1..100)
