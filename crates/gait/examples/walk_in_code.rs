@@ -1,34 +1,29 @@
 //! A walk from standing to standing on the embedded ROMEO, built in code: a straight
-//! footstep plan, the Case I step as the template, double supports between the steps.
+//! footstep plan, the Case I step as every footstep's template with the ZMP rolling from heel
+//! to toe, 0.1 s double supports between the steps, 1 s at rest at both ends (the walk of
+//! `specs/romeo_walk.ron` for the default arguments).
 //!
 //! `cargo run --release -p egait-gait --example walk_in_code [distance] [max_length]`
+//! (defaults 2.7 m and 0.3 m: 9 steps of 0.3 m and the closing step).
 
 use egait_gait::footsteps::{FootstepPlan, StepLimits};
-use egait_gait::problem::{JointTarget, Step, WalkProblem};
+use egait_gait::problem::{DesiredZmp, JointTarget, Step, WalkProblem};
 use egait_gait::robot::{RobotSetup, WalkingRobot};
-use egait_gait::walking::solve_walk;
 use egait_gait::{GroundPose, Stance};
 use egait_rbd::{robots::ROMEO_URDF, urdf::UrdfRobot};
-use std::time::Instant;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<f64> = std::env::args().skip(1).map(|a| a.parse()).collect::<Result<_, _>>()?;
-    let distance = args.first().copied().unwrap_or(0.6);
+    let distance = args.first().copied().unwrap_or(2.7);
     let max_length = args.get(1).copied().unwrap_or(0.3);
     let urdf = UrdfRobot::from_str(ROMEO_URDF)?;
     let robot = WalkingRobot::new(&urdf, &RobotSetup::romeo())?;
     let limits = StepLimits { max_length, width: 0.15, max_turn: 0.3, first_foot: Stance::Left };
     let plan = FootstepPlan::straight(GroundPose::default(), distance, &limits)?;
-    if std::env::var_os("EGAIT_WALK_DEBUG").is_some() {
-        for r in plan.relative_steps() {
-            eprintln!("{r:?}");
-        }
-    }
-    let mut step = Step::new(0.3, 0.15, 0.5, 0.65, 0.05);
-    if let Ok(x) = std::env::var("ZMPX") {
-        let x: Vec<f64> = x.split(',').map(|v| v.parse()).collect::<Result<_, _>>()?;
-        step = step.with_zmp(egait_gait::problem::DesiredZmp::Path { x: [x[0], x[1]], y: [0.0; 3] });
-    }
+    // Case I's step (S, D, T, z0, hz and the arms of Table 2); the plan gives each footstep's
+    // length, width and turn.
+    let mut step = Step::new(0.3, 0.15, 0.5, 0.65, 0.05)
+        .with_zmp(DesiredZmp::Path { x: [-0.02, 0.05], y: [0.0, 0.0, 0.0] });
     for (joint, q) in [
         ("RShoulderPitch", 1.7),
         ("RShoulderYaw", 0.2),
@@ -39,58 +34,29 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     ] {
         step = step.with_joint(joint, JointTarget::Constant(q));
     }
-    let mut solver = egait_gait::problem::SolverOptions::walk();
-    if let Ok(k) = std::env::var("SEGMENTS") {
-        solver.segments = k.parse()?;
-    }
-    if let Some(rtol) = args.get(2) {
-        solver.rtol = *rtol;
-        solver.atol = rtol / 10.0;
-        solver.tolerance = rtol * 10.0;
-    }
-    let mut contact = egait_gait::problem::Contact::default();
-    if let Ok(m) = std::env::var("MARGIN") {
-        contact.zmp_margin = m.parse()?;
-    }
-    let problem = WalkProblem::builder(robot, plan, step)
-        .contact(contact)
-        .double_support(std::env::var("DS").ok().and_then(|v| v.parse().ok()).unwrap_or(0.2))
-        .solver(solver)
-        .build()?;
+    let problem = WalkProblem::builder(robot, plan, step).double_support(0.1).build()?;
     println!(
-        "{} footsteps, {} phases, {:.2} s",
+        "{} footsteps, {} phases, {:.2} s from rest to rest",
         problem.steps().len(),
         problem.phases().len(),
         problem.duration()
     );
-    let started = Instant::now();
-    let (walk, first) = solve_walk(&problem)?;
-    println!(
-        "solved in {:.3} s: {} iterations ({} Jacobians, {} held ZMP points), residual {:.2e}, rest {:.2e}, history {:?}, max ZMP shift {:.4} m",
-        started.elapsed().as_secs_f64(),
-        walk.iterations,
-        walk.jacobians,
-        walk.held_points,
-        walk.residual,
-        walk.rest_residual,
-        walk.residual_history,
-        walk.zmp_max_shift(first)
-    );
     let gait = egait_gait::run::generate_walk(&problem)?;
+    let walk = gait.walk.as_ref().expect("a walk");
     let f = &gait.feasibility;
     println!(
-        "generated in {:.3} s: {} samples, ZMP error {:.2e} m, ZMP margin {:.4} m, feet CoP margins {:.4} / {:.4} m, Fz min {:.1} / {:.1} N, friction {:.3}",
-        gait.solve_seconds,
+        "solved and sampled in {:.3} s: {} Newton iterations, residual {:.1e}, rest residual {:.1e}",
+        gait.solve_seconds, walk.iterations, walk.residual, walk.rest_residual
+    );
+    println!(
+        "{} samples: ZMP error {:.1e} m (independent RNEA), ZMP margin {:.4} m; left foot: CoP margin {:.4} m, Fz >= {:.1} N; right foot: CoP margin {:.4} m, Fz >= {:.1} N",
         gait.samples.len(),
         f.zmp_max_error,
         f.zmp_min_margin,
         f.feet.left.cop_min_margin,
-        f.feet.right.cop_min_margin,
         f.feet.left.fz_min,
+        f.feet.right.cop_min_margin,
         f.feet.right.fz_min,
-        f.friction_ratio_max
     );
-    let worst = f.torque_max_abs.iter().max_by(|a, b| a.1.total_cmp(&b.1)).unwrap();
-    println!("worst torque {} {:.1} N m; over limit: {:?}", worst.0, worst.1, f.torque_over_limit);
     Ok(())
 }
