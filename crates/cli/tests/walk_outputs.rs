@@ -260,6 +260,7 @@ mod summary {
             "converged",
             "residual",
             "residual_history",
+            "continuation",
             "zmp_max_shift",
         ];
         let walk_text =

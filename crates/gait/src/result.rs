@@ -375,6 +375,9 @@ pub struct WalkReport {
     pub iterations: usize,
     /// Residual after each iteration (the first is the seed's).
     pub residual_history: Vec<f64>,
+    /// The step-length scales of a continuation's converged stages (empty when the walk was
+    /// solved directly from the LIP's); the last is 1.
+    pub continuation: Vec<f64>,
     /// The largest distance the solver moved a point of the desired ZMP path away from the
     /// plan's nominal path \[m\].
     pub zmp_max_shift: f64,

@@ -389,6 +389,7 @@ pub fn generate_walk(problem: &WalkProblem) -> Result<GaitResult, GaitError> {
         residual: solved.residual,
         iterations: solved.iterations,
         residual_history: solved.residual_history.clone(),
+        continuation: solved.continuation.clone(),
         zmp_max_shift: solved.zmp_max_shift(first_correction),
     };
     let joint_sides = robot.joint_sides().to_vec();

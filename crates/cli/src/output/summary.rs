@@ -9,7 +9,7 @@
 //!                        "t0", "t1", "left_sole": [x, y, yaw], "right_sole": [x, y, yaw]}, ...],
 //!            "start_state", "end_state",                          // CoM [x, y, xdot, ydot], world
 //!            "rest_residual", "iterations",
-//!            "converged", "residual", "residual_history", "zmp_max_shift"},  // null for a periodic gait
+//!            "converged", "residual", "residual_history", "continuation", "zmp_max_shift"},  // null for a periodic gait
 //!   "lip_end_state",                                              // null for a walk
 //!   "zmp_max_error", "zmp_min_margin", "fz_min", "friction_ratio_max", "friction",
 //!   "feet": {"left": {"samples", "cop_min_margin", "fz_min", "friction_ratio_max"},
@@ -90,6 +90,7 @@ struct Walk {
     converged: bool,
     residual: Num,
     residual_history: Vec<Num>,
+    continuation: Vec<Num>,
     zmp_max_shift: Num,
 }
 
@@ -210,6 +211,7 @@ fn walk(w: &WalkReport) -> Walk {
         converged: w.converged,
         residual: Num(w.residual),
         residual_history: w.residual_history.iter().copied().map(Num).collect(),
+        continuation: w.continuation.iter().copied().map(Num).collect(),
         zmp_max_shift: Num(w.zmp_max_shift),
     }
 }

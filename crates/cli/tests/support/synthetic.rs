@@ -498,6 +498,7 @@ pub fn standing_walk(steps: usize, dt: f64) -> GaitResult {
             residual: 4.1e-12,
             iterations: 5,
             residual_history: vec![3.0e-2, 1.1e-3, 2.0e-6, 7.7e-10, 4.1e-12],
+            continuation: Vec::new(),
             zmp_max_shift: 0.0042,
         }),
         lip_end_state: None,

@@ -213,6 +213,36 @@ impl WalkProblem {
         phases
     }
 
+    /// The same walk with every footstep's displacement scaled by `lambda` (x, y and heading
+    /// of the foot, from where it stood before to where it lands): `lambda = 1` is this walk,
+    /// smaller ones take shorter steps along the same pattern. `None` when the scaled plan
+    /// crosses the feet.
+    pub(crate) fn with_footsteps_scaled(&self, lambda: f64) -> Option<WalkProblem> {
+        let start = self.footsteps.start();
+        let (mut planned, mut scaled) = (start, start);
+        let mut steps = Vec::with_capacity(self.footsteps.len());
+        for f in self.footsteps.steps() {
+            let k = slot(f.foot);
+            let (before, after, from) = (planned[k], f.pose, scaled[k]);
+            let pose = GroundPose {
+                x: from.x + lambda * (after.x - before.x),
+                y: from.y + lambda * (after.y - before.y),
+                yaw: from.yaw + lambda * (after.yaw - before.yaw),
+            };
+            planned[k] = after;
+            scaled[k] = pose;
+            steps.push(crate::footsteps::Footstep { foot: f.foot, pose });
+        }
+        let footsteps = FootstepPlan::new(start, steps).ok()?;
+        let relative = footsteps.relative_steps();
+        let mut problem = self.clone();
+        for (walk_step, rel) in problem.steps.iter_mut().zip(&relative) {
+            walk_step.step = rel.as_right_stance_step().applied_to(&walk_step.step);
+        }
+        problem.footsteps = footsteps;
+        Some(problem)
+    }
+
     /// The point the CoM stands above at rest: midway between the sole origins (under the
     /// ankles) at the start (`end = false`) or at the end, in the world.
     pub fn rest_point(&self, end: bool) -> [f64; 2] {

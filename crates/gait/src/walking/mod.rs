@@ -34,6 +34,8 @@ use shooting::{JacobianStop, WalkShooting};
 
 /// Trials per iteration: the step is halved until the residual drops.
 const TRIALS_PER_ITERATION: usize = 10;
+/// Most stages of the continuation in step length.
+const MAX_CONTINUATION_STAGES: usize = 8;
 /// Rounds of holding the double supports' ZMP inside the support hull ([`support`]).
 const MAX_HOLD_ROUNDS: usize = 4;
 /// The chord method keeps its Jacobian while each step divides the residual by at least
@@ -58,8 +60,12 @@ pub struct SolvedWalk {
     /// Points of the double supports' ZMP paths held on the support hull's edge (0 when
     /// every path stayed inside by itself).
     pub held_points: usize,
-    /// Residual after each iteration (the first is the seed's).
+    /// Residual after each iteration (the first is the seed's; the last stage's for a
+    /// continuation).
     pub residual_history: Vec<f64>,
+    /// The step-length scales of the continuation's converged stages (empty when the walk
+    /// converged from the LIP's directly); the last is 1.
+    pub continuation: Vec<f64>,
     pub(crate) defs: Vec<WalkPhaseDef>,
     /// The rest points, world, start and end.
     pub rest: [[f64; 2]; 2],
@@ -73,10 +79,75 @@ impl SolvedWalk {
     }
 }
 
-/// Solves the walk of `problem` (within its solver's time budget).
+/// Solves the walk of `problem` (within its solver's time budget): from the LIP's walk
+/// directly, or, when that seed cannot be evaluated on the complete model or Newton does not
+/// converge from it, by continuation in the step lengths ([`continuation`]).
 pub fn solve_walk(problem: &WalkProblem) -> Result<(SolvedWalk, usize), WalkSolveError> {
+    let budget = Budget::new(problem.solver().time_budget);
+    match solve_from(problem, None, &budget) {
+        Ok(solved) => Ok(solved),
+        Err(e @ WalkSolveError::OutOfTime { .. }) => Err(e),
+        Err(direct) => continuation(problem, &budget).map_err(|stages| match stages {
+            e @ WalkSolveError::OutOfTime { .. } => e,
+            _ => direct,
+        }),
+    }
+}
+
+/// The walk by continuation: the same walk with every footstep's displacement scaled by
+/// lambda (shorter steps along the same pattern, [`WalkProblem::with_footsteps_scaled`]),
+/// solved for growing lambdas up to 1, each from the last solution (the unknowns keep their
+/// meaning: the same phases, segments and corrections). A stage that fails halves the
+/// increment.
+fn continuation(problem: &WalkProblem, budget: &Budget) -> Result<(SolvedWalk, usize), WalkSolveError> {
+    let mut done: Option<(f64, Vec<f64>)> = None;
+    let mut lambda = 0.5;
+    let mut lambdas = Vec::new();
+    let mut last_error = None;
+    for _ in 0..MAX_CONTINUATION_STAGES {
+        let stage = if lambda >= 1.0 { Some(problem.clone()) } else { problem.with_footsteps_scaled(lambda) };
+        let result = match stage {
+            Some(stage) => solve_from(&stage, done.as_ref().map(|d| d.1.clone()), budget),
+            None => Err(WalkSolveError::NoConvergence {
+                residual: f64::NAN,
+                iterations: 0,
+                tolerance: problem.solver().tolerance,
+                history: Vec::new(),
+                last_failure: None,
+            }),
+        };
+        let from = done.as_ref().map_or(0.0, |d| d.0);
+        match result {
+            Ok((mut solved, first)) => {
+                lambdas.push(lambda);
+                if lambda >= 1.0 {
+                    solved.continuation = lambdas;
+                    return Ok((solved, first));
+                }
+                let step = lambda - from;
+                done = Some((lambda, solved.unknowns));
+                lambda = (lambda + 2.0 * step).min(1.0);
+            }
+            Err(e @ WalkSolveError::OutOfTime { .. }) => return Err(e),
+            Err(e) => {
+                eprintln!("stage {lambda}: {e}");
+                last_error = Some(e);
+                // Halve the increment (or, before any stage converged, the first lambda).
+                lambda = from + 0.5 * (lambda - from);
+            }
+        }
+    }
+    Err(last_error.expect("a stage failed"))
+}
+
+/// Newton from `seed` (the LIP's walk when `None`) on `problem`.
+fn solve_from(
+    problem: &WalkProblem,
+    seed: Option<Vec<f64>>,
+    budget: &Budget,
+) -> Result<(SolvedWalk, usize), WalkSolveError> {
+    let budget = *budget;
     let solver = problem.solver();
-    let budget = Budget::new(solver.time_budget);
     let ode = Options::with_tolerances(solver.rtol, solver.atol);
     let defs = resolve_phases(problem);
     let rest = rest_points(problem.footsteps());
@@ -85,8 +156,10 @@ pub fn solve_walk(problem: &WalkProblem) -> Result<(SolvedWalk, usize), WalkSolv
         .map_err(|e| WalkSolveError::InfeasibleSeed(Box::new(e)))?;
     let first_correction = shooting.layout.n_states();
     let objective = shooting.objective();
-    let mut unknowns =
-        seed::lip_seed(&shooting.phases, &shooting.layout, rest, problem.gravity(), &objective);
+    let mut unknowns = match seed {
+        Some(seed) => seed,
+        None => seed::lip_seed(&shooting.phases, &shooting.layout, rest, problem.gravity(), &objective),
+    };
     let mut m = shooting.n_rows();
     let mut residual = vec![0.0; m];
     let mut evaluated = shooting
@@ -216,6 +289,7 @@ pub fn solve_walk(problem: &WalkProblem) -> Result<(SolvedWalk, usize), WalkSolv
             jacobians,
             held_points: shooting.n_rows() - shooting.layout.n_rows(),
             residual_history: history,
+            continuation: Vec::new(),
             defs,
             rest,
         },
