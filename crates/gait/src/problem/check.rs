@@ -93,6 +93,15 @@ pub enum ProblemError {
 /// Options that cannot go together.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum Inconsistency {
+    /// A footstep followed by a double support lands with a velocity or an impact: both
+    /// soles must be flat and still in a double support.
+    #[error(
+        "footstep {step} is followed by a double support, where both soles stand still: it must land without an impact (`ImpactModel::KeepVelocities`) and with zero landing velocity"
+    )]
+    LandingIntoDoubleSupport {
+        /// The footstep.
+        step: usize,
+    },
     /// The 3D LIP generates the CoM against time.
     #[error("the 3D LIP generates the CoM against time: use `Phase::Time` with `ReducedModel::Lip`")]
     LipWithComPhase,

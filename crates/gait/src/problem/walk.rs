@@ -361,6 +361,15 @@ impl WalkProblemBuilder {
             check_step(i, &motion)?;
             check_names(i, &s.step, &self.robot)?;
             number(|| format!("steps[{i}].double_support"), s.double_support, Domain::NonNegative)?;
+            // The last footstep is always followed by the final double support.
+            let into_double = i + 1 == n || s.double_support > 0.0;
+            let lands_moving =
+                s.step.swing.shape == super::SwingShape::Polynomial && s.step.swing.landing_velocity != 0.0;
+            if into_double && (lands_moving || self.impact == ImpactModel::Rigid) {
+                return Err(ProblemError::Inconsistent(super::Inconsistency::LandingIntoDoubleSupport {
+                    step: i,
+                }));
+            }
         }
         number(|| "start_double_support".into(), self.start_double_support, Domain::Positive)?;
         number(|| "end_double_support".into(), self.end_double_support, Domain::Positive)?;

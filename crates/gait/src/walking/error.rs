@@ -5,9 +5,23 @@ use crate::shooting::Infeasible;
 /// Why the walk's boundary-value problem has no solution from its seed.
 #[derive(Debug, Clone, thiserror::Error)]
 pub enum WalkSolveError {
-    /// The standing posture at the start, or the seed, cannot be evaluated.
-    #[error("the walk's seed cannot be evaluated: {0}")]
+    /// The standing posture at the start, or the seed, cannot be evaluated (in the cause, a
+    /// "step" is a phase of the walk, from 0: the initial double support).
+    #[error("the walk's seed cannot be evaluated on the complete model")]
     InfeasibleSeed(#[source] Box<Infeasible>),
+    /// Neither from the LIP's walk nor by continuation in the step lengths.
+    #[error(
+        "the walk did not converge from the LIP's walk ({direct}); by continuation in the step lengths it reached {reached:.3} of them"
+    )]
+    Continuation {
+        /// The largest step-length scale solved (0: none).
+        reached: f64,
+        /// Why the direct solve failed.
+        direct: Box<WalkSolveError>,
+        /// Why the last stage failed.
+        #[source]
+        last: Box<WalkSolveError>,
+    },
     /// Newton's method did not reach the tolerance.
     #[error(
         "the walk did not converge: residual {residual:.3e} after {iterations} iterations (tolerance {tolerance:.1e}); residuals {history:?}{}",

@@ -5,7 +5,7 @@
 //! `min |u + du - r|_W^2 subject to F + J du = 0`, from its KKT system
 //! `[W J^T; J 0] [du; l] = [-W (u - r); -F]`, factorized by
 //! faer's sparse LU. J is block-banded (each phase's residuals move with its own unknowns,
-//! its predecessor's end state and its neighbours' corrections), so the factorization costs
+//! its predecessor's end state and its own correction), so the factorization costs
 //! linearly in the number of steps. A fixed point of the iteration is a solution of least
 //! objective to first order (`W (u - r) + J^T l = 0`).
 
@@ -69,9 +69,10 @@ impl LeastNormStep {
     }
 }
 
-/// The max norm.
+/// The max norm; infinite when an entry is not a number (so that no NaN residual passes for
+/// a small one).
 pub(crate) fn max_norm(r: &[f64]) -> f64 {
-    r.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
+    r.iter().fold(0.0_f64, |m, v| if v.is_nan() { f64::INFINITY } else { m.max(v.abs()) })
 }
 
 #[cfg(test)]

@@ -87,9 +87,9 @@ pub fn solve_walk(problem: &WalkProblem) -> Result<(SolvedWalk, usize), WalkSolv
     match solve_from(problem, None, &budget) {
         Ok(solved) => Ok(solved),
         Err(e @ WalkSolveError::OutOfTime { .. }) => Err(e),
-        Err(direct) => continuation(problem, &budget).map_err(|stages| match stages {
+        Err(direct) => continuation(problem, &budget).map_err(|(reached, stages)| match stages {
             e @ WalkSolveError::OutOfTime { .. } => e,
-            _ => direct,
+            last => WalkSolveError::Continuation { reached, direct: Box::new(direct), last: Box::new(last) },
         }),
     }
 }
@@ -99,7 +99,10 @@ pub fn solve_walk(problem: &WalkProblem) -> Result<(SolvedWalk, usize), WalkSolv
 /// solved for growing lambdas up to 1, each from the last solution (the unknowns keep their
 /// meaning: the same phases, segments and corrections). A stage that fails halves the
 /// increment.
-fn continuation(problem: &WalkProblem, budget: &Budget) -> Result<(SolvedWalk, usize), WalkSolveError> {
+fn continuation(
+    problem: &WalkProblem,
+    budget: &Budget,
+) -> Result<(SolvedWalk, usize), (f64, WalkSolveError)> {
     let mut done: Option<(f64, Vec<f64>)> = None;
     let mut lambda = 0.5;
     let mut lambdas = Vec::new();
@@ -128,16 +131,16 @@ fn continuation(problem: &WalkProblem, budget: &Budget) -> Result<(SolvedWalk, u
                 done = Some((lambda, solved.unknowns));
                 lambda = (lambda + 2.0 * step).min(1.0);
             }
-            Err(e @ WalkSolveError::OutOfTime { .. }) => return Err(e),
+            Err(e @ WalkSolveError::OutOfTime { .. }) => return Err((from, e)),
             Err(e) => {
-                eprintln!("stage {lambda}: {e}");
                 last_error = Some(e);
                 // Halve the increment (or, before any stage converged, the first lambda).
                 lambda = from + 0.5 * (lambda - from);
             }
         }
     }
-    Err(last_error.expect("a stage failed"))
+    let reached = done.map_or(0.0, |d| d.0);
+    Err((reached, last_error.expect("a stage failed")))
 }
 
 /// Newton from `seed` (the LIP's walk when `None`) on `problem`.
@@ -252,12 +255,12 @@ fn solve_from(
             first_correction,
             &contact.sole_polygon,
             contact.zmp_margin,
+            problem.sample_period(),
         );
-        if held.is_empty() {
+        if shooting.hold(held) == 0 {
             break;
         }
         rounds += 1;
-        shooting.hold(held);
         m = shooting.n_rows();
         residual = vec![0.0; m];
         trial_residual = vec![0.0; m];

@@ -6,7 +6,7 @@
 
 use crate::footsteps::FootstepPlan;
 use crate::plan::{StanceStep, desired_zmp_path};
-use crate::problem::{DesiredZmp, Phase, PlannedPhase, SwingShape, WalkProblem};
+use crate::problem::{DesiredZmp, MAX_SEGMENTS, Phase, PlannedPhase, SwingShape, WalkProblem};
 use crate::result::{GroundPose, PhaseSupport, Stance};
 use egait_essential::trajectory::{Polynomial, Profile, TrajectoryError};
 use egait_essential::{Abscissa, ControlledVariable, ZmpPath};
@@ -43,7 +43,8 @@ pub(crate) fn resolve_phases(problem: &WalkProblem) -> Vec<WalkPhaseDef> {
     let robot = problem.robot();
     let planned = problem.phases();
     let segments = problem.solver().segments;
-    // The longest segment a single support has: double supports are cut alike.
+    // The shortest segment a single support has: double supports are cut alike (at most
+    // MAX_SEGMENTS of them).
     let segment_length =
         problem.steps().iter().map(|s| s.step.duration / segments as f64).fold(f64::INFINITY, f64::min);
     let mut double = 0;
@@ -61,7 +62,8 @@ pub(crate) fn resolve_phases(problem: &WalkProblem) -> Vec<WalkPhaseDef> {
                 }
                 PhaseSupport::Double => {
                     let k = p.footstep.unwrap_or(0);
-                    let n = (p.duration / segment_length - 1e-9).ceil().max(1.0) as usize;
+                    let n =
+                        (p.duration / segment_length - 1e-9).ceil().clamp(1.0, MAX_SEGMENTS as f64) as usize;
                     double += 1;
                     (None, Some(double - 1), n, problem.steps()[k].step.com_height)
                 }

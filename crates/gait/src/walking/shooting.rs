@@ -183,9 +183,24 @@ impl<'a> WalkShooting<'a> {
         self.layout.n_rows() + self.held.len()
     }
 
-    /// Holds more points on the support hull's edge.
-    pub(crate) fn hold(&mut self, points: Vec<HeldPoint>) {
-        self.held.extend(points);
+    /// Holds more paths inside the support hull's edges (a path already held on an edge
+    /// keeps one row for it); returns how many rows are new or changed.
+    pub(crate) fn hold(&mut self, points: Vec<HeldPoint>) -> usize {
+        let mut changed = 0;
+        for point in points {
+            match self.held.iter_mut().find(|h| h.same_edge(&point)) {
+                Some(h) if *h == point => {}
+                Some(h) => {
+                    *h = point;
+                    changed += 1;
+                }
+                None => {
+                    self.held.push(point);
+                    changed += 1;
+                }
+            }
+        }
+        changed
     }
 
     fn write_held(&self, unknowns: &[f64], out: &mut [f64]) {
@@ -410,13 +425,21 @@ impl<'a> WalkShooting<'a> {
             .collect::<Result<_, Infeasible>>()?;
         let mut evaluated: Vec<EvaluatedPhase> =
             starts.into_iter().map(|(step, def)| EvaluatedPhase { step, def }).collect();
-        for (&(p, j), (sol, _, block)) in tasks.iter().zip(solutions) {
+        // This evaluation's configurations at the segments' starts, for the next ones: the
+        // exchange's at a phase's start, the end of the segment before elsewhere (the node
+        // state differs from that segment's end by the continuity residual only).
+        let mut previous_end: Option<Vec<f64>> = None;
+        for (&(p, j), (sol, next, block)) in tasks.iter().zip(solutions) {
             let row = self.layout.row(p, j);
             out[row..row + 4].copy_from_slice(&block);
-            let warm = self.segment_warm[p][j].clone();
             let step = &mut evaluated[p].step;
+            let warm = match previous_end.take() {
+                Some(q) if j > 0 => q,
+                _ => step.exchange.post.q.clone(),
+            };
             step.segment_warm_starts.push(warm);
             step.segments.push(sol);
+            previous_end = Some(next);
         }
         self.write_held(unknowns, out);
         Ok(evaluated)

@@ -1,32 +1,31 @@
 //! The double supports' ZMP inside the support hull: the transfer path of a double support is
 //! the straight line between its ends plus its correction times the bump
 //! `16 s^2 (1 - s)^2` (s the phase's fraction), so each point of it is affine in the
-//! correction, and keeping a point inside the hull of both soles is a linear constraint. The
-//! solver holds a violated point on the edge it crossed (an active set: equality rows added
-//! to the residual), then solves again.
+//! correction, and keeping it inside an edge of the hull of both soles is a linear bound on
+//! the correction. The solver holds a path that left the hull on the bound of the edge it
+//! crossed (an active set: one equality row per double support and edge, added to the
+//! residual), then solves again.
 
 use super::phases::{CORRECTION_DIM, PhaseZmp, WalkPhaseDef, in_frame, slot};
+use crate::double_support::WORKING_MARGIN;
 use crate::polygon::{self, HalfPlane, HullTolerance};
 use crate::result::GroundPose;
 use crate::sampling::stance_polygon;
 
-/// How far inside the hull's edge (less the margin) a held point is put \[m\]: the wrench
-/// split needs the total ZMP inside by more than its own working margin (1e-8 m), and the
-/// path between the checked points bulges by less than this.
-const HOLD_INSIDE: f64 = 1e-5;
+/// How far inside the hull's edge (less the margin) a held path stays \[m\]: the wrench
+/// split needs the total ZMP inside by more than its own working margin (1e-8 m).
+const HOLD_INSIDE: f64 = 1e-7;
 
-/// The fractions of a double support at which its path is checked.
-const CHECKED: usize = 19;
-
-/// A point of a double support's path held on one edge of the support hull:
-/// `normal . beta c = rhs`, `c` the phase's correction (unknowns `first`, `first + 1`).
+/// A double support's path held inside one edge of the support hull at its tightest point:
+/// `coefficients . c = rhs`, `c` the phase's correction (unknowns `first`, `first + 1`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct HeldPoint {
     /// Index of the correction's first unknown.
     pub(crate) first: usize,
-    /// `beta(s) normal`: the row's coefficients on `(cx, cy)`.
+    /// The edge's outward normal: the row's coefficients on `(cx, cy)`.
     pub(crate) coefficients: [f64; 2],
-    /// Its right-hand side.
+    /// Its right-hand side: the largest `n . c` that keeps every checked point of the path
+    /// inside the edge.
     pub(crate) rhs: f64,
 }
 
@@ -36,6 +35,10 @@ impl HeldPoint {
         self.coefficients[0] * unknowns[self.first] + self.coefficients[1] * unknowns[self.first + 1]
             - self.rhs
     }
+    /// Whether `other` holds the same path on the same edge.
+    pub(crate) fn same_edge(&self, other: &HeldPoint) -> bool {
+        self.first == other.first && self.coefficients == other.coefficients
+    }
 }
 
 /// The bump of a transfer path at fraction `s`.
@@ -43,21 +46,26 @@ fn bump(s: f64) -> f64 {
     16.0 * s * s * (1.0 - s) * (1.0 - s)
 }
 
-/// The support hull of a double support, in its frame, as half-planes less `margin`.
+/// The support hull of a double support in its frame, as the wrench split builds it: the
+/// convex hull of both sole polygons, each less `margin` and the split's working margin; as
+/// half-planes.
 fn hull_planes(phase: &WalkPhaseDef, sole_polygon: &[[f64; 2]], margin: f64) -> Vec<HalfPlane> {
     let stance = phase.planned.stance;
     let other = stance.other();
     let other_world = phase.planned.soles[slot(other)];
     let local = in_frame(&phase.frame, [other_world.x, other_world.y]);
     let other_pose = GroundPose { x: local[0], y: local[1], yaw: other_world.yaw - phase.frame.yaw };
-    let mut corners = stance_polygon(sole_polygon, stance);
-    corners.extend(stance_polygon(sole_polygon, other).iter().map(|&v| other_pose.to_world(v)));
-    let hull = polygon::convex_hull(&corners, HullTolerance::EXACT);
-    polygon::half_planes(&hull).into_iter().map(|h| HalfPlane { offset: h.offset - margin, ..h }).collect()
+    let inset = |foot| polygon::inset(&stance_polygon(sole_polygon, foot), margin + WORKING_MARGIN);
+    let mut corners = inset(stance);
+    corners.extend(inset(other).iter().map(|&v| other_pose.to_world(v)));
+    polygon::half_planes(&polygon::convex_hull(&corners, HullTolerance::EXACT))
 }
 
-/// For each double support whose path leaves the hull (less `margin`) at a checked point,
-/// the worst such point held on the edge it crosses most.
+/// For each double support whose path leaves the hull (less `margin`) at a sampled instant
+/// (every `period`), the edge it crosses most, held at its tightest bound over the samples:
+/// `n . c <= min_s (offset - n . straight(s)) / beta(s)` (only the samples where the bump
+/// can move the path count; a straight part outside the hull is the single supports'
+/// ZMP's doing and no correction can mend it).
 pub(crate) fn violated_points(
     phases: &[WalkPhaseDef],
     zmp: &[PhaseZmp],
@@ -65,6 +73,7 @@ pub(crate) fn violated_points(
     first_correction: usize,
     sole_polygon: &[[f64; 2]],
     margin: f64,
+    period: f64,
 ) -> Vec<HeldPoint> {
     let mut held = Vec::new();
     for (phase, path) in phases.iter().zip(zmp) {
@@ -72,24 +81,38 @@ pub(crate) fn violated_points(
         let first = first_correction + CORRECTION_DIM * k;
         let c = [unknowns[first], unknowns[first + 1]];
         let planes = hull_planes(phase, sole_polygon, margin);
-        let mut worst: Option<(f64, HeldPoint)> = None;
-        for i in 1..=CHECKED {
-            let s = i as f64 / (CHECKED + 1) as f64;
+        let n_samples = (phase.planned.duration / period).round().max(2.0) as usize;
+        let straight_at = |s: f64| {
             let h = s * s * (3.0 - 2.0 * s);
-            let beta = bump(s);
-            let straight = [from[0] + (to[0] - from[0]) * h, from[1] + (to[1] - from[1]) * h];
-            let point = [straight[0] + beta * c[0], straight[1] + beta * c[1]];
+            [from[0] + (to[0] - from[0]) * h, from[1] + (to[1] - from[1]) * h]
+        };
+        // The edge crossed most.
+        let mut worst: Option<(f64, &HalfPlane)> = None;
+        for i in 1..n_samples {
+            let s = i as f64 / n_samples as f64;
+            let (line, beta) = (straight_at(s), bump(s));
+            let point = [line[0] + beta * c[0], line[1] + beta * c[1]];
             for plane in &planes {
-                let depth = plane.depth(point);
+                // Inside by less than half the hold: left it (a held path sits at the hold).
+                let depth = plane.depth(point) - 0.5 * HOLD_INSIDE;
                 if depth < 0.0 && worst.is_none_or(|(d, _)| depth < d) {
-                    let n = plane.normal;
-                    let rhs = plane.offset - HOLD_INSIDE - (n[0] * straight[0] + n[1] * straight[1]);
-                    let row = HeldPoint { first, coefficients: [beta * n[0], beta * n[1]], rhs };
-                    worst = Some((depth, row));
+                    worst = Some((depth, plane));
                 }
             }
         }
-        held.extend(worst.map(|(_, row)| row));
+        let Some((_, plane)) = worst else { continue };
+        let n = plane.normal;
+        let rhs = (1..n_samples)
+            .filter_map(|i| {
+                let s = i as f64 / n_samples as f64;
+                let (line, beta) = (straight_at(s), bump(s));
+                let room = plane.offset - HOLD_INSIDE - (n[0] * line[0] + n[1] * line[1]);
+                (beta > 1e-3 && room > 0.0).then(|| room / beta)
+            })
+            .fold(f64::INFINITY, f64::min);
+        if rhs.is_finite() {
+            held.push(HeldPoint { first, coefficients: n, rhs });
+        }
     }
     held
 }
@@ -129,18 +152,17 @@ mod tests {
     fn a_path_inside_the_hull_holds_nothing() {
         let (phase, zmp, u) = transfer([0.0, 0.0]);
         let polygon = Contact::default().sole_polygon;
-        assert!(violated_points(&[phase], &[zmp], &u, 0, &polygon, 0.0).is_empty());
+        assert!(violated_points(&[phase], &[zmp], &u, 0, &polygon, 0.0, 1e-3).is_empty());
     }
 
     #[test]
     fn a_path_out_of_the_hull_is_held_on_the_edge_it_crosses() {
         // Pushed 0.1 m to the left at mid-phase, the path leaves the hull through its left
-        // edge. The held row, met by a correction, puts that point HOLD_INSIDE inside the
-        // edge (checked against the hull's own half-planes), and the same row is what the
-        // unknowns' residual reads.
+        // edge. The held row, met by the least-norm correction, keeps the whole path inside
+        // the hull (checked at 99 instants against the hull's own half-planes).
         let polygon = Contact::default().sole_polygon;
         let (phase, zmp, u) = transfer([0.0, 0.1]);
-        let held = violated_points(std::slice::from_ref(&phase), &[zmp], &u, 0, &polygon, 0.0);
+        let held = violated_points(std::slice::from_ref(&phase), &[zmp], &u, 0, &polygon, 0.0, 1e-3);
         assert_eq!(held.len(), 1);
         let row = held[0];
         assert!(row.residual(&u) > 0.0, "the pushed path breaks the row: {row:?}");
@@ -150,7 +172,7 @@ mod tests {
         let c = [k[0] * scale, k[1] * scale];
         assert!(row.residual(&c).abs() < 1e-15);
         let (phase, zmp, u) = transfer(c);
-        assert!(violated_points(std::slice::from_ref(&phase), &[zmp], &u, 0, &polygon, 0.0).is_empty());
+        assert!(violated_points(std::slice::from_ref(&phase), &[zmp], &u, 0, &polygon, 0.0, 1e-3).is_empty());
         let planes = hull_planes(&phase, &polygon, 0.0);
         let PhaseZmp::Transfer { from, to, .. } = zmp else { unreachable!() };
         let worst = (1..100)
