@@ -597,7 +597,6 @@ fn random_straight_plans_within_reach_walk_from_rest_to_rest() {
 /// Proves random gentle arcs within reach converge from standing to standing, at rest at both
 /// ends, with the ZMP exact (see [`walks_from_rest_to_rest`]).
 #[test]
-#[ignore = "finding F1: WalkProblem::build refuses about half of the generated arcs (closing step of length -4e-17)"]
 fn random_arc_plans_within_reach_walk_from_rest_to_rest() {
     let rooted = std::cell::RefCell::new(romeo_rooted());
     run_property("arc walks within reach", 3, arc_plan_within_reach(), |(plan, what), worst| {
@@ -605,23 +604,23 @@ fn random_arc_plans_within_reach_walk_from_rest_to_rest() {
     });
 }
 
-/// Proves every plan the footstep generators make is a walk problem: a turn on the spot (whose
-/// feet step a little backward in the stance sole's frame) and an arc whose closing step
-/// lands beside the leading foot (relative length 0, which rounding makes -2e-17 here).
+/// Proves the plans the generators make with steps going back or of length zero are walks:
+/// a turn on the spot (whose feet step 1.9 cm backward in the stance sole's frame) builds and
+/// walks from rest to rest with the ZMP exact (see [`walks_from_rest_to_rest`]), and an arc
+/// whose closing step lands beside the leading foot (relative length 0, which rounding makes
+/// -2e-17 here) builds.
 #[test]
-#[ignore = "finding F1: WalkProblem::build refuses negative step lengths (steps[i].length >= 0)"]
-fn generated_turns_and_arcs_are_walk_problems() {
+fn generated_plans_with_backward_and_zero_steps_are_walks() {
     let limits = StepLimits { max_length: 0.12, width: 0.15, max_turn: 0.3, first_foot: Stance::Left };
-    let plans = [
-        ("turn in place by 0.5 rad", FootstepPlan::turn_in_place(GroundPose::default(), 0.5, &limits)),
-        ("arc of radius 1 m and angle 0.3 rad", FootstepPlan::arc(GroundPose::default(), 1.0, 0.3, &limits)),
-    ];
-    for (what, plan) in plans {
-        let plan = plan.expect("the generator makes the plan");
-        let lengths: Vec<f64> = plan.relative_steps().iter().map(|s| s.length).collect();
-        let built = WalkProblem::builder(case1_robot().clone(), plan, case1_template()).build();
-        assert!(built.is_ok(), "{what} (relative lengths {lengths:?}): {}", built.unwrap_err());
-    }
+    let turn = FootstepPlan::turn_in_place(GroundPose::default(), 0.5, &limits).unwrap();
+    let back = turn.relative_steps().iter().map(|s| s.length).fold(f64::INFINITY, f64::min);
+    assert!(back < -0.01, "the turn's feet do not step back ({back} m): not the case this test is about");
+    let worst = Worst::default();
+    walks_from_rest_to_rest(turn, "turn in place by 0.5 rad", &worst, &mut romeo_rooted()).unwrap();
+    let arc = FootstepPlan::arc(GroundPose::default(), 1.0, 0.3, &limits).unwrap();
+    let lengths: Vec<f64> = arc.relative_steps().iter().map(|s| s.length).collect();
+    let built = WalkProblem::builder(case1_robot().clone(), arc, case1_template()).build();
+    assert!(built.is_ok(), "arc (relative lengths {lengths:?}): {}", built.unwrap_err());
 }
 
 // ---------------------------------------------------------------------------------------
