@@ -4,7 +4,7 @@
 //! sole stands in every phase), and the 3D LIP's equation on a robot whose essential model is
 //! the LIP.
 //!
-//! Run with `cargo test -p egait-gait --release --test walk` (about 15 s on one core).
+//! Run with `cargo test -p egait-gait --release --test walk` (about 6 s on one core).
 
 mod common;
 
@@ -194,10 +194,6 @@ fn cop_excess_times_fz(w: &Wrench) -> f64 {
     [cop_x_fz - 0.13 * fz, -0.04 * fz - cop_x_fz, cop_y_fz.abs() - 0.0337 * fz]
         .into_iter()
         .fold(f64::MIN, f64::max)
-}
-
-fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
-    abs_err(a, b)
 }
 
 // ---------------------------------------------------------------------------------------
@@ -483,7 +479,7 @@ fn q_is_continuous_across_every_phase_change() {
             boundaries += 1;
             assert_eq!(b.step, a.step + 1, "phases out of order at t = {}", a.t);
             assert!((a.t - b.t).abs() < 1e-12, "a boundary at t = {} and {}", a.t, b.t);
-            worst = worst.max(max_abs_diff(&a.q, &b.q));
+            worst = worst.max(abs_err(&a.q, &b.q));
         }
     }
     println!("{boundaries} phase changes, q jumps by at most {worst:.2e} rad");
