@@ -122,8 +122,10 @@ struct ExpectedPhase {
     soles: [GroundPose; 2],
 }
 
-/// The phases of a walk on `plan` whose every double support lasts longer than 0.
-fn expected_phases(plan: &FootstepPlan) -> Vec<ExpectedPhase> {
+/// The phases of a walk on `plan`, with double supports of a positive duration between the
+/// steps (`between`) or the instantaneous exchange (none); the double supports at both ends
+/// always.
+fn expected_phases(plan: &FootstepPlan, between: bool) -> Vec<ExpectedPhase> {
     let steps = plan.steps();
     let mut soles = plan.start();
     let mut phases = vec![ExpectedPhase { double: true, rooted: steps[0].foot.other(), soles }];
@@ -132,6 +134,7 @@ fn expected_phases(plan: &FootstepPlan) -> Vec<ExpectedPhase> {
         phases.push(ExpectedPhase { double: false, rooted: stance, soles });
         soles[slot(step.foot)] = step.pose;
         let rooted = match steps.get(k + 1) {
+            Some(_) if !between => continue,
             Some(next) => next.foot.other(),
             None => stance,
         };
@@ -260,6 +263,43 @@ fn phase_of<'a>(phases: &'a [ExpectedPhase], s: &Sample) -> &'a ExpectedPhase {
 // Shared checks
 // ---------------------------------------------------------------------------------------
 
+/// The first sample labelled otherwise than DESIGN says for `phases` (its support, the sole
+/// it is rooted at, and where the plan puts that sole), if any.
+fn mislabelled(phases: &[ExpectedPhase], gait: &GaitResult) -> Option<String> {
+    gait.samples.iter().find_map(|s| {
+        let Some(phase) = phases.get(s.step) else {
+            return Some(format!("sample at t = {} is in phase {} of {}", s.t, s.step, phases.len()));
+        };
+        let support = if phase.double { Support::Double } else { Support::Single };
+        let sole = phase.soles[slot(phase.rooted)];
+        let d = (s.sole.x - sole.x).abs().max((s.sole.y - sole.y).abs()).max((s.sole.yaw - sole.yaw).abs());
+        ((s.support, s.stance) != (support, phase.rooted) || d >= 1e-12).then(|| {
+            format!(
+                "sample at t = {} (phase {}): {:?} on {:?} at {:?}; DESIGN: {support:?} on {:?} at {sole:?}",
+                s.t, s.step, s.support, s.stance, s.sole, phase.rooted
+            )
+        })
+    })
+}
+
+/// The phase changes (each phase is sampled at both ends: two samples at the same time, maybe
+/// rooted at different soles) and the largest jump of q across one. Panics on phases out of
+/// order or a boundary whose two samples are not at one time.
+fn q_jumps(gait: &GaitResult) -> (usize, f64) {
+    let mut boundaries = 0;
+    let mut worst = 0.0_f64;
+    for pair in gait.samples.windows(2) {
+        let (a, b) = (&pair[0], &pair[1]);
+        if a.step != b.step {
+            boundaries += 1;
+            assert_eq!(b.step, a.step + 1, "phases out of order at t = {}", a.t);
+            assert!((a.t - b.t).abs() < 1e-12, "a boundary at t = {} and {}", a.t, b.t);
+            worst = worst.max(abs_err(&a.q, &b.q));
+        }
+    }
+    (boundaries, worst)
+}
+
 /// What the rest checks measured at the two ends.
 struct RestErrors {
     velocity: f64,
@@ -364,7 +404,7 @@ fn an_independent_newton_euler_puts_the_zmp_on_the_desired_path_at_every_sample(
 #[test]
 fn in_double_support_the_feet_share_the_total_wrench_within_their_contacts() {
     let (plan, problem, gait) = short_walk();
-    let phases = expected_phases(plan);
+    let phases = expected_phases(plan, true);
     let mu = problem.contact().friction;
     let mut rooted = romeo_rooted();
     let (mut sum_err, mut cop_excess, mut fz_min, mut friction_excess, mut air) =
@@ -443,7 +483,7 @@ fn the_load_passes_continuously_from_foot_to_foot() {
 #[test]
 fn the_torques_are_newton_euler_with_both_feet_wrenches() {
     let (plan, _, gait) = short_walk();
-    let phases = expected_phases(plan);
+    let phases = expected_phases(plan, true);
     let mut rooted = romeo_rooted();
     let (mut single, mut double) = (0.0_f64, 0.0_f64);
     for s in &gait.samples {
@@ -471,19 +511,9 @@ fn the_torques_are_newton_euler_with_both_feet_wrenches() {
 #[test]
 fn q_is_continuous_across_every_phase_change() {
     let (plan, _, gait) = short_walk();
-    let mut boundaries = 0;
-    let mut worst = 0.0_f64;
-    for pair in gait.samples.windows(2) {
-        let (a, b) = (&pair[0], &pair[1]);
-        if a.step != b.step {
-            boundaries += 1;
-            assert_eq!(b.step, a.step + 1, "phases out of order at t = {}", a.t);
-            assert!((a.t - b.t).abs() < 1e-12, "a boundary at t = {} and {}", a.t, b.t);
-            worst = worst.max(abs_err(&a.q, &b.q));
-        }
-    }
+    let (boundaries, worst) = q_jumps(gait);
     println!("{boundaries} phase changes, q jumps by at most {worst:.2e} rad");
-    assert_eq!(boundaries, expected_phases(plan).len() - 1);
+    assert_eq!(boundaries, expected_phases(plan, true).len() - 1);
     assert!(worst <= CONTINUITY_TOL, "q jumps by {worst:e} rad at a phase change");
 }
 
@@ -494,21 +524,11 @@ fn q_is_continuous_across_every_phase_change() {
 #[test]
 fn every_sample_is_rooted_where_design_says() {
     let (plan, problem, gait) = short_walk();
-    let phases = expected_phases(plan);
+    let phases = expected_phases(plan, true);
     assert_eq!(problem.phases().len(), phases.len());
-    for s in &gait.samples {
-        let phase = phase_of(&phases, s);
-        let support = if phase.double { Support::Double } else { Support::Single };
-        assert_eq!(
-            (s.support, s.stance),
-            (support, phase.rooted),
-            "sample at t = {} (phase {})",
-            s.t,
-            s.step
-        );
-        let sole = phase.soles[slot(phase.rooted)];
-        let d = (s.sole.x - sole.x).abs().max((s.sole.y - sole.y).abs()).max((s.sole.yaw - sole.yaw).abs());
-        assert!(d < 1e-12, "sample at t = {}: sole {:?}, the plan's {:?}", s.t, s.sole, sole);
+    assert_eq!(gait.samples.last().unwrap().step, phases.len() - 1);
+    if let Some(wrong) = mislabelled(&phases, gait) {
+        panic!("{wrong}");
     }
     for (p, (planned, expected)) in problem.phases().iter().zip(&phases).enumerate() {
         let double = planned.support == PhaseSupport::Double;
@@ -554,18 +574,20 @@ fn arc_plan_within_reach() -> impl Strategy<Value = (FootstepPlan, String)> {
     )
 }
 
-/// The checks of one random walk: it builds and converges, ends at rest (rest residual
-/// < 1e-8, the first and last samples still with the CoM above the rest points), and keeps
-/// the ZMP on the path to 1e-8 m at every sample, by the walk's own figure and by our own
-/// Newton-Euler.
+/// The checks of one walk on `plan` with double supports of `double_support` between the
+/// steps: it builds and converges, ends at rest (rest residual < 1e-8, the first and last
+/// samples still with the CoM above the rest points), keeps the ZMP on the path to 1e-8 m at
+/// every sample, by the walk's own figure and by our own Newton-Euler, labels every sample
+/// as DESIGN says and keeps q continuous across every phase change.
 fn walks_from_rest_to_rest(
     plan: FootstepPlan,
+    double_support: f64,
     what: &str,
     worst: &Worst,
     rooted: &mut SoleRooted,
 ) -> Result<(), TestCaseError> {
     let problem = WalkProblem::builder(case1_robot().clone(), plan.clone(), case1_template())
-        .double_support(0.2)
+        .double_support(double_support)
         .build()
         .map_err(|e| TestCaseError::fail(format!("{what}: not a walk problem: {e}")))?;
     let gait = generate_walk(&problem).map_err(|e| TestCaseError::fail(format!("{what}: {e}")))?;
@@ -576,6 +598,13 @@ fn walks_from_rest_to_rest(
     worst.check("CoM off the rest points [m]", rest.com_start.max(rest.com_end), 1e-8, what)?;
     worst.check("zmp_max_error [m]", gait.feasibility.zmp_max_error, ZMP_TOL, what)?;
     worst.check("independent ZMP error [m]", independent_zmp_error(&gait, rooted).0, ZMP_TOL, what)?;
+    let phases = expected_phases(&plan, double_support > 0.0);
+    if let Some(wrong) = mislabelled(&phases, &gait) {
+        return Err(TestCaseError::fail(format!("{what}: {wrong}")));
+    }
+    let (boundaries, jump) = q_jumps(&gait);
+    prop_assert_eq!(boundaries, phases.len() - 1, "{}: phase changes", what);
+    worst.check("q jump at a phase change [rad]", jump, CONTINUITY_TOL, what)?;
     worst.record("iterations", walk.iterations as f64);
     Ok(())
 }
@@ -586,7 +615,7 @@ fn walks_from_rest_to_rest(
 fn random_straight_plans_within_reach_walk_from_rest_to_rest() {
     let rooted = std::cell::RefCell::new(romeo_rooted());
     run_property("straight walks within reach", 4, straight_plan_within_reach(), |(plan, what), worst| {
-        walks_from_rest_to_rest(plan, &what, worst, &mut rooted.borrow_mut())
+        walks_from_rest_to_rest(plan, 0.2, &what, worst, &mut rooted.borrow_mut())
     });
 }
 
@@ -596,8 +625,21 @@ fn random_straight_plans_within_reach_walk_from_rest_to_rest() {
 fn random_arc_plans_within_reach_walk_from_rest_to_rest() {
     let rooted = std::cell::RefCell::new(romeo_rooted());
     run_property("arc walks within reach", 3, arc_plan_within_reach(), |(plan, what), worst| {
-        walks_from_rest_to_rest(plan, &what, worst, &mut rooted.borrow_mut())
+        walks_from_rest_to_rest(plan, 0.2, &what, worst, &mut rooted.borrow_mut())
     });
+}
+
+/// Proves a walk with the paper's instantaneous exchange between its steps (double supports
+/// of 0 s; DESIGN: no phase) walks from rest to rest as one with double supports does: one
+/// single support after the other on the plan's soles, only the double supports at both
+/// ends, the ZMP exact, q continuous (see [`walks_from_rest_to_rest`]).
+#[test]
+fn a_walk_with_instantaneous_exchanges_walks_from_rest_to_rest() {
+    let plan =
+        FootstepPlan::straight(GroundPose::default(), 0.45, &romeo_limits(0.15, Stance::Right)).unwrap();
+    assert_eq!(expected_phases(&plan, false).len(), 1 + plan.len() + 1);
+    let worst = Worst::default();
+    walks_from_rest_to_rest(plan, 0.0, "instantaneous exchanges", &worst, &mut romeo_rooted()).unwrap();
 }
 
 /// Proves the plans the generators make with steps going back or of length zero are walks:
@@ -612,7 +654,7 @@ fn generated_plans_with_backward_and_zero_steps_are_walks() {
     let back = turn.relative_steps().iter().map(|s| s.length).fold(f64::INFINITY, f64::min);
     assert!(back < -0.01, "the turn's feet do not step back ({back} m): not the case this test is about");
     let worst = Worst::default();
-    walks_from_rest_to_rest(turn, "turn in place by 0.5 rad", &worst, &mut romeo_rooted()).unwrap();
+    walks_from_rest_to_rest(turn, 0.2, "turn in place by 0.5 rad", &worst, &mut romeo_rooted()).unwrap();
     let arc = FootstepPlan::arc(GroundPose::default(), 1.0, 0.3, &limits).unwrap();
     let lengths: Vec<f64> = arc.relative_steps().iter().map(|s| s.length).collect();
     let built = WalkProblem::builder(case1_robot().clone(), arc, case1_template()).build();
