@@ -274,16 +274,16 @@ mod tests {
         let text = check(&specs_dir().join("romeo_walk.ron")).unwrap();
         for part in [
             "walk `romeo_walk` on romeo (the embedded ROMEO, 31 DoF), from standing to standing",
-            "template step: T 0.5 s, z0 0.65 m, hz 0.05 m, bump 0 m, landing 0 m/s, cycloid, ZMP fixed (0, 0)",
+            "template step: T 0.5 s, z0 0.65 m, hz 0.05 m, bump 0 m, landing 0 m/s, cycloid, ZMP path x (-0.02, 0.05), y (0.0, 0.0, 0.0)",
             "footsteps: 10, straight ahead 2.7 m; limits: steps of at most 0.3 m, soles 0.15 m apart",
             "  footstep 0: left sole to (0.300, 0.075, yaw 0.0000): 0.300 m ahead of the right sole, 0.150 m beside it",
             "  footstep 9: right sole to (2.700, -0.075, yaw 0.0000): 0.000 m ahead of the left sole",
-            "phases: 21, 8.800 s in all",
+            "phases: 21, 7.900 s in all",
             "  0: 0.000 -> 1.000 s (1 s): double support, from rest",
             "  1: 1.000 -> 1.500 s (0.5 s): single support on the right sole, footstep 0",
-            "  2: 1.500 -> 1.700 s (0.2 s): double support after footstep 0",
-            "  20: 7.800 -> 8.800 s (1 s): double support after footstep 9, to rest",
-            "output: the whole walk, 8821 samples at 0.001 s",
+            "  2: 1.500 -> 1.600 s (0.1 s): double support after footstep 0",
+            "  20: 6.900 -> 7.900 s (1 s): double support after footstep 9, to rest",
+            "output: the whole walk, 7921 samples at 0.001 s",
         ] {
             assert!(text.contains(part), "{part:?} missing from:\n{text}");
         }

@@ -245,7 +245,7 @@ fn explicit_footsteps_land_where_written_from_each_kind_of_start() {
 
 #[test]
 fn overrides_reach_their_footstep_and_no_other() {
-    let overrides = "        double_support: 0.25,\n        overrides: [\n            (footstep: 1, duration: 0.6, double_support: 0.4, com_height: 0.62, swing_height: 0.04),\n            (footstep: 3, swing: Polynomial, com_bump: 0.01, landing_velocity: -0.1, zmp: Fixed(0.01, 0.0), pelvis_end: (0.0, 0.05, 0.0), upper_body: [(\"TrunkYaw\", Ramp(0.0, 0.1))]),\n            (footstep: 4, double_support: 0.0),\n        ],\n";
+    let overrides = "        double_support: 0.25,\n        overrides: [\n            (footstep: 1, duration: 0.6, double_support: 0.4, com_height: 0.62, swing_height: 0.04),\n            (footstep: 3, double_support: 0.0, swing: Polynomial, com_bump: 0.01, landing_velocity: -0.1, zmp: Fixed(0.01, 0.0), pelvis_end: (0.0, 0.05, 0.0), upper_body: [(\"TrunkYaw\", Ramp(0.0, 0.1))]),\n            (footstep: 4, double_support: 0.0),\n        ],\n";
     let walk = walk_of(&walk_text("Straight(distance: 1.4)", overrides, ""));
     assert_eq!(walk.steps().len(), 6);
     let s = walk.steps();
@@ -267,12 +267,14 @@ fn overrides_reach_their_footstep_and_no_other() {
     assert_eq!(s[3].step.zmp, egait_gait::problem::DesiredZmp::Fixed { x: 0.01, y: 0.0 });
     assert_eq!(s[3].step.pelvis.pitch, 0.05);
     assert_eq!(s[3].step.upper_body.len(), 1);
-    assert_eq!((s[3].double_support, s[3].step.duration), (0.25, 0.5));
+    // Landing with a velocity needs the instantaneous exchange (a double support has both
+    // soles still).
+    assert_eq!((s[3].double_support, s[3].step.duration), (0.0, 0.5));
     assert_eq!(s[4].double_support, 0.0);
     // A zero double support is the instantaneous exchange: no phase.
     let phases = walk.phases();
-    assert_eq!(phases.len(), 2 * 6 + 1 - 1);
-    let total: f64 = 1.0 + 5.0 * 0.5 + 0.6 + 0.25 * 3.0 + 0.4 + 1.0;
+    assert_eq!(phases.len(), 2 * 6 + 1 - 2);
+    let total: f64 = 1.0 + 5.0 * 0.5 + 0.6 + 0.25 * 2.0 + 0.4 + 1.0;
     assert!((walk.duration() - total).abs() < 1e-12, "{}", walk.duration());
 }
 

@@ -65,8 +65,8 @@ pub fn output_estimate(spec: &GaitSpec, joints: usize, bodies: usize) -> OutputE
 /// let specs = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../specs");
 /// let (spec, urdf, _) = load_spec(&specs.join("romeo_walk.ron"))?;
 /// let SpecProblem::Walk(walk) = spec.to_run(&urdf)? else { panic!("a walk") };
-/// // 21 phases: 2 of 1 s, 10 of 0.5 s and 9 of 0.2 s at 1 ms, both ends of each.
-/// assert_eq!(walk_output_estimate(&walk).samples, 2 * 1001 + 10 * 501 + 9 * 201);
+/// // 21 phases: 2 of 1 s, 10 of 0.5 s and 9 of 0.1 s at 1 ms, both ends of each.
+/// assert_eq!(walk_output_estimate(&walk).samples, 2 * 1001 + 10 * 501 + 9 * 101);
 /// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 pub fn walk_output_estimate(walk: &WalkProblem) -> OutputEstimate {
