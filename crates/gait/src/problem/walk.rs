@@ -400,6 +400,22 @@ impl WalkProblemBuilder {
                 max: super::MAX_SEGMENTS,
             });
         }
+        // A single support's ZMP is the step's, exactly, and at the ends of a double support a
+        // lone foot carries the whole load: its key points must be inside the sole less the
+        // margin (steps are written for a right stance: the right sole's polygon).
+        let right_sole = crate::sampling::stance_polygon(&c.sole_polygon, Stance::Right);
+        for (i, s) in steps.iter().enumerate() {
+            for p in s.step.zmp.key_points() {
+                let inside = crate::polygon::depth_or_gap(&right_sole, p) - c.zmp_margin;
+                if inside < 0.0 {
+                    return Err(ProblemError::Number {
+                        field: format!("steps[{i}].zmp ({}, {})", p[0], p[1]),
+                        value: inside,
+                        rule: "must be inside the sole polygon less the margin (the value: how far inside, m)",
+                    });
+                }
+            }
+        }
         let problem = WalkProblem {
             robot: self.robot,
             footsteps: self.footsteps,
