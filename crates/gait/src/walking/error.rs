@@ -11,7 +11,8 @@ pub enum WalkSolveError {
     InfeasibleSeed(#[source] Box<Infeasible>),
     /// Neither from the LIP's walk nor by continuation in the step lengths.
     #[error(
-        "the walk did not converge from the LIP's walk ({direct}); by continuation in the step lengths it reached {reached:.3} of them"
+        "the walk did not converge from the LIP's walk ({}); by continuation in the step lengths it reached {reached:.3} of them",
+        chain(direct.as_ref())
     )]
     Continuation {
         /// The largest step-length scale solved (0: none).
@@ -47,4 +48,16 @@ pub enum WalkSolveError {
         /// The smallest residual reached.
         best_residual: f64,
     },
+}
+
+/// An error and its causes, joined.
+fn chain(error: &dyn std::error::Error) -> String {
+    let mut text = error.to_string();
+    let mut cause = error.source();
+    while let Some(e) = cause {
+        text.push_str(": ");
+        text.push_str(&e.to_string());
+        cause = e.source();
+    }
+    text
 }

@@ -381,34 +381,64 @@ impl<'a> WalkShooting<'a> {
     ) -> Result<Vec<EvaluatedPhase>, Infeasible> {
         let zmp = self.zmp_paths(unknowns);
         let n = self.phases.len();
-        if self.segment_warm.iter().any(Vec::is_empty) {
-            let mut evaluated: Vec<EvaluatedPhase> = Vec::with_capacity(n);
-            let mut end_warm = std::mem::take(&mut self.end_warm);
-            let result = (|| {
-                for p in 0..n {
-                    let previous = evaluated.last().map(|e| &e.def);
-                    let (e, blocks) = self.evaluate_phase(unknowns, p, previous, zmp[p], &mut end_warm[p])?;
-                    self.write_blocks(p, &blocks, out);
-                    evaluated.push(e);
-                }
-                Ok(())
-            })();
-            self.end_warm = end_warm;
-            self.write_held(unknowns, out);
-            return result.map(|()| evaluated);
-        }
+        // The phases' starts in turn, up to the first that cannot start (its failure is
+        // reported only if no phase before it fails in its segments).
         let mut starts: Vec<(EvaluatedStep, StanceStep)> = Vec::with_capacity(n);
         let mut end_warm = std::mem::take(&mut self.end_warm);
-        let started = (|| {
-            for p in 0..n {
-                let previous = starts.last().map(|s: &(EvaluatedStep, StanceStep)| &s.1);
-                let start = self.start_phase(unknowns, p, previous, zmp[p], &mut end_warm[p])?;
-                starts.push(start);
+        let mut start_failure = None;
+        for p in 0..n {
+            let previous = starts.last().map(|s: &(EvaluatedStep, StanceStep)| &s.1);
+            match self.start_phase(unknowns, p, previous, zmp[p], &mut end_warm[p]) {
+                Ok(start) => starts.push(start),
+                Err(e) => {
+                    start_failure = Some(e);
+                    break;
+                }
             }
-            Ok(())
-        })();
+        }
         self.end_warm = end_warm;
-        started?;
+        if self.segment_warm.iter().any(Vec::is_empty) || start_failure.is_some() {
+            // No warm starts kept yet (or a phase cannot start): each phase chains its own
+            // segments, the phases in parallel; the first failure in the phases' order is
+            // reported.
+            let this = &*self;
+            let phases: Vec<Result<Vec<IntegratedSegment>, Infeasible>> = starts
+                .par_iter()
+                .enumerate()
+                .map(|(p, (step, _))| {
+                    let mut warm = step.exchange.post.q.clone();
+                    (0..this.layout.segments(p))
+                        .map(|j| {
+                            let start = if j == 0 {
+                                step.plan.start
+                            } else {
+                                state_at(unknowns, this.layout.node(p, j))
+                            };
+                            let (sol, next) =
+                                this.integrate_segment(p, j, &step.model, &step.plan, start, &warm)?;
+                            let block = this.segment_residual(unknowns, p, j, &sol);
+                            Ok((sol, std::mem::replace(&mut warm, next), block))
+                        })
+                        .collect()
+                })
+                .collect();
+            let mut evaluated = Vec::with_capacity(n);
+            if let Some(e) = start_failure {
+                phases.into_iter().try_for_each(|segments| segments.map(drop))?;
+                return Err(e);
+            }
+            for (p, ((mut step, def), segments)) in starts.into_iter().zip(phases).enumerate() {
+                for (j, (sol, warm, block)) in segments?.into_iter().enumerate() {
+                    let row = self.layout.row(p, j);
+                    out[row..row + 4].copy_from_slice(&block);
+                    step.segment_warm_starts.push(warm);
+                    step.segments.push(sol);
+                }
+                evaluated.push(EvaluatedPhase { step, def });
+            }
+            self.write_held(unknowns, out);
+            return Ok(evaluated);
+        }
         let tasks: Vec<(usize, usize)> =
             (0..n).flat_map(|p| (0..self.layout.segments(p)).map(move |j| (p, j))).collect();
         let this = &*self;
@@ -443,13 +473,6 @@ impl<'a> WalkShooting<'a> {
         }
         self.write_held(unknowns, out);
         Ok(evaluated)
-    }
-
-    fn write_blocks(&self, p: usize, blocks: &[[f64; 4]], out: &mut [f64]) {
-        for (j, block) in blocks.iter().enumerate() {
-            let row = self.layout.row(p, j);
-            out[row..row + 4].copy_from_slice(block);
-        }
     }
 
     /// Keeps an accepted evaluation's segment warm starts.
@@ -606,6 +629,10 @@ impl<'a> WalkShooting<'a> {
         }
     }
 }
+
+/// An integrated segment: its solution, the IK configuration at its start, its residual
+/// block.
+type IntegratedSegment = (StepSolution, Vec<f64>, [f64; 4]);
 
 /// One finite-difference column of the Jacobian.
 #[derive(Clone, Copy, Debug)]
