@@ -41,16 +41,6 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         problem.phases().len(),
         problem.duration()
     );
-    let started = std::time::Instant::now();
-    let (solved, _) = egait_gait::walking::solve_walk(&problem)?;
-    println!(
-        "solve_walk: {:.3} s, {} iterations, {} Jacobians, continuation {:?}, history {:?}",
-        started.elapsed().as_secs_f64(),
-        solved.iterations,
-        solved.jacobians,
-        solved.continuation,
-        solved.residual_history
-    );
     let gait = egait_gait::run::generate_walk(&problem)?;
     let walk = gait.walk.as_ref().expect("a walk");
     let f = &gait.feasibility;
