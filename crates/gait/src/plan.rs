@@ -138,6 +138,17 @@ pub struct StepPlan {
     pub start: [f64; 4],
 }
 
+/// Whether [`plan_step`] of `next` depends on the CoM state just before its exchange (from
+/// `previous`) only through the start state it leaves: its trajectories start from the task
+/// coordinates after the exchange other than the CoM's, which do not move with the CoM state
+/// when every one of them ends `previous` at its target and at rest (no landing velocity) and
+/// the exchange keeps the velocities (no impact); and a time phase (a CoM phase starts its
+/// abscissa at the CoM state).
+pub(crate) fn plan_ignores_the_com(previous: &StanceStep, next: &StanceStep, impact: bool) -> bool {
+    let at_rest = previous.shape != SwingShape::Polynomial || previous.landing_velocity == 0.0;
+    !impact && at_rest && next.phase == Phase::Time
+}
+
 /// Builds the step's trajectories. `end_guess` is the CoM state expected at the end of the
 /// step: for virtual constraints its x is where the step ends and its xdot turns the landing
 /// velocity into a slope (eq. 55).

@@ -92,6 +92,9 @@ pub struct Orbit {
     pub iterations: usize,
     /// Residual history over both searches.
     pub history: Vec<f64>,
+    /// Right-hand-side evaluations of the essential model over the same searches as
+    /// `iterations`.
+    pub rhs_evaluations: usize,
     /// The lambdas of the converged continuation stages, in order (empty when the direct
     /// search from the LIP seed converged); the last is 1.
     pub continuation: Vec<f64>,
@@ -101,7 +104,8 @@ impl Orbit {
     /// The orbit of one search, its iterations and history taken from it.
     fn new(solved: Solved, defs: Vec<StanceStep>, method: SearchMethod) -> Orbit {
         let (iterations, history) = (solved.iterations, solved.residual_history.clone());
-        Orbit { solved, defs, method, iterations, history, continuation: Vec::new() }
+        let rhs_evaluations = solved.rhs_evaluations;
+        Orbit { solved, defs, method, iterations, history, rhs_evaluations, continuation: Vec::new() }
     }
 }
 
@@ -231,6 +235,7 @@ fn continuation(problem: &GaitProblem, budget: Budget, direct: &SearchError) -> 
     let mut seed = None;
     let mut schedule = LambdaSchedule::new();
     let (mut iterations, mut history, mut lambdas) = (0, Vec::new(), Vec::new());
+    let mut rhs_evaluations = 0;
     let mut last_failure: Option<SearchError> = None;
     loop {
         let lambda = schedule.current();
@@ -251,10 +256,17 @@ fn continuation(problem: &GaitProblem, budget: Budget, direct: &SearchError) -> 
         match find_orbit_from(&problem.with_refinements_scaled(lambda), seed.clone(), budget) {
             Ok(orbit) => {
                 iterations += orbit.iterations;
+                rhs_evaluations += orbit.rhs_evaluations;
                 history.extend(&orbit.history);
                 lambdas.push(lambda);
                 if schedule.converged().is_none() {
-                    return Ok(Orbit { iterations, history, continuation: lambdas, ..orbit });
+                    return Ok(Orbit {
+                        iterations,
+                        history,
+                        rhs_evaluations,
+                        continuation: lambdas,
+                        ..orbit
+                    });
                 }
                 seed = Some(orbit.solved.unknowns);
             }
@@ -330,6 +342,7 @@ pub fn find_orbit_from(
             let solved = two_step(Some(with_mirrored_step(&mirror.unknowns)))?;
             let mut orbit = Orbit::new(solved, vec![first, second], SearchMethod::MirrorThenTwoStep);
             orbit.iterations += mirror.iterations;
+            orbit.rhs_evaluations += mirror.rhs_evaluations;
             orbit.history.splice(0..0, mirror.residual_history.iter().copied());
             Ok(orbit)
         }

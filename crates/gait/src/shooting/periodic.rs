@@ -19,6 +19,7 @@ use egait_essential::ode::Options;
 use egait_essential::{EssentialModel, StepEnd, StepSolution, integrate_step};
 use egait_kinematics::{IkOptions, JointLimitPolicy, TaskData, joint_velocities};
 use faer::Mat;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// How the cycle closes onto itself: which step comes before its first.
 #[derive(Clone, Debug)]
@@ -51,6 +52,9 @@ pub(crate) struct PeriodicShooting<'a> {
     segment_warm_starts: Vec<Vec<Vec<f64>>>,
     /// When [`PeriodicShooting::solve`] must give up.
     budget: Budget,
+    /// Right-hand-side evaluations of every segment integrated so far (residuals and
+    /// Jacobian columns alike; atomic so that columns may run in parallel).
+    rhs_evaluations: AtomicUsize,
 }
 
 impl<'a> PeriodicShooting<'a> {
@@ -93,6 +97,7 @@ impl<'a> PeriodicShooting<'a> {
             end_warm_starts,
             segment_warm_starts,
             budget: Budget::unlimited(),
+            rhs_evaluations: AtomicUsize::new(0),
         }
     }
 
@@ -109,13 +114,13 @@ impl<'a> PeriodicShooting<'a> {
 
     /// The previous step of step k and its end state, in its own Sigma0.
     fn previous(&self, unknowns: &[f64], k: usize) -> (&StanceStep, [f64; 4]) {
-        match &self.closure {
-            CycleClosure::Mirror(mirrored) => (mirrored, mirror_state(self.layout.end_state(unknowns, k))),
+        let end = match &self.closure {
+            CycleClosure::Mirror(_) => mirror_state(self.layout.end_state(unknowns, k)),
             CycleClosure::Sequence => {
-                let p = (k + self.steps.len() - 1) % self.steps.len();
-                (&self.steps[p], self.layout.end_state(unknowns, p))
+                self.layout.end_state(unknowns, (k + self.steps.len() - 1) % self.steps.len())
             }
-        }
+        };
+        (self.previous_def(k), end)
     }
 
     /// Node times of step k: `t_j = j T / K`.
@@ -123,23 +128,35 @@ impl<'a> PeriodicShooting<'a> {
         self.steps[k].duration * j as f64 / self.layout.segments() as f64
     }
 
-    /// Exchange into step k and plan it.
+    /// Exchange into step k and plan it (the IK before the exchange from, and into, the
+    /// step's kept warm start).
     pub(crate) fn start_step(&mut self, unknowns: &[f64], k: usize) -> Result<StepStart, Infeasible> {
-        let (prev_def, prev_end) = {
-            let (d, e) = self.previous(unknowns, k);
-            (d.clone(), e)
-        };
+        let mut warm = std::mem::take(&mut self.end_warm_starts[k]);
+        let start = self.start_step_from(unknowns, k, &mut warm);
+        self.end_warm_starts[k] = warm;
+        start
+    }
+
+    /// Exchange into step k and plan it, the IK before the exchange from `end_warm` (which
+    /// takes its solution when the exchange's joint state is found).
+    fn start_step_from(
+        &self,
+        unknowns: &[f64],
+        k: usize,
+        end_warm: &mut [f64],
+    ) -> Result<StepStart, Infeasible> {
+        let (prev_def, prev_end) = self.previous(unknowns, k);
         let prev = self.robot.stance(prev_def.stance);
         let this = self.robot.stance(self.steps[k].stance);
         let (xi, xi_dot) = prev_def.end_task_state(&prev.task, prev_end);
         let mut tdata = TaskData::new(&prev.task);
-        let mut q = self.end_warm_starts[k].clone();
+        let mut q = end_warm.to_vec();
         solve_with_continuation(&prev.task, &mut tdata, &xi, &mut q, &self.ik)
             .map_err(|source| Infeasible::EndConfiguration { step: k, source: Box::new(source) })?;
         let mut qd = vec![0.0; q.len()];
         joint_velocities(&prev.task, &mut tdata, &xi_dot, &mut qd)
             .map_err(|source| Infeasible::EndVelocity { step: k, source })?;
-        self.end_warm_starts[k].copy_from_slice(&q);
+        end_warm.copy_from_slice(&q);
         let ex = exchange(prev, this, &q, &qd, self.impact)
             .map_err(|source| Infeasible::Exchange { step: k, source })?;
         let plan = plan_step(&self.steps[k], &this.task, &ex.post, self.layout.end_state(unknowns, k))
@@ -147,6 +164,14 @@ impl<'a> PeriodicShooting<'a> {
         let model = EssentialModel::new(this.task.clone(), plan.desired.clone(), plan.zmp.clone())
             .map_err(|source| Infeasible::Model { step: k, source: Box::new(source) })?;
         Ok(StepStart { exchange: ex, plan, model, q_before: q, qd_before: qd })
+    }
+
+    /// The definition of the step before step k (for a mirror cycle, the mirrored step).
+    fn previous_def(&self, k: usize) -> &StanceStep {
+        match &self.closure {
+            CycleClosure::Mirror(mirrored) => mirrored,
+            CycleClosure::Sequence => &self.steps[(k + self.steps.len() - 1) % self.steps.len()],
+        }
     }
 
     /// Integrates segment j of an evaluated step from `start` with IK warm start `warm`;
@@ -169,6 +194,7 @@ impl<'a> PeriodicShooting<'a> {
         };
         let sol = integrate_step(model, &mut data, &plan.external, t0, start, end, &self.ode)
             .map_err(|source| Infeasible::Integration { step: k, segment: j, source: Box::new(source) })?;
+        self.rhs_evaluations.fetch_add(sol.solution.stats().rhs_evaluations, Ordering::Relaxed);
         if let (true, StepEnd::ComX { x_end, .. }) = (last, plan.end)
             && !sol.reached_end
         {
@@ -193,14 +219,31 @@ impl<'a> PeriodicShooting<'a> {
         }
     }
 
-    /// Evaluates step k completely; writes its residual blocks into `residual`.
+    /// Evaluates step k completely (the IK before its exchange from, and into, the step's
+    /// kept warm start); writes its residual blocks into `residual`.
     pub(crate) fn evaluate_step(
         &mut self,
         unknowns: &[f64],
         k: usize,
         residual: &mut [f64],
     ) -> Result<EvaluatedStep, Infeasible> {
-        let StepStart { exchange, plan, model, q_before, qd_before } = self.start_step(unknowns, k)?;
+        let mut warm = std::mem::take(&mut self.end_warm_starts[k]);
+        let evaluated = self.evaluate_step_from(unknowns, k, &mut warm, residual);
+        self.end_warm_starts[k] = warm;
+        evaluated
+    }
+
+    /// Evaluates step k completely, the IK before its exchange from `end_warm`
+    /// ([`PeriodicShooting::start_step_from`]); writes its residual blocks into `residual`.
+    fn evaluate_step_from(
+        &self,
+        unknowns: &[f64],
+        k: usize,
+        end_warm: &mut [f64],
+        residual: &mut [f64],
+    ) -> Result<EvaluatedStep, Infeasible> {
+        let StepStart { exchange, plan, model, q_before, qd_before } =
+            self.start_step_from(unknowns, k, end_warm)?;
         let n_segments = self.layout.segments();
         let mut segments = Vec::with_capacity(n_segments);
         let mut segment_warm_starts = Vec::with_capacity(n_segments);
@@ -246,7 +289,10 @@ impl<'a> PeriodicShooting<'a> {
     ) -> Result<Solved, SearchError> {
         let options = NewtonOptions { tolerance, max_iterations, budget: self.budget };
         match newton::solve(self, seed, &options) {
-            Ok(solution) => Ok(Solved::from(solution)),
+            Ok(solution) => {
+                let rhs_evaluations = self.rhs_evaluations.load(Ordering::Relaxed);
+                Ok(Solved { rhs_evaluations, ..Solved::from(solution) })
+            }
             Err(NewtonFailure::InfeasibleSeed(e)) => Err(SearchError::InfeasibleSeed(Box::new(e))),
             Err(NewtonFailure::OutOfTime { best_residual }) => Err(SearchError::OutOfTime {
                 budget: self.budget.seconds(),
@@ -329,6 +375,9 @@ pub struct Solved {
     pub residual: f64,
     /// Residual after each iteration (the first is the seed's).
     pub residual_history: Vec<f64>,
+    /// Right-hand-side evaluations of the essential model over the whole solve (the cost
+    /// of the search: every residual and Jacobian column integrates segments).
+    pub rhs_evaluations: usize,
 }
 
 impl From<NewtonSolution<Vec<EvaluatedStep>>> for Solved {
@@ -339,6 +388,7 @@ impl From<NewtonSolution<Vec<EvaluatedStep>>> for Solved {
             iterations: s.iterations,
             residual: s.residual,
             residual_history: s.residual_history,
+            rhs_evaluations: 0,
         }
     }
 }
