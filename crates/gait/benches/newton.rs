@@ -34,7 +34,7 @@ use newton::NewtonOptions;
 use pendulum_chain::PendulumChain;
 
 fn options() -> NewtonOptions {
-    NewtonOptions { tolerance: 1e-12, max_iterations: 30, budget: Budget::unlimited() }
+    NewtonOptions { tolerance: 1e-12, max_iterations: 30, budget: Budget::unlimited(), chord: false }
 }
 
 fn benches(c: &mut Criterion) {

@@ -11,7 +11,7 @@
 
 use super::budget::Budget;
 use faer::Mat;
-use faer::linalg::solvers::Solve;
+use faer::linalg::solvers::{PartialPivLu, Solve};
 
 /// Trial points per iteration: the full Newton step, then halved up to 7 times.
 const TRIALS_PER_ITERATION: usize = 8;
@@ -19,6 +19,9 @@ const TRIALS_PER_ITERATION: usize = 8;
 const STALL_ITERATIONS: usize = 3;
 /// ... that is, each leaving more than this fraction of the previous residual (a gain < 10%).
 const STALL_RATIO: f64 = 0.9;
+/// The chord method ([`NewtonOptions::chord`]) keeps a Jacobian while each full step it gives
+/// leaves at most this fraction of the residual before it (divides it by 10 or more).
+const CHORD_CONTRACTION: f64 = 0.1;
 
 /// The forward-difference step for an unknown of value `u`: relative to `|u|`, absolute
 /// (1e-7) below 1, so that small unknowns are not perturbed in their rounding noise.
@@ -106,10 +109,18 @@ pub(crate) fn forward_difference_jacobian<R: Residual + ?Sized>(
 pub(crate) struct NewtonOptions {
     /// Converged when the residual's max norm is at most this.
     pub(crate) tolerance: f64,
-    /// At most this many iterations (Jacobians).
+    /// At most this many iterations (Jacobians, and the chord method's steps).
     pub(crate) max_iterations: usize,
     /// Checked between iterations, trial points and (by the Jacobian) its columns.
     pub(crate) budget: Budget,
+    /// The chord method: keep the Jacobian's factorization while each of its full steps
+    /// divides the residual by 10 or more ([`CHORD_CONTRACTION`]), and build it again at the
+    /// current point otherwise. Near the root a Jacobian then serves several steps, each one
+    /// residual, where Newton's method pays a Jacobian (many residuals) per step; the
+    /// convergence is linear, but at 10x or better per step. A kept Jacobian's step gets one
+    /// trial (no halving): if it does not lower the residual, the Jacobian is built again at
+    /// the same point. Where the [`StepSolver`] keeps no factorization, this changes nothing.
+    pub(crate) chord: bool,
 }
 
 /// A converged solve.
@@ -163,10 +174,10 @@ fn max_norm(r: &[f64]) -> f64 {
     r.iter().fold(0.0_f64, |m, v| m.max(v.abs()))
 }
 
-/// The Newton step `-J^-1 F` (dense LU with partial pivoting).
-fn newton_step(jac: &Mat<f64>, residual: &[f64]) -> Vec<f64> {
+/// The Newton step `-J^-1 F` from `J`'s dense LU with partial pivoting.
+fn newton_step(lu: &PartialPivLu<f64>, residual: &[f64]) -> Vec<f64> {
     let rhs = Mat::<f64>::from_fn(residual.len(), 1, |i, _| -residual[i]);
-    let delta = jac.partial_piv_lu().solve(&rhs);
+    let delta = lu.solve(&rhs);
     (0..residual.len()).map(|i| delta[(i, 0)]).collect()
 }
 
@@ -189,7 +200,7 @@ pub(crate) fn solve<R: Residual>(
     seed: Vec<f64>,
     options: &NewtonOptions,
 ) -> Result<NewtonSolution<R::Evaluation>, NewtonFailure<R::Error>> {
-    solve_with(problem, seed, options, &mut DenseStep)
+    solve_with(problem, seed, options, &mut DenseStep::default())
 }
 
 /// How an iteration gets its Newton step `-J^-1 F` at the current point: the Jacobian's
@@ -205,10 +216,20 @@ pub(crate) trait StepSolver<R: Residual + ?Sized> {
         evaluation: &R::Evaluation,
         budget: &Budget,
     ) -> Result<Option<Vec<f64>>, Interrupt<R::Error>>;
+
+    /// The step `-J^-1 residual` with the Jacobian of the last [`StepSolver::step`] (the
+    /// chord method), or `None` when the solver keeps no factorization.
+    fn kept_step(&self, _residual: &[f64]) -> Option<Vec<f64>> {
+        None
+    }
 }
 
-/// The dense path: [`Residual::jacobian`] into a dense matrix, then [`newton_step`].
-struct DenseStep;
+/// The dense path: [`Residual::jacobian`] into a dense matrix, its LU kept for
+/// [`StepSolver::kept_step`], then [`newton_step`].
+#[derive(Default)]
+struct DenseStep {
+    lu: Option<PartialPivLu<f64>>,
+}
 
 impl<R: Residual + ?Sized> StepSolver<R> for DenseStep {
     fn step(
@@ -222,7 +243,12 @@ impl<R: Residual + ?Sized> StepSolver<R> for DenseStep {
         let n = residual.len();
         let mut jac = Mat::<f64>::zeros(n, n);
         problem.jacobian(unknowns, residual, evaluation, budget, &mut jac)?;
-        Ok(Some(newton_step(&jac, residual)))
+        let lu = self.lu.insert(jac.partial_piv_lu());
+        Ok(Some(newton_step(lu, residual)))
+    }
+
+    fn kept_step(&self, residual: &[f64]) -> Option<Vec<f64>> {
+        self.lu.as_ref().map(|lu| newton_step(lu, residual))
     }
 }
 
@@ -245,13 +271,15 @@ pub(crate) fn solve_with<R: Residual, S: StepSolver<R>>(
         best_residual: history.iter().copied().fold(f64::INFINITY, f64::min),
     };
     let mut trial_residual = vec![0.0; n];
-    for iteration in 0..options.max_iterations {
+    // Whether the last Jacobian's full step contracted the residual enough to be used again.
+    let mut keep_jacobian = false;
+    for _ in 0..options.max_iterations {
         if max_norm(&residual) <= options.tolerance {
             let residual = max_norm(&residual);
             return Ok(NewtonSolution {
                 unknowns,
                 evaluation,
-                iterations: iteration,
+                iterations: history.len() - 1,
                 residual,
                 residual_history: history,
             });
@@ -259,7 +287,12 @@ pub(crate) fn solve_with<R: Residual, S: StepSolver<R>>(
         if budget.is_spent() {
             return Err(out_of_time(&history));
         }
-        let step = match stepper.step(problem, &unknowns, &residual, &evaluation, budget) {
+        let kept = if options.chord && keep_jacobian { stepper.kept_step(&residual) } else { None };
+        let fresh = kept.is_none();
+        let step = match kept
+            .map(|s| Ok(Some(s)))
+            .unwrap_or_else(|| stepper.step(problem, &unknowns, &residual, &evaluation, budget))
+        {
             Ok(Some(step)) => step,
             // The Jacobian cannot be factorized (the sparse path only): no step to try.
             Ok(None) => break,
@@ -269,6 +302,7 @@ pub(crate) fn solve_with<R: Residual, S: StepSolver<R>>(
                 break;
             }
         };
+        let before = max_norm(&residual);
         let mut lambda = 1.0;
         let mut accepted = false;
         for _ in 0..TRIALS_PER_ITERATION {
@@ -292,7 +326,15 @@ pub(crate) fn solve_with<R: Residual, S: StepSolver<R>>(
                 Ok(_) => {}
                 Err(e) => last_failure = Some(e),
             }
+            if !fresh {
+                break;
+            }
             lambda *= 0.5;
+        }
+        keep_jacobian = accepted && lambda == 1.0 && max_norm(&residual) <= CHORD_CONTRACTION * before;
+        if !accepted && !fresh {
+            // The kept Jacobian's step failed: no iteration, the Jacobian built again here.
+            continue;
         }
         history.push(max_norm(&residual));
         if !accepted || stalled(&history) {
@@ -376,7 +418,7 @@ mod tests {
     }
 
     fn options(tolerance: f64, max_iterations: usize) -> NewtonOptions {
-        NewtonOptions { tolerance, max_iterations, budget: Budget::unlimited() }
+        NewtonOptions { tolerance, max_iterations, budget: Budget::unlimited(), chord: false }
     }
 
     /// Rosenbrock's function as a system: `F = (10 (y - x^2), 1 - x)`, root (1, 1).
@@ -440,6 +482,35 @@ mod tests {
         // The seed, one trial per iteration, and (by differences) two columns per Jacobian.
         assert_eq!(exact.evaluations, 1 + by_exact.iterations);
         assert_eq!(fd.evaluations, 1 + 3 * by_fd.iterations);
+    }
+
+    /// A mildly nonlinear ring of six unknowns: `F_i = u_i + 0.02 u_i^3 + 0.05 u_{i+1} - 1`.
+    fn ring(u: &[f64], out: &mut [f64]) -> Result<(), OutsideDomain> {
+        for i in 0..u.len() {
+            out[i] = u[i] + 0.02 * u[i].powi(3) + 0.05 * u[(i + 1) % u.len()] - 1.0;
+        }
+        Ok(())
+    }
+
+    #[test]
+    fn the_chord_method_keeps_a_jacobian_that_contracts_fast() {
+        // Newton pays a Jacobian (six residuals) per iteration; the chord method keeps the
+        // seed's, whose steps divide the residual by more than 10, and reaches the same root.
+        let mut newton = system(6, ring);
+        let by_newton = solve(&mut newton, vec![0.0; 6], &options(1e-13, 20)).unwrap();
+        let mut chord = system(6, ring);
+        let chord_options = NewtonOptions { chord: true, ..options(1e-13, 20) };
+        let by_chord = solve(&mut chord, vec![0.0; 6], &chord_options).unwrap();
+        for (a, b) in by_chord.unknowns.iter().zip(&by_newton.unknowns) {
+            assert!((a - b).abs() < 1e-12, "{a} against {b}");
+        }
+        let history = &by_chord.residual_history;
+        assert!(history.windows(2).all(|w| w[1] <= CHORD_CONTRACTION * w[0]), "{history:?}");
+        // Newton: the seed, then per iteration six columns and one trial. The chord method:
+        // the seed, one Jacobian, then one trial per iteration.
+        assert_eq!(newton.evaluations, 1 + 7 * by_newton.iterations);
+        assert_eq!(chord.evaluations, 1 + 6 + by_chord.iterations);
+        assert!(chord.evaluations < newton.evaluations, "{} >= {}", chord.evaluations, newton.evaluations);
     }
 
     #[test]

@@ -280,14 +280,16 @@ impl<'a> PeriodicShooting<'a> {
 
     /// Newton's method ([`newton::solve`]) from `seed` to `tolerance` (max norm) in at most
     /// `max_iterations`, within the cycle's [`Budget`] ([`SearchError::OutOfTime`] with the
-    /// best residual reached).
+    /// best residual reached). The chord method ([`NewtonOptions::chord`]): a Jacobian costs
+    /// one segment per unknown, a step one residual (every segment); from the LIP seed of Case
+    /// I the first Jacobian serves the whole search.
     pub(crate) fn solve(
         &mut self,
         seed: Vec<f64>,
         tolerance: f64,
         max_iterations: usize,
     ) -> Result<Solved, SearchError> {
-        let options = NewtonOptions { tolerance, max_iterations, budget: self.budget };
+        let options = NewtonOptions { tolerance, max_iterations, budget: self.budget, chord: true };
         match newton::solve(self, seed, &options) {
             Ok(solution) => {
                 let rhs_evaluations = self.rhs_evaluations.load(Ordering::Relaxed);

@@ -263,7 +263,7 @@ mod tests {
     use super::*;
 
     fn options(tolerance: f64) -> NewtonOptions {
-        NewtonOptions { tolerance, max_iterations: 30, budget: Budget::unlimited() }
+        NewtonOptions { tolerance, max_iterations: 30, budget: Budget::unlimited(), chord: false }
     }
 
     /// Whether `groups` partition the columns `0..n` and no two columns of a group share a
