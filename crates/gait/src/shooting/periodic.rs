@@ -3,6 +3,7 @@
 //! caches, and the continuity and periodicity residuals (see the module [`super`]).
 
 mod jacobian;
+mod segments;
 
 use super::budget::Budget;
 use super::error::{Infeasible, SearchError};
@@ -242,40 +243,9 @@ impl<'a> PeriodicShooting<'a> {
         end_warm: &mut [f64],
         residual: &mut [f64],
     ) -> Result<EvaluatedStep, Infeasible> {
-        let StepStart { exchange, plan, model, q_before, qd_before } =
-            self.start_step_from(unknowns, k, end_warm)?;
-        let n_segments = self.layout.segments();
-        let mut segments = Vec::with_capacity(n_segments);
-        let mut segment_warm_starts = Vec::with_capacity(n_segments);
-        let mut warm = exchange.post.q.clone();
-        for j in 0..n_segments {
-            let start = if j == 0 { plan.start } else { self.layout.node_state(unknowns, k, j) };
-            // Prefer the stored warm start of this segment when the chain's is far off.
-            let (sol, next) = match self.integrate_segment(k, j, &model, &plan, start, &warm) {
-                Ok(x) => x,
-                Err(e) => match self.segment_warm_starts[k].get(j) {
-                    Some(w) if j > 0 => {
-                        self.integrate_segment(k, j, &model, &plan, start, w).map_err(|_| e)?
-                    }
-                    _ => return Err(e),
-                },
-            };
-            residual[self.layout.block(k, j)].copy_from_slice(&self.segment_residual(unknowns, k, j, &sol));
-            segment_warm_starts.push(warm);
-            warm = next;
-            segments.push(sol);
-        }
-        let duration = segments.last().map_or(0.0, |s: &StepSolution| s.t_end());
-        Ok(EvaluatedStep {
-            exchange,
-            plan,
-            model,
-            segments,
-            segment_warm_starts,
-            q_before,
-            qd_before,
-            duration,
-        })
+        let start = self.start_step_from(unknowns, k, end_warm)?;
+        let mut evaluated = self.integrate_started(unknowns, vec![(k, start)], residual)?;
+        Ok(evaluated.pop().expect("one step started, one evaluated"))
     }
 
     /// Newton's method ([`newton::solve`]) from `seed` to `tolerance` (max norm) in at most
@@ -340,8 +310,27 @@ impl Residual for PeriodicShooting<'_> {
     }
 
     /// Every step evaluated in turn (its exchange, plan and segments).
+    /// Every step evaluated: started in turn (each exchange's IK from its kept warm start),
+    /// then their segments integrated ([`PeriodicShooting::integrate_started`]). A step that
+    /// cannot start ends the evaluation, unless a segment of a step before it fails: that is
+    /// the error then, as when the steps are evaluated one after the other.
     fn residual(&mut self, unknowns: &[f64], out: &mut [f64]) -> Result<Vec<EvaluatedStep>, Infeasible> {
-        (0..self.steps.len()).map(|k| self.evaluate_step(unknowns, k, out)).collect()
+        let mut starts = Vec::with_capacity(self.steps.len());
+        let mut failed_start = None;
+        for k in 0..self.steps.len() {
+            match self.start_step(unknowns, k) {
+                Ok(start) => starts.push((k, start)),
+                Err(e) => {
+                    failed_start = Some(e);
+                    break;
+                }
+            }
+        }
+        let evaluated = self.integrate_started(unknowns, starts, out)?;
+        match failed_start {
+            Some(e) => Err(e),
+            None => Ok(evaluated),
+        }
     }
 
     /// Keeps the accepted point's segment warm starts for the next evaluations.
