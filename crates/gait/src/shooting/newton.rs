@@ -113,13 +113,15 @@ pub(crate) struct NewtonOptions {
     pub(crate) max_iterations: usize,
     /// Checked between iterations, trial points and (by the Jacobian) its columns.
     pub(crate) budget: Budget,
-    /// The chord method: keep the Jacobian's factorization while each of its full steps
-    /// divides the residual by 10 or more ([`CHORD_CONTRACTION`]), and build it again at the
-    /// current point otherwise. Near the root a Jacobian then serves several steps, each one
-    /// residual, where Newton's method pays a Jacobian (many residuals) per step; the
-    /// convergence is linear, but at 10x or better per step. A kept Jacobian's step gets one
-    /// trial (no halving): if it does not lower the residual, the Jacobian is built again at
-    /// the same point. Where the [`StepSolver`] keeps no factorization, this changes nothing.
+    /// The chord method: keep the Jacobian while each of its full steps divides the residual
+    /// by 10 or more ([`CHORD_CONTRACTION`]), corrected after each accepted step by
+    /// Broyden's update ([`broyden_update`]), and build it again at the current point
+    /// otherwise. Near the root a Jacobian then serves several steps, each one residual,
+    /// where Newton's method pays a Jacobian (many residuals) per step; the convergence is
+    /// superlinear, and at 10x or better per step. A kept Jacobian's step gets one trial (no
+    /// halving): if it does not lower the residual, the Jacobian is built again at the same
+    /// point. Where the [`StepSolver`] keeps no Jacobian (the sparse path), this changes
+    /// nothing.
     pub(crate) chord: bool,
 }
 
@@ -181,6 +183,26 @@ fn newton_step(lu: &PartialPivLu<f64>, residual: &[f64]) -> Vec<f64> {
     (0..residual.len()).map(|i| delta[(i, 0)]).collect()
 }
 
+/// Broyden's ("good") rank-one update of the Jacobian `J` after the step `s` moved the
+/// residual by `y`: `J += (y - J s) s^T / (s^T s)`, the least change (Frobenius norm) of `J`
+/// that maps `s` onto `y` (the secant condition). Returns false, `J` untouched, for a zero or
+/// non-finite step.
+fn broyden_update(jac: &mut Mat<f64>, step: &[f64], change: &[f64]) -> bool {
+    let squared: f64 = step.iter().map(|v| v * v).sum();
+    if squared == 0.0 || !squared.is_finite() {
+        return false;
+    }
+    let n = step.len();
+    for row in 0..n {
+        let predicted: f64 = (0..n).map(|col| jac[(row, col)] * step[col]).sum();
+        let scale = (change[row] - predicted) / squared;
+        for col in 0..n {
+            jac[(row, col)] += scale * step[col];
+        }
+    }
+    true
+}
+
 /// Whether the last [`STALL_ITERATIONS`] iterations each kept more than [`STALL_RATIO`] of
 /// the residual before them.
 fn stalled(history: &[f64]) -> bool {
@@ -218,16 +240,23 @@ pub(crate) trait StepSolver<R: Residual + ?Sized> {
     ) -> Result<Option<Vec<f64>>, Interrupt<R::Error>>;
 
     /// The step `-J^-1 residual` with the Jacobian of the last [`StepSolver::step`] (the
-    /// chord method), or `None` when the solver keeps no factorization.
+    /// chord method), updated by [`StepSolver::accepted`] since, or `None` when the solver
+    /// keeps no Jacobian.
     fn kept_step(&self, _residual: &[f64]) -> Option<Vec<f64>> {
         None
     }
+
+    /// A step `step` was accepted and moved the residual by `change`: a kept Jacobian may
+    /// learn from it (Broyden's update).
+    fn accepted(&mut self, _step: &[f64], _change: &[f64]) {}
 }
 
-/// The dense path: [`Residual::jacobian`] into a dense matrix, its LU kept for
-/// [`StepSolver::kept_step`], then [`newton_step`].
+/// The dense path: [`Residual::jacobian`] into a dense matrix, then [`newton_step`]; the
+/// matrix and its LU kept for [`StepSolver::kept_step`] and updated by
+/// [`StepSolver::accepted`].
 #[derive(Default)]
 struct DenseStep {
+    jac: Option<Mat<f64>>,
     lu: Option<PartialPivLu<f64>>,
 }
 
@@ -244,11 +273,20 @@ impl<R: Residual + ?Sized> StepSolver<R> for DenseStep {
         let mut jac = Mat::<f64>::zeros(n, n);
         problem.jacobian(unknowns, residual, evaluation, budget, &mut jac)?;
         let lu = self.lu.insert(jac.partial_piv_lu());
+        self.jac = Some(jac);
         Ok(Some(newton_step(lu, residual)))
     }
 
     fn kept_step(&self, residual: &[f64]) -> Option<Vec<f64>> {
         self.lu.as_ref().map(|lu| newton_step(lu, residual))
+    }
+
+    fn accepted(&mut self, step: &[f64], change: &[f64]) {
+        if let Some(jac) = self.jac.as_mut()
+            && broyden_update(jac, step, change)
+        {
+            self.lu = Some(jac.partial_piv_lu());
+        }
     }
 }
 
@@ -316,6 +354,12 @@ pub(crate) fn solve_with<R: Residual, S: StepSolver<R>>(
                     if max_norm(&trial_residual).is_finite()
                         && max_norm(&trial_residual) < max_norm(&residual) =>
                 {
+                    if options.chord {
+                        let step: Vec<f64> = step.iter().map(|d| lambda * d).collect();
+                        let change: Vec<f64> =
+                            trial_residual.iter().zip(&residual).map(|(a, b)| a - b).collect();
+                        stepper.accepted(&step, &change);
+                    }
                     unknowns = trial;
                     std::mem::swap(&mut residual, &mut trial_residual);
                     evaluation = trial_evaluation;
@@ -495,7 +539,8 @@ mod tests {
     #[test]
     fn the_chord_method_keeps_a_jacobian_that_contracts_fast() {
         // Newton pays a Jacobian (six residuals) per iteration; the chord method keeps the
-        // seed's, whose steps divide the residual by more than 10, and reaches the same root.
+        // seed's (Broyden's updates correcting it), whose steps divide the residual by more
+        // than 10, and reaches the same root.
         let mut newton = system(6, ring);
         let by_newton = solve(&mut newton, vec![0.0; 6], &options(1e-13, 20)).unwrap();
         let mut chord = system(6, ring);
