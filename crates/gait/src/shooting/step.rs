@@ -27,7 +27,10 @@ pub struct EvaluatedStep {
     pub model: EssentialModel,
     /// The integrated segments, in order.
     pub segments: Vec<StepSolution>,
-    /// IK warm start at the start of each segment.
+    /// IK warm start of each segment: the exchange's configuration for the first; for the
+    /// others, a configuration near the segment's start (in the periodic search, the IK
+    /// solution at the end of the segment before, from which the next evaluations integrate
+    /// that segment).
     pub segment_warm_starts: Vec<Vec<f64>>,
     /// Joint state before the exchange (end of the previous step).
     pub q_before: Vec<f64>,

@@ -1,6 +1,7 @@
 //! The shooting segments of started steps, integrated: in parallel over every segment of
-//! every step once each segment has a warm start kept from an accepted evaluation, one after
-//! the other (each from the end of the one before) until then.
+//! every step once each segment has a warm start kept from an accepted evaluation; until
+//! then, in parallel over the steps, each step's segments one after the other (each from the
+//! end of the one before).
 //!
 //! Each segment's numbers depend only on its own inputs (start state, plan, warm start), not
 //! on which thread runs it or when, so the residual is the same either way.
@@ -13,6 +14,8 @@ use rayon::prelude::*;
 
 /// A segment integrated: its solution and the IK solution at its end.
 type Integrated = (StepSolution, Vec<f64>);
+/// A step's segments integrated: the evaluated step and its residual blocks.
+type Chained = (EvaluatedStep, Vec<[f64; 4]>);
 
 impl PeriodicShooting<'_> {
     /// Integrates the segments of the started steps `starts` (step index, start) and writes
@@ -28,6 +31,7 @@ impl PeriodicShooting<'_> {
         let n_segments = self.layout.segments();
         let kept = starts.iter().all(|(k, _)| self.segment_warm_starts[*k].len() == n_segments);
         let mut evaluated = Vec::with_capacity(starts.len());
+        let mut blocks = Vec::with_capacity(starts.len());
         if kept {
             let tasks: Vec<(usize, usize)> =
                 (0..starts.len()).flat_map(|i| (0..n_segments).map(move |j| (i, j))).collect();
@@ -42,11 +46,24 @@ impl PeriodicShooting<'_> {
             let mut tries = first_tries.drain(..);
             for (k, start) in starts {
                 let segments: Vec<Result<Integrated, Infeasible>> = tries.by_ref().take(n_segments).collect();
-                evaluated.push(self.chain(unknowns, k, start, segments, residual)?);
+                let (step, step_blocks) = self.chain(unknowns, k, start, segments)?;
+                evaluated.push(step);
+                blocks.push((k, step_blocks));
             }
         } else {
-            for (k, start) in starts {
-                evaluated.push(self.chain(unknowns, k, start, Vec::new(), residual)?);
+            let chains: Vec<(usize, Result<Chained, Infeasible>)> = starts
+                .into_par_iter()
+                .map(|(k, start)| (k, self.chain(unknowns, k, start, Vec::new())))
+                .collect();
+            for (k, chain) in chains {
+                let (step, step_blocks) = chain?;
+                evaluated.push(step);
+                blocks.push((k, step_blocks));
+            }
+        }
+        for (k, step_blocks) in blocks {
+            for (j, block) in step_blocks.iter().enumerate() {
+                residual[self.layout.block(k, j)].copy_from_slice(block);
             }
         }
         Ok(evaluated)
@@ -54,16 +71,16 @@ impl PeriodicShooting<'_> {
 
     /// Step k's segments in order, each taken from `tried` (integrated from its kept warm
     /// start) when that succeeded, else integrated from the end of the segment before (the
-    /// IK solution there); their residual blocks into `residual`.
+    /// IK solution there); with their residual blocks.
     fn chain(
         &self,
         unknowns: &[f64],
         k: usize,
         start: StepStart,
         tried: Vec<Result<Integrated, Infeasible>>,
-        residual: &mut [f64],
-    ) -> Result<EvaluatedStep, Infeasible> {
+    ) -> Result<Chained, Infeasible> {
         let n_segments = self.layout.segments();
+        let mut blocks = Vec::with_capacity(n_segments);
         let mut segments = Vec::with_capacity(n_segments);
         let mut segment_warm_starts = Vec::with_capacity(n_segments);
         let mut warm = start.exchange.post.q.clone();
@@ -76,13 +93,13 @@ impl PeriodicShooting<'_> {
                 Some(Err(e)) => return Err(e),
                 None => self.integrate_node(unknowns, k, j, &start, &warm)?,
             };
-            residual[self.layout.block(k, j)].copy_from_slice(&self.segment_residual(unknowns, k, j, &sol));
+            blocks.push(self.segment_residual(unknowns, k, j, &sol));
             segment_warm_starts.push(std::mem::replace(&mut warm, next));
             segments.push(sol);
         }
         let duration = segments.last().map_or(0.0, |s: &StepSolution| s.t_end());
         let StepStart { exchange, plan, model, q_before, qd_before } = start;
-        Ok(EvaluatedStep {
+        let step = EvaluatedStep {
             exchange,
             plan,
             model,
@@ -91,7 +108,8 @@ impl PeriodicShooting<'_> {
             q_before,
             qd_before,
             duration,
-        })
+        };
+        Ok((step, blocks))
     }
 
     /// Segment j of started step k, from its node (the step's start state for j = 0) with IK
