@@ -414,7 +414,7 @@ fn case1_mirror_orbit_is_the_two_step_orbit() {
     println!("[Case I] mirror vs two-step unknowns: step 0 {d0:.1e}, step 1 vs mirror image {d1:.1e}");
     // Two solutions of the same equations, each to a residual below 1e-10; the step map
     // amplifies differences by ~6, so two such solutions agree to ~1e-9 at worst (measured:
-    // 5e-14, the two searches take the same Newton steps).
+    // 8e-16, the two searches take the same Newton steps).
     assert!(d0 <= 1e-9 && d1 <= 1e-9, "{d0:e} {d1:e}");
 }
 
@@ -441,4 +441,20 @@ fn case2_left_first_is_the_same_cycle_one_step_later() {
     // comment on the step map's amplification): 1e-9.
     assert!(shifted <= 1e-9, "{shifted:e}");
     assert!(asymmetry > 1e-7, "the asymmetry should show: {asymmetry:e}");
+}
+
+/// The search integrates segments and Jacobian columns in parallel, each from its own
+/// inputs: on one thread it takes the same steps to the same numbers, bit for bit, with the
+/// same count of right-hand-side evaluations.
+#[test]
+fn case1_orbit_does_not_depend_on_the_threads() {
+    let problem = problem(CASE1);
+    let parallel = find_orbit(&problem).expect("Case I has an orbit");
+    let one_thread = rayon::ThreadPoolBuilder::new().num_threads(1).build().expect("a pool of one thread");
+    let serial = one_thread.install(|| find_orbit(&problem)).expect("Case I has an orbit");
+    assert_eq!(parallel.solved.unknowns, serial.solved.unknowns);
+    assert_eq!(parallel.history, serial.history);
+    assert_eq!(parallel.rhs_evaluations, serial.rhs_evaluations);
+    assert!(parallel.rhs_evaluations > 0);
+    println!("[Case I] {} RHS evaluations, {} iterations", parallel.rhs_evaluations, parallel.iterations);
 }
