@@ -3,6 +3,7 @@
 //! caches, and the continuity and periodicity residuals (see the module [`super`]).
 
 mod jacobian;
+mod segments;
 
 use super::budget::Budget;
 use super::error::{Infeasible, SearchError};
@@ -19,6 +20,7 @@ use egait_essential::ode::Options;
 use egait_essential::{EssentialModel, StepEnd, StepSolution, integrate_step};
 use egait_kinematics::{IkOptions, JointLimitPolicy, TaskData, joint_velocities};
 use faer::Mat;
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// How the cycle closes onto itself: which step comes before its first.
 #[derive(Clone, Debug)]
@@ -51,6 +53,9 @@ pub(crate) struct PeriodicShooting<'a> {
     segment_warm_starts: Vec<Vec<Vec<f64>>>,
     /// When [`PeriodicShooting::solve`] must give up.
     budget: Budget,
+    /// Right-hand-side evaluations of every segment integrated so far (residuals and
+    /// Jacobian columns alike; atomic so that columns may run in parallel).
+    rhs_evaluations: AtomicUsize,
 }
 
 impl<'a> PeriodicShooting<'a> {
@@ -93,6 +98,7 @@ impl<'a> PeriodicShooting<'a> {
             end_warm_starts,
             segment_warm_starts,
             budget: Budget::unlimited(),
+            rhs_evaluations: AtomicUsize::new(0),
         }
     }
 
@@ -109,13 +115,13 @@ impl<'a> PeriodicShooting<'a> {
 
     /// The previous step of step k and its end state, in its own Sigma0.
     fn previous(&self, unknowns: &[f64], k: usize) -> (&StanceStep, [f64; 4]) {
-        match &self.closure {
-            CycleClosure::Mirror(mirrored) => (mirrored, mirror_state(self.layout.end_state(unknowns, k))),
+        let end = match &self.closure {
+            CycleClosure::Mirror(_) => mirror_state(self.layout.end_state(unknowns, k)),
             CycleClosure::Sequence => {
-                let p = (k + self.steps.len() - 1) % self.steps.len();
-                (&self.steps[p], self.layout.end_state(unknowns, p))
+                self.layout.end_state(unknowns, (k + self.steps.len() - 1) % self.steps.len())
             }
-        }
+        };
+        (self.previous_def(k), end)
     }
 
     /// Node times of step k: `t_j = j T / K`.
@@ -123,23 +129,35 @@ impl<'a> PeriodicShooting<'a> {
         self.steps[k].duration * j as f64 / self.layout.segments() as f64
     }
 
-    /// Exchange into step k and plan it.
+    /// Exchange into step k and plan it (the IK before the exchange from, and into, the
+    /// step's kept warm start).
     pub(crate) fn start_step(&mut self, unknowns: &[f64], k: usize) -> Result<StepStart, Infeasible> {
-        let (prev_def, prev_end) = {
-            let (d, e) = self.previous(unknowns, k);
-            (d.clone(), e)
-        };
+        let mut warm = std::mem::take(&mut self.end_warm_starts[k]);
+        let start = self.start_step_from(unknowns, k, &mut warm);
+        self.end_warm_starts[k] = warm;
+        start
+    }
+
+    /// Exchange into step k and plan it, the IK before the exchange from `end_warm` (which
+    /// takes its solution when the exchange's joint state is found).
+    fn start_step_from(
+        &self,
+        unknowns: &[f64],
+        k: usize,
+        end_warm: &mut [f64],
+    ) -> Result<StepStart, Infeasible> {
+        let (prev_def, prev_end) = self.previous(unknowns, k);
         let prev = self.robot.stance(prev_def.stance);
         let this = self.robot.stance(self.steps[k].stance);
         let (xi, xi_dot) = prev_def.end_task_state(&prev.task, prev_end);
         let mut tdata = TaskData::new(&prev.task);
-        let mut q = self.end_warm_starts[k].clone();
+        let mut q = end_warm.to_vec();
         solve_with_continuation(&prev.task, &mut tdata, &xi, &mut q, &self.ik)
             .map_err(|source| Infeasible::EndConfiguration { step: k, source: Box::new(source) })?;
         let mut qd = vec![0.0; q.len()];
         joint_velocities(&prev.task, &mut tdata, &xi_dot, &mut qd)
             .map_err(|source| Infeasible::EndVelocity { step: k, source })?;
-        self.end_warm_starts[k].copy_from_slice(&q);
+        end_warm.copy_from_slice(&q);
         let ex = exchange(prev, this, &q, &qd, self.impact)
             .map_err(|source| Infeasible::Exchange { step: k, source })?;
         let plan = plan_step(&self.steps[k], &this.task, &ex.post, self.layout.end_state(unknowns, k))
@@ -147,6 +165,14 @@ impl<'a> PeriodicShooting<'a> {
         let model = EssentialModel::new(this.task.clone(), plan.desired.clone(), plan.zmp.clone())
             .map_err(|source| Infeasible::Model { step: k, source: Box::new(source) })?;
         Ok(StepStart { exchange: ex, plan, model, q_before: q, qd_before: qd })
+    }
+
+    /// The definition of the step before step k (for a mirror cycle, the mirrored step).
+    fn previous_def(&self, k: usize) -> &StanceStep {
+        match &self.closure {
+            CycleClosure::Mirror(mirrored) => mirrored,
+            CycleClosure::Sequence => &self.steps[(k + self.steps.len() - 1) % self.steps.len()],
+        }
     }
 
     /// Integrates segment j of an evaluated step from `start` with IK warm start `warm`;
@@ -169,6 +195,7 @@ impl<'a> PeriodicShooting<'a> {
         };
         let sol = integrate_step(model, &mut data, &plan.external, t0, start, end, &self.ode)
             .map_err(|source| Infeasible::Integration { step: k, segment: j, source: Box::new(source) })?;
+        self.rhs_evaluations.fetch_add(sol.solution.stats().rhs_evaluations, Ordering::Relaxed);
         if let (true, StepEnd::ComX { x_end, .. }) = (last, plan.end)
             && !sol.reached_end
         {
@@ -193,60 +220,51 @@ impl<'a> PeriodicShooting<'a> {
         }
     }
 
-    /// Evaluates step k completely; writes its residual blocks into `residual`.
+    /// Evaluates step k completely (the IK before its exchange from, and into, the step's
+    /// kept warm start); writes its residual blocks into `residual`.
     pub(crate) fn evaluate_step(
         &mut self,
         unknowns: &[f64],
         k: usize,
         residual: &mut [f64],
     ) -> Result<EvaluatedStep, Infeasible> {
-        let StepStart { exchange, plan, model, q_before, qd_before } = self.start_step(unknowns, k)?;
-        let n_segments = self.layout.segments();
-        let mut segments = Vec::with_capacity(n_segments);
-        let mut segment_warm_starts = Vec::with_capacity(n_segments);
-        let mut warm = exchange.post.q.clone();
-        for j in 0..n_segments {
-            let start = if j == 0 { plan.start } else { self.layout.node_state(unknowns, k, j) };
-            // Prefer the stored warm start of this segment when the chain's is far off.
-            let (sol, next) = match self.integrate_segment(k, j, &model, &plan, start, &warm) {
-                Ok(x) => x,
-                Err(e) => match self.segment_warm_starts[k].get(j) {
-                    Some(w) if j > 0 => {
-                        self.integrate_segment(k, j, &model, &plan, start, w).map_err(|_| e)?
-                    }
-                    _ => return Err(e),
-                },
-            };
-            residual[self.layout.block(k, j)].copy_from_slice(&self.segment_residual(unknowns, k, j, &sol));
-            segment_warm_starts.push(warm);
-            warm = next;
-            segments.push(sol);
-        }
-        let duration = segments.last().map_or(0.0, |s: &StepSolution| s.t_end());
-        Ok(EvaluatedStep {
-            exchange,
-            plan,
-            model,
-            segments,
-            segment_warm_starts,
-            q_before,
-            qd_before,
-            duration,
-        })
+        let mut warm = std::mem::take(&mut self.end_warm_starts[k]);
+        let evaluated = self.evaluate_step_from(unknowns, k, &mut warm, residual);
+        self.end_warm_starts[k] = warm;
+        evaluated
+    }
+
+    /// Evaluates step k completely, the IK before its exchange from `end_warm`
+    /// ([`PeriodicShooting::start_step_from`]); writes its residual blocks into `residual`.
+    fn evaluate_step_from(
+        &self,
+        unknowns: &[f64],
+        k: usize,
+        end_warm: &mut [f64],
+        residual: &mut [f64],
+    ) -> Result<EvaluatedStep, Infeasible> {
+        let start = self.start_step_from(unknowns, k, end_warm)?;
+        let mut evaluated = self.integrate_started(unknowns, vec![(k, start)], residual)?;
+        Ok(evaluated.pop().expect("one step started, one evaluated"))
     }
 
     /// Newton's method ([`newton::solve`]) from `seed` to `tolerance` (max norm) in at most
     /// `max_iterations`, within the cycle's [`Budget`] ([`SearchError::OutOfTime`] with the
-    /// best residual reached).
+    /// best residual reached). The chord method ([`NewtonOptions::chord`]): a Jacobian costs
+    /// one segment per unknown, a step one residual (every segment); from the LIP seed of Case
+    /// I the first Jacobian serves the whole search.
     pub(crate) fn solve(
         &mut self,
         seed: Vec<f64>,
         tolerance: f64,
         max_iterations: usize,
     ) -> Result<Solved, SearchError> {
-        let options = NewtonOptions { tolerance, max_iterations, budget: self.budget };
+        let options = NewtonOptions { tolerance, max_iterations, budget: self.budget, chord: true };
         match newton::solve(self, seed, &options) {
-            Ok(solution) => Ok(Solved::from(solution)),
+            Ok(solution) => {
+                let rhs_evaluations = self.rhs_evaluations.load(Ordering::Relaxed);
+                Ok(Solved { rhs_evaluations, ..Solved::from(solution) })
+            }
             Err(NewtonFailure::InfeasibleSeed(e)) => Err(SearchError::InfeasibleSeed(Box::new(e))),
             Err(NewtonFailure::OutOfTime { best_residual }) => Err(SearchError::OutOfTime {
                 budget: self.budget.seconds(),
@@ -292,8 +310,27 @@ impl Residual for PeriodicShooting<'_> {
     }
 
     /// Every step evaluated in turn (its exchange, plan and segments).
+    /// Every step evaluated: started in turn (each exchange's IK from its kept warm start),
+    /// then their segments integrated ([`PeriodicShooting::integrate_started`]). A step that
+    /// cannot start ends the evaluation, unless a segment of a step before it fails: that is
+    /// the error then, as when the steps are evaluated one after the other.
     fn residual(&mut self, unknowns: &[f64], out: &mut [f64]) -> Result<Vec<EvaluatedStep>, Infeasible> {
-        (0..self.steps.len()).map(|k| self.evaluate_step(unknowns, k, out)).collect()
+        let mut starts = Vec::with_capacity(self.steps.len());
+        let mut failed_start = None;
+        for k in 0..self.steps.len() {
+            match self.start_step(unknowns, k) {
+                Ok(start) => starts.push((k, start)),
+                Err(e) => {
+                    failed_start = Some(e);
+                    break;
+                }
+            }
+        }
+        let evaluated = self.integrate_started(unknowns, starts, out)?;
+        match failed_start {
+            Some(e) => Err(e),
+            None => Ok(evaluated),
+        }
     }
 
     /// Keeps the accepted point's segment warm starts for the next evaluations.
@@ -329,6 +366,9 @@ pub struct Solved {
     pub residual: f64,
     /// Residual after each iteration (the first is the seed's).
     pub residual_history: Vec<f64>,
+    /// Right-hand-side evaluations of the essential model over the whole solve (the cost
+    /// of the search: every residual and Jacobian column integrates segments).
+    pub rhs_evaluations: usize,
 }
 
 impl From<NewtonSolution<Vec<EvaluatedStep>>> for Solved {
@@ -339,6 +379,7 @@ impl From<NewtonSolution<Vec<EvaluatedStep>>> for Solved {
             iterations: s.iterations,
             residual: s.residual,
             residual_history: s.residual_history,
+            rhs_evaluations: 0,
         }
     }
 }
