@@ -11,8 +11,8 @@ use super::phases::{
 use super::support::HeldPoint;
 use crate::exchange::{Exchange, exchange, post_exchange_state};
 use crate::guess::{bent_knee_guess, solve_with_continuation};
-use crate::plan::{StanceStep, StepPlan, plan_step};
-use crate::problem::{DesiredZmp, SwingShape};
+use crate::plan::{StanceStep, StepPlan, plan_ignores_the_com, plan_step};
+use crate::problem::DesiredZmp;
 use crate::robot::WalkingRobot;
 use crate::shooting::newton::difference_step;
 use crate::shooting::{Budget, EvaluatedStep, Infeasible};
@@ -515,7 +515,9 @@ impl<'a> WalkShooting<'a> {
                 }
             }
             if p > 0 {
-                let start_only = self.moves_only_the_start(&evaluated[p - 1].def);
+                // e_{p-1} moves only phase p's start state, not its trajectories, when the
+                // previous phase ends at rest but for the CoM (see plan_ignores_the_com).
+                let start_only = plan_ignores_the_com(&evaluated[p - 1].def, &evaluated[p].def, self.impact);
                 tasks.extend((0..4).map(|i| {
                     let col = self.layout.end(p - 1) + i;
                     if start_only { Column::Start { p, col } } else { Column::Phase { p, col } }
@@ -544,16 +546,6 @@ impl<'a> WalkShooting<'a> {
             entries.push((first + i, h.first + 1, h.coefficients[1]));
         }
         Ok(entries)
-    }
-
-    /// Whether the previous phase's end state `e_{p-1}` moves only phase p's start state and
-    /// not its trajectories: when every controlled variable but the CoM ends the previous
-    /// phase at rest (no landing velocity) and the exchange keeps the velocities, the
-    /// state after it has every task coordinate but the CoM where the targets put it and at
-    /// rest, whatever the CoM state; so the trajectories, built from it, do not move.
-    fn moves_only_the_start(&self, previous: &StanceStep) -> bool {
-        let at_rest = previous.shape != SwingShape::Polynomial || previous.landing_velocity == 0.0;
-        !self.impact && at_rest
     }
 
     /// One column's entries by a forward difference.
