@@ -9,7 +9,8 @@ use crate::shooting::{EvaluatedStep, Infeasible};
 use egait_essential::lip::{LipParameters, lip_closed_form};
 use egait_essential::{EssentialData, EssentialError, essential_rhs, joint_accelerations_from_theta};
 use egait_rbd::spatial::rotation::{from_rpy, to_quaternion, to_rpy};
-use egait_rbd::{Data, FrameId, Mat3, Se3, forward_kinematics, frame_pose, rnea, subtree_moments, zmp};
+use egait_rbd::{Data, FrameId, Mat3, Se3, Vec3, forward_kinematics, frame_pose, rnea, subtree_moments, zmp};
+use rayon::prelude::*;
 
 /// How the CoM motion of each sampled state is obtained.
 #[derive(Clone, Copy, Debug)]
@@ -118,41 +119,66 @@ pub struct StepSampling<'a> {
 
 /// Samples `sampling.output_steps` steps, each evaluated on its real stance model and placed
 /// after the previous one's landing pose.
+///
+/// Output step `i` repeats cycle step `i % steps.len()`, and a step's motion on its stance
+/// model does not depend on where it stands: each cycle step is sampled once (the cycle's
+/// steps in parallel, each from its own warm start, so the numbers are those of sampling
+/// them one after the other), then placed in the world, and its figures added, once per
+/// output step, in order.
 pub fn sample_steps(
     robot: &WalkingRobot,
     sampling: &StepSampling,
     mut feasibility: FeasibilityAccumulator,
 ) -> Result<SampledSteps, SamplingError> {
-    let mut samples = Vec::new();
-    let mut footprints = Vec::new();
+    let cycle: Vec<StepOnModel> = (0..sampling.output_steps.min(sampling.steps.len()))
+        .map(|k| {
+            let step = &sampling.steps[k];
+            let stance = robot.stance(step_stance(robot, step)).stance;
+            StepOnModel {
+                index: k,
+                step,
+                source: &sampling.sources[k],
+                stance,
+                polygon: stance_polygon(sampling.sole_polygon, stance),
+                canonical_bodies: &robot.stance(stance).canonical_bodies,
+            }
+        })
+        .collect();
+    // Collected in order, then the first error (the earliest output step's) is returned.
+    let sampled: Vec<Result<Vec<ModelSample>, SamplingError>> =
+        cycle.par_iter().map(|on| sample_on_model(on, sampling, None)).collect();
+    let sampled = sampled.into_iter().collect::<Result<Vec<_>, _>>()?;
+    let mut samples =
+        Vec::with_capacity((0..sampling.output_steps).map(|i| sampled[i % cycle.len()].len()).sum());
+    let mut footprints = Vec::with_capacity(sampling.output_steps);
     let mut sole = GroundPose::default();
     let mut t_start = 0.0;
     for index in 0..sampling.output_steps {
-        let k = index % sampling.steps.len();
-        let step = &sampling.steps[k];
-        let stance = robot.stance(step_stance(robot, step)).stance;
-        let polygon = stance_polygon(sampling.sole_polygon, stance);
+        let k = index % cycle.len();
+        let (on, step_samples) = (&cycle[k], &sampled[k]);
         footprints.push(Footprint {
             step: index,
-            stance,
+            stance: on.stance,
             sole,
-            polygon: polygon.iter().map(|&p| sole.to_world(p)).collect(),
+            polygon: on.polygon.iter().map(|&p| sole.to_world(p)).collect(),
         });
-        let canonical_bodies = &robot.stance(stance).canonical_bodies;
-        let placed = PlacedStep {
-            index,
-            step,
-            source: &sampling.sources[k],
-            stance,
-            sole,
-            polygon,
-            t_start,
-            canonical_bodies,
-        };
-        sole = sample_step(&placed, sampling, &mut feasibility, &mut samples)?;
-        t_start += step.duration;
+        let placement = Placement::new(index, sole, t_start);
+        for sample in step_samples {
+            add_feasibility(on, sample, None, &mut feasibility);
+            samples.push(placement.place(on, sample));
+        }
+        let last = step_samples.last().expect("a step has both ends sampled");
+        sole = landing(sole, &last.swing);
+        t_start += on.step.duration;
     }
     Ok(SampledSteps { samples, footprints, feasibility })
+}
+
+/// Where the swing sole lands, in the world, from its pose at the end of the step (in the
+/// step's Sigma0) and the stance sole `sole`: the next step's stance sole.
+fn landing(sole: GroundPose, swing: &Se3) -> GroundPose {
+    let yaw = to_rpy(&swing.rot).z();
+    sole.compose(&GroundPose { x: swing.trans.x(), y: swing.trans.y(), yaw })
 }
 
 /// How the trailing foot's share of the vertical load goes over a double support, as a
@@ -220,102 +246,101 @@ pub fn sample_walk_phase(
     feasibility: &mut FeasibilityAccumulator,
     samples: &mut Vec<Sample>,
 ) -> Result<(), SamplingError> {
-    let polygon = stance_polygon(sampling.sole_polygon, phase.stance);
-    let canonical_bodies = &robot.stance(phase.stance).canonical_bodies;
-    let placed = PlacedStep {
+    let on = StepOnModel {
         index: phase.index,
         step: phase.step,
         source: &CoMSource::Essential,
         stance: phase.stance,
-        sole: phase.sole,
-        polygon,
-        t_start: phase.t_start,
-        canonical_bodies,
+        polygon: stance_polygon(sampling.sole_polygon, phase.stance),
+        canonical_bodies: &robot.stance(phase.stance).canonical_bodies,
     };
-    let step = placed.step;
-    let model = &step.model;
-    let rbd_model = model.model();
-    let root_frame = rbd_model.frame_id(sampling.root_link).map_err(|_| SamplingError::NoRootFrame {
-        step: placed.index,
-        link: sampling.root_link.to_owned(),
-    })?;
-    let frames = SampledFrames { root: root_frame, swing: model.task().swing_sole() };
-    let m = (step.duration / sampling.sample_period).round().max(1.0) as usize;
-    let mut data = model.data(&step.segment_warm_starts[0]);
-    let mut rbd = Data::new(rbd_model);
-    let world_rot = from_rpy(0.0, 0.0, placed.sole.yaw);
-    for s in 0..=m {
-        let t = if s == m { step.duration } else { s as f64 * sampling.sample_period };
-        let com_state = step_motion_at(&placed, &mut data, t)?;
-        let motion = Motion { data: &data, com_state, t };
-        let (sample, _) = complete_model_sample(
-            &placed,
-            &motion,
-            &mut rbd,
-            frames,
-            &world_rot,
-            feasibility,
-            phase.double.as_mut(),
-        )?;
-        samples.push(sample);
+    let phase_samples = sample_on_model(&on, sampling, phase.double.as_mut())?;
+    let placement = Placement::new(phase.index, phase.sole, phase.t_start);
+    samples.reserve(phase_samples.len());
+    for sample in &phase_samples {
+        add_feasibility(&on, sample, phase.double.as_ref(), feasibility);
+        samples.push(placement.place(&on, sample));
     }
     Ok(())
 }
 
-/// One output step where it stands in the world.
-struct PlacedStep<'a> {
-    /// Output step.
+/// A step (or a walk's phase) on its stance model, before it is placed in the world.
+struct StepOnModel<'a> {
+    /// The first output step (or the phase) it is: the one its errors name.
     index: usize,
-    /// The cycle step it repeats.
+    /// The evaluated step.
     step: &'a EvaluatedStep,
     /// Its CoM motion.
     source: &'a CoMSource,
     stance: Stance,
-    /// The stance sole on the ground.
-    sole: GroundPose,
     /// The stance sole polygon in the step's Sigma0.
     polygon: Vec<[f64; 2]>,
-    /// Time of its start in the walk \[s\].
-    t_start: f64,
     /// The canonical body order in this step's model.
     canonical_bodies: &'a [BodyPoint],
 }
 
-/// Samples one step into `samples` (feasibility figures added); returns where the swing sole
-/// lands, the next step's stance sole.
-fn sample_step(
-    placed: &PlacedStep,
+/// Where one output step stands in the world.
+struct Placement {
+    /// Output step.
+    index: usize,
+    /// The stance sole on the ground.
+    sole: GroundPose,
+    /// Its yaw as a rotation.
+    world_rot: Mat3,
+    /// Time of its start in the walk \[s\].
+    t_start: f64,
+}
+
+/// One sample of the complete model in its step's Sigma0 (poses, wrenches and ZMP there).
+struct ModelSample {
+    /// Time in the step \[s\].
+    t: f64,
+    com_state: CoMState,
+    /// The complete model's ZMP.
+    zmp: [f64; 2],
+    zmp_desired: [f64; 2],
+    /// The total ground wrench, about the origin of Sigma0.
+    wrench: Wrench,
+    /// In double support: the rooted foot's and the other foot's share.
+    feet: Option<(Wrench, Wrench)>,
+    com: Vec3,
+    base: Se3,
+    swing: Se3,
+    q: Vec<f64>,
+    dq: Vec<f64>,
+    ddq: Vec<f64>,
+    tau: Vec<f64>,
+    /// The canonical bodies' positions.
+    bodies: Vec<Vec3>,
+}
+
+/// Every sample of one step on its stance model, both ends included, in time order (each
+/// inverse kinematics warm-started from the previous sample's).
+fn sample_on_model(
+    on: &StepOnModel,
     sampling: &StepSampling,
-    feasibility: &mut FeasibilityAccumulator,
-    samples: &mut Vec<Sample>,
-) -> Result<GroundPose, SamplingError> {
-    let step = placed.step;
+    mut double: Option<&mut DoubleSupportSampler>,
+) -> Result<Vec<ModelSample>, SamplingError> {
+    let step = on.step;
     let model = &step.model;
     let rbd_model = model.model();
     let root_link = sampling.root_link;
     let root_frame = rbd_model
         .frame_id(root_link)
-        .map_err(|_| SamplingError::NoRootFrame { step: placed.index, link: root_link.to_owned() })?;
+        .map_err(|_| SamplingError::NoRootFrame { step: on.index, link: root_link.to_owned() })?;
     let frames = SampledFrames { root: root_frame, swing: model.task().swing_sole() };
     let duration = step.duration;
     let m = (duration / sampling.sample_period).round().max(1.0) as usize;
     let mut data = model.data(&step.segment_warm_starts[0]);
     let mut rbd = Data::new(rbd_model);
-    let world_rot = from_rpy(0.0, 0.0, placed.sole.yaw);
-    let mut landing = placed.sole;
+    let mut samples = Vec::with_capacity(m + 1);
     for s in 0..=m {
         let t = if s == m { duration } else { s as f64 * sampling.sample_period };
-        let com_state = step_motion_at(placed, &mut data, t)?;
+        let com_state = step_motion_at(on, &mut data, t)?;
         let motion = Motion { data: &data, com_state, t };
-        let (sample, swing) =
-            complete_model_sample(placed, &motion, &mut rbd, frames, &world_rot, feasibility, None)?;
-        if s == m {
-            let yaw = to_rpy(&swing.rot).z();
-            landing = placed.sole.compose(&GroundPose { x: swing.trans.x(), y: swing.trans.y(), yaw });
-        }
-        samples.push(sample);
+        samples.push(complete_model_sample(on, &motion, &mut rbd, frames, double.as_deref_mut())?);
     }
-    Ok(landing)
+    Ok(samples)
 }
 
 /// The step's motion at one instant: the joint motion (in the essential model's data) and
@@ -338,10 +363,10 @@ struct SampledFrames {
 
 /// The joint motion `q, qd, qdd` of the step at time `t` into `data`: the essential model's,
 /// or its joint motion with the LIP's CoM accelerations. Returns the CoM state it is at.
-fn step_motion_at(placed: &PlacedStep, data: &mut EssentialData, t: f64) -> Result<CoMState, SamplingError> {
-    let step = placed.step;
+fn step_motion_at(on: &StepOnModel, data: &mut EssentialData, t: f64) -> Result<CoMState, SamplingError> {
+    let step = on.step;
     let state = step.state_at(t);
-    let (state, lip_acc) = match placed.source {
+    let (state, lip_acc) = match on.source {
         CoMSource::Essential => (state, None),
         CoMSource::Lip { start, lip } => {
             let s = lip_closed_form(lip, start, [0.0, 0.0], t);
@@ -349,7 +374,7 @@ fn step_motion_at(placed: &PlacedStep, data: &mut EssentialData, t: f64) -> Resu
         }
     };
     essential_rhs(&step.model, data, &step.plan.external, t, &state)
-        .map_err(|source| SamplingError::Sample { step: placed.index, t, source })?;
+        .map_err(|source| SamplingError::Sample { step: on.index, t, source })?;
     if let Some(acc) = lip_acc {
         // Replay the LIP's own accelerations on the complete model.
         let EssentialData { qdd, j_theta_dot_theta_dot, j_theta, .. } = data;
@@ -359,27 +384,25 @@ fn step_motion_at(placed: &PlacedStep, data: &mut EssentialData, t: f64) -> Resu
     Ok(CoMState::from_array(state))
 }
 
-/// The complete model at `motion`: torques, ground wrench and ZMP, CoM, base, swing sole
-/// and body positions in the world; its figures added to `feasibility`. Returns the sample and the swing sole's pose in the step's Sigma0.
+/// The complete model at `motion`, in the step's Sigma0: torques, ground wrench (split
+/// between the feet in double support) and ZMP, CoM, base, swing sole and body positions.
 fn complete_model_sample(
-    placed: &PlacedStep,
+    on: &StepOnModel,
     motion: &Motion,
     rbd: &mut Data,
     frames: SampledFrames,
-    world_rot: &Mat3,
-    feasibility: &mut FeasibilityAccumulator,
     double: Option<&mut DoubleSupportSampler>,
-) -> Result<(Sample, Se3), SamplingError> {
+) -> Result<ModelSample, SamplingError> {
     let Motion { data, com_state, t } = *motion;
-    let rbd_model = placed.step.model.model();
-    let (sole, duration) = (placed.sole, placed.step.duration);
+    let rbd_model = on.step.model.model();
+    let duration = on.step.duration;
     let mut tau = rnea(rbd_model, rbd, &data.q, &data.qd, &data.qdd).to_vec();
     let w = rbd.root_wrench;
     let wrench = Wrench {
         force: [w.linear.x(), w.linear.y(), w.linear.z()],
         moment: [w.angular.x(), w.angular.y(), w.angular.z()],
     };
-    let p = zmp(&w).map_err(|source| SamplingError::NoContact { step: placed.index, t, source })?;
+    let zmp = zmp(&w).map_err(|source| SamplingError::NoContact { step: on.index, t, source })?;
     // In double support the total is split between the feet, and the torques are those with
     // the other foot carrying its share.
     let feet = match double {
@@ -388,82 +411,120 @@ fn complete_model_sample(
             let split = d
                 .splitter
                 .split(&wrench, d.share.at(t / duration))
-                .map_err(|source| SamplingError::Split { step: placed.index, t, source })?;
+                .map_err(|source| SamplingError::Split { step: on.index, t, source })?;
             let (rooted, other) = if d.trailing_is_rooted {
                 (split.trailing, split.leading)
             } else {
                 (split.leading, split.trailing)
             };
             tau.copy_from_slice(d.two_feet.torques(rbd_model, rbd, &data.q, &data.qd, &data.qdd, &other));
-            Some((rooted, other, &d.hull, &d.other_polygon))
+            Some((rooted, other))
         }
     };
     forward_kinematics(rbd_model, rbd, &data.q);
     let com = subtree_moments(rbd_model, rbd);
-    let base = frame_pose(rbd_model, rbd, frames.root);
-    let swing = frame_pose(rbd_model, rbd, frames.swing);
-    let interior = t > 0.1 * duration && t < 0.9 * duration;
-    let (support, foot_wrenches) = match &feet {
-        None => {
-            feasibility.add(
-                p,
-                data.zmp_desired,
-                &placed.polygon,
-                &wrench.to_array(),
-                &data.q,
-                &tau,
-                interior.then_some(swing.trans.z()),
-            );
-            feasibility.add_foot(placed.stance, &placed.polygon, &wrench);
-            (Support::Single, FootWrenches::single(placed.stance, wrench))
-        }
-        Some((rooted, other, hull, other_polygon)) => {
-            feasibility.add(p, data.zmp_desired, hull, &wrench.to_array(), &data.q, &tau, None);
-            feasibility.add_foot(placed.stance, &placed.polygon, rooted);
-            feasibility.add_foot(placed.stance.other(), other_polygon, other);
-            let mut both = FootWrenches::single(placed.stance, *rooted);
-            match placed.stance.other() {
-                Stance::Left => both.left = *other,
-                Stance::Right => both.right = *other,
-            }
-            (Support::Double, both)
-        }
-    };
-    let to_world = |v: egait_rbd::Vec3| {
-        let [x, y] = sole.to_world([v.x(), v.y()]);
-        [x, y, v.z()]
-    };
-    let base_rot: Mat3 = *world_rot * base.rot;
-    let swing_rot: Mat3 = *world_rot * swing.rot;
-    let sample = Sample {
-        t: placed.t_start + t,
-        step: placed.index,
-        stance: placed.stance,
-        support,
-        sole,
-        base_position: to_world(base.trans),
-        base_quaternion: to_quaternion(&base_rot),
-        com: to_world(com),
+    let bodies = on
+        .canonical_bodies
+        .iter()
+        .map(|point| match *point {
+            BodyPoint::Body(b) => rbd.o_m_i[b].trans,
+            BodyPoint::Frame(f) => frame_pose(rbd_model, rbd, f).trans,
+        })
+        .collect();
+    Ok(ModelSample {
+        t,
         com_state,
-        swing_sole: Pose { position: to_world(swing.trans), quaternion: to_quaternion(&swing_rot) },
-        zmp: sole.to_world(p),
-        zmp_desired: sole.to_world(data.zmp_desired),
+        zmp,
+        zmp_desired: data.zmp_desired,
         wrench,
-        foot_wrenches,
+        feet,
+        com,
+        base: frame_pose(rbd_model, rbd, frames.root),
+        swing: frame_pose(rbd_model, rbd, frames.swing),
         q: data.q.clone(),
         dq: data.qd.clone(),
         ddq: data.qdd.clone(),
         tau,
-        body_positions: placed
-            .canonical_bodies
-            .iter()
-            .map(|point| match *point {
-                BodyPoint::Body(b) => to_world(rbd.o_m_i[b].trans),
-                BodyPoint::Frame(f) => to_world(frame_pose(rbd_model, rbd, f).trans),
-            })
-            .collect(),
-    };
-    Ok((sample, swing))
+        bodies,
+    })
+}
+
+/// Adds one sample's figures to `feasibility`: the ZMP in the stance polygon (in double
+/// support, in the hull of both soles), the contact, the joints, and each foot on the ground.
+fn add_feasibility(
+    on: &StepOnModel,
+    sample: &ModelSample,
+    double: Option<&DoubleSupportSampler>,
+    feasibility: &mut FeasibilityAccumulator,
+) {
+    let (zmp, wrench) = (sample.zmp, &sample.wrench);
+    let (q, tau) = (&sample.q, &sample.tau);
+    match (&sample.feet, double) {
+        (Some((rooted, other)), Some(d)) => {
+            feasibility.add(zmp, sample.zmp_desired, &d.hull, &wrench.to_array(), q, tau, None);
+            feasibility.add_foot(on.stance, &on.polygon, rooted);
+            feasibility.add_foot(on.stance.other(), &d.other_polygon, other);
+        }
+        _ => {
+            let duration = on.step.duration;
+            let interior = sample.t > 0.1 * duration && sample.t < 0.9 * duration;
+            let swing_height = interior.then_some(sample.swing.trans.z());
+            feasibility.add(zmp, sample.zmp_desired, &on.polygon, &wrench.to_array(), q, tau, swing_height);
+            feasibility.add_foot(on.stance, &on.polygon, wrench);
+        }
+    }
+}
+
+impl Placement {
+    fn new(index: usize, sole: GroundPose, t_start: f64) -> Placement {
+        Placement { index, sole, world_rot: from_rpy(0.0, 0.0, sole.yaw), t_start }
+    }
+
+    /// `sample` of step `on` placed in the world.
+    fn place(&self, on: &StepOnModel, sample: &ModelSample) -> Sample {
+        let sole = self.sole;
+        let to_world = |v: Vec3| {
+            let [x, y] = sole.to_world([v.x(), v.y()]);
+            [x, y, v.z()]
+        };
+        let (support, foot_wrenches) = match sample.feet {
+            None => (Support::Single, FootWrenches::single(on.stance, sample.wrench)),
+            Some((rooted, other)) => {
+                let mut both = FootWrenches::single(on.stance, rooted);
+                match on.stance.other() {
+                    Stance::Left => both.left = other,
+                    Stance::Right => both.right = other,
+                }
+                (Support::Double, both)
+            }
+        };
+        let base_rot: Mat3 = self.world_rot * sample.base.rot;
+        let swing_rot: Mat3 = self.world_rot * sample.swing.rot;
+        Sample {
+            t: self.t_start + sample.t,
+            step: self.index,
+            stance: on.stance,
+            support,
+            sole,
+            base_position: to_world(sample.base.trans),
+            base_quaternion: to_quaternion(&base_rot),
+            com: to_world(sample.com),
+            com_state: sample.com_state,
+            swing_sole: Pose {
+                position: to_world(sample.swing.trans),
+                quaternion: to_quaternion(&swing_rot),
+            },
+            zmp: sole.to_world(sample.zmp),
+            zmp_desired: sole.to_world(sample.zmp_desired),
+            wrench: sample.wrench,
+            foot_wrenches,
+            q: sample.q.clone(),
+            dq: sample.dq.clone(),
+            ddq: sample.ddq.clone(),
+            tau: sample.tau.clone(),
+            body_positions: sample.bodies.iter().map(|&v| to_world(v)).collect(),
+        }
+    }
 }
 
 /// Which stance an evaluated step stands on.
