@@ -14,8 +14,9 @@
 //! `{}` or `{:e}`, both exact): plain decimals from 1e-4 to 1e16 (`0.001`, `409.5629`),
 //! scientific notation outside (`2.7755575615628914e-17`), as Python's `repr` does; `0` and
 //! `-0` as such; a non-finite value as `NaN`, `inf` or `-inf`, which numpy and pandas read
-//! as floats. Nothing is allocated per number.
+//! as floats. Nothing is allocated per number (the digits: [`super::number`]).
 
+use super::number::{push_plain, push_scientific};
 use super::{FileSink, OutputError};
 use egait_gait::{GaitResult, Sample, Support};
 use std::io::Write;
@@ -102,15 +103,22 @@ fn write_rows(result: &GaitResult, w: &mut impl Write) -> std::io::Result<()> {
         }
     }
     w.write_all(b"\n")?;
+    // One row at a time into one buffer, reused.
+    let mut row = Vec::with_capacity(64 * (FIXED_COLUMNS.len() + 4 * result.joint_names.len()));
     for s in &result.samples {
-        write_row(s, w)?;
+        row.clear();
+        push_row(s, &mut row);
+        w.write_all(&row)?;
     }
     Ok(())
 }
 
-fn write_row(s: &Sample, w: &mut impl Write) -> std::io::Result<()> {
-    write_number(w, s.t)?;
-    write!(w, ",{},{}", s.step, stance_cell(s))?;
+fn push_row(s: &Sample, row: &mut Vec<u8>) {
+    push_number(row, s.t);
+    row.push(b',');
+    row.extend_from_slice(s.step.to_string().as_bytes());
+    row.push(b',');
+    row.extend_from_slice(stance_cell(s).as_bytes());
     let sole = [s.sole.x, s.sole.y, s.sole.yaw];
     let wrench = s.wrench.to_array();
     let (left, right) = (s.foot_wrenches.left.to_array(), s.foot_wrenches.right.to_array());
@@ -125,10 +133,10 @@ fn write_row(s: &Sample, w: &mut impl Write) -> std::io::Result<()> {
         .chain(&left)
         .chain(&right);
     for &x in fixed.chain(&s.q).chain(&s.dq).chain(&s.ddq).chain(&s.tau) {
-        w.write_all(b",")?;
-        write_number(w, x)?;
+        row.push(b',');
+        push_number(row, x);
     }
-    w.write_all(b"\n")
+    row.push(b'\n');
 }
 
 /// The `stance` column: the foot in single support, `double` when both feet carry the robot
@@ -141,11 +149,11 @@ pub fn stance_cell(s: &Sample) -> &'static str {
 }
 
 /// The shortest exact decimal of `x`: plain from 1e-4 to 1e16, scientific outside.
-fn write_number(w: &mut impl Write, x: f64) -> std::io::Result<()> {
+fn push_number(row: &mut Vec<u8>, x: f64) {
     let a = x.abs();
     if a == 0.0 || !a.is_finite() || (1e-4..1e16).contains(&a) {
-        write!(w, "{x}")
+        push_plain(row, x);
     } else {
-        write!(w, "{x:e}")
+        push_scientific(row, x);
     }
 }

@@ -14,6 +14,7 @@ pub mod csv;
 pub mod feet;
 pub mod folder;
 pub mod interrupt;
+pub mod number;
 pub mod plots;
 pub mod summary;
 
