@@ -154,32 +154,39 @@ pub fn write_into(
 }
 
 /// Writes every enabled file into `dir` (an existing, empty folder); returns their names.
+///
+/// Each file is written (and synced) on a thread of its own: they only read the result, and
+/// the syncs wait on the disk together. An error is the first file's in the order of
+/// [`names::ALL`].
 fn write_all(
     result: &GaitResult,
     spec_name: &str,
     draw: &Draw,
     dir: &Path,
 ) -> Result<Vec<&'static str>, OutputError> {
-    let mut files = Vec::new();
-    write_trajectory_csv(result, &dir.join(names::TRAJECTORY))?;
-    files.push(names::TRAJECTORY);
-    write_summary(result, spec_name, &dir.join(names::SUMMARY))?;
-    files.push(names::SUMMARY);
     type Writer = fn(&GaitResult, &str, &Path) -> Result<(), OutputError>;
-    let optional: [(bool, &'static str, Writer); 5] = [
+    let writers: [(bool, &'static str, Writer); 7] = [
+        (true, names::TRAJECTORY, |r, _, path| write_trajectory_csv(r, path)),
+        (true, names::SUMMARY, write_summary),
         (draw.top_view, names::TOP_VIEW, write_top_view),
         (draw.com_velocity, names::COM_VELOCITY, write_com_velocity),
         (draw.ground_forces, names::GROUND_FORCES, write_ground_forces),
         (draw.torques, names::TORQUES, write_torques),
         (draw.animation, names::ANIMATION, write_animation),
     ];
-    for (enabled, file, write) in optional {
-        if enabled {
-            write(result, spec_name, &dir.join(file))?;
-            files.push(file);
+    let enabled: Vec<(&'static str, Writer)> =
+        writers.into_iter().filter(|(on, ..)| *on).map(|(_, file, write)| (file, write)).collect();
+    std::thread::scope(|scope| {
+        let running: Vec<_> = enabled
+            .iter()
+            .map(|&(file, write)| scope.spawn(move || write(result, spec_name, &dir.join(file))))
+            .collect();
+        for thread in running {
+            thread.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic))?;
         }
-    }
-    Ok(files)
+        Ok::<(), OutputError>(())
+    })?;
+    Ok(enabled.into_iter().map(|(file, _)| file).collect())
 }
 
 /// A writer that buffers into a file, with errors that name the path.
