@@ -274,6 +274,7 @@ impl OutputFolder {
         }
         // The previous output is removed without the lock: a signal meanwhile removes it too.
         let Some(old) = swapped? else { return Ok(None) };
+        empty_in_parallel(&old);
         let removed = interrupt::remove_folder(&old);
         interrupt::forget(&mut interrupt::hold(), &old);
         Ok((!removed).then_some(old))
@@ -754,6 +755,32 @@ pub fn aside_into_place(
         }
     }
     Err(io_error(shown, "move the new output into place", last.unwrap_or_else(|| ErrorKind::Other.into())))
+}
+
+/// The most threads [`empty_in_parallel`] removes entries on.
+const REMOVAL_THREADS: usize = 8;
+
+/// Removes what is in `dir` (best effort), its entries shared among a few threads: an
+/// unlink can wait a clock tick on the file system's journal (ext4, just after the syncs of
+/// a run), and they wait together. The folder itself is left for
+/// [`interrupt::remove_folder`].
+fn empty_in_parallel(dir: &Path) {
+    let Ok(entries) = std::fs::read_dir(dir) else { return };
+    let paths: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
+    let per_thread = paths.len().div_ceil(REMOVAL_THREADS).max(1);
+    std::thread::scope(|scope| {
+        for chunk in paths.chunks(per_thread) {
+            scope.spawn(move || {
+                for path in chunk {
+                    // A symbolic link is removed, never followed.
+                    let _ = match std::fs::symlink_metadata(path) {
+                        Ok(m) if m.is_dir() => std::fs::remove_dir_all(path),
+                        _ => std::fs::remove_file(path),
+                    };
+                }
+            });
+        }
+    });
 }
 
 /// Flushes a folder's entries to disk (best effort: renames survive a power cut).
