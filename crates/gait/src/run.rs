@@ -9,13 +9,14 @@ use crate::result::{
 };
 use crate::robot::WalkingRobot;
 use crate::sampling::{
-    CoMSource, DoubleSupportSampler, LoadShare, SamplingError, StepSampling, WalkPhaseSampling, sample_steps,
-    sample_walk_phase, stance_polygon,
+    CoMSource, DoubleSupportSampler, LoadShare, SamplingError, StepSampling, WalkPhaseSampling,
+    add_walk_phase, sample_steps, sample_walk_phase_on_model, stance_polygon,
 };
 use crate::search::{Orbit, find_orbit, lip_periodic, step_defs, with_mirrored_step};
 use crate::shooting::{CycleClosure, EvaluatedStep, Infeasible, PeriodicShooting, SearchError};
 use egait_essential::lip::LipParameters;
 use egait_essential::ode::Options;
+use rayon::prelude::*;
 use std::time::Instant;
 
 /// Why a gait could not be generated (exit code 1 in the CLI).
@@ -332,39 +333,58 @@ pub fn generate_walk(problem: &WalkProblem) -> Result<GaitResult, GaitError> {
         root_link: &robot.root_link,
     };
     let n_phases = solved.phases.len();
+    let mut t_starts = Vec::with_capacity(n_phases);
+    let mut t = 0.0;
+    for def in &solved.defs {
+        t_starts.push(t);
+        t += def.planned.duration;
+    }
+    // Each phase on its stance model, in parallel (each from its own warm start, with its
+    // own split), collected in order; then placed, and its figures added, phase by phase.
+    let on_model: Vec<Result<_, GaitError>> = (0..n_phases)
+        .into_par_iter()
+        .map(|p| {
+            let (phase, def) = (&solved.phases[p], &solved.defs[p]);
+            let planned = &def.planned;
+            let double = match planned.support {
+                PhaseSupport::Single(_) => None,
+                PhaseSupport::Double => {
+                    // The foot that lifts next carries half at the start (standing) or all
+                    // (it was the stance foot) and nothing at lift-off; in the final double
+                    // support the last stance foot hands half of the load to the foot that
+                    // landed.
+                    let (trailing_is_rooted, share) = if p == 0 {
+                        (false, LoadShare { from: 0.5, to: 0.0 })
+                    } else if p + 1 == n_phases {
+                        (true, LoadShare { from: 1.0, to: 0.5 })
+                    } else {
+                        (false, LoadShare { from: 1.0, to: 0.0 })
+                    };
+                    Some(double_support_sampler(problem, phase, def, p, trailing_is_rooted, share)?)
+                }
+            };
+            let mut phase_sampling = WalkPhaseSampling {
+                index: p,
+                step: &phase.step,
+                stance: planned.stance,
+                sole: def.frame,
+                t_start: t_starts[p],
+                double,
+            };
+            let sampled = sample_walk_phase_on_model(robot, &mut phase_sampling, &sampling)?;
+            Ok((phase_sampling, sampled))
+        })
+        .collect();
     let mut samples = Vec::new();
     let mut phases = Vec::with_capacity(n_phases);
-    let mut t = 0.0;
-    for (p, (phase, def)) in solved.phases.iter().zip(&solved.defs).enumerate() {
-        let planned = &def.planned;
-        let double = match planned.support {
-            PhaseSupport::Single(_) => None,
-            PhaseSupport::Double => {
-                // The foot that lifts next carries half at the start (standing) or all (it
-                // was the stance foot) and nothing at lift-off; in the final double support
-                // the last stance foot hands half of the load to the foot that landed.
-                let (trailing_is_rooted, share) = if p == 0 {
-                    (false, LoadShare { from: 0.5, to: 0.0 })
-                } else if p + 1 == n_phases {
-                    (true, LoadShare { from: 1.0, to: 0.5 })
-                } else {
-                    (false, LoadShare { from: 1.0, to: 0.0 })
-                };
-                Some(double_support_sampler(problem, phase, def, p, trailing_is_rooted, share)?)
-            }
-        };
-        let mut phase_sampling = WalkPhaseSampling {
-            index: p,
-            step: &phase.step,
-            stance: planned.stance,
-            sole: def.frame,
-            t_start: t,
-            double,
-        };
-        sample_walk_phase(robot, &mut phase_sampling, &sampling, &mut feasibility, &mut samples)?;
+    for ((phase, def), sampled) in solved.phases.iter().zip(&solved.defs).zip(on_model) {
+        let (phase_sampling, sampled) = sampled?;
+        add_walk_phase(robot, &phase_sampling, &sampled, &sampling, &mut feasibility, &mut samples);
         if let Some(check) = phase.step.exchange.impact.clone() {
             feasibility.add_impact(check);
         }
+        let planned = &def.planned;
+        let t = phase_sampling.t_start;
         phases.push(WalkPhase {
             support: planned.support,
             t0: t,
@@ -372,7 +392,6 @@ pub fn generate_walk(problem: &WalkProblem) -> Result<GaitResult, GaitError> {
             left_sole: planned.soles[0],
             right_sole: planned.soles[1],
         });
-        t += planned.duration;
     }
     let feasibility = feasibility.finish();
     let last = solved.phases.last().expect("a walk has phases");

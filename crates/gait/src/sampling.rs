@@ -238,7 +238,7 @@ pub struct WalkPhaseSampling<'a> {
 }
 
 /// Samples one phase of a walk into `samples` (both ends included), its figures added to
-/// `feasibility`.
+/// `feasibility`: [`sample_walk_phase_on_model`], then [`add_walk_phase`].
 pub fn sample_walk_phase(
     robot: &WalkingRobot,
     phase: &mut WalkPhaseSampling,
@@ -246,22 +246,59 @@ pub fn sample_walk_phase(
     feasibility: &mut FeasibilityAccumulator,
     samples: &mut Vec<Sample>,
 ) -> Result<(), SamplingError> {
-    let on = StepOnModel {
+    let sampled = sample_walk_phase_on_model(robot, phase, sampling)?;
+    add_walk_phase(robot, phase, &sampled, sampling, feasibility, samples);
+    Ok(())
+}
+
+/// A walk phase sampled on its stance model, not yet placed in the world.
+pub struct SampledPhase {
+    samples: Vec<ModelSample>,
+}
+
+/// Samples one phase of a walk on its stance model (both ends included), in time order: it
+/// depends on no other phase, so phases can be sampled in parallel.
+pub fn sample_walk_phase_on_model(
+    robot: &WalkingRobot,
+    phase: &mut WalkPhaseSampling,
+    sampling: &StepSampling,
+) -> Result<SampledPhase, SamplingError> {
+    let on = phase_on_model(robot, phase, sampling);
+    Ok(SampledPhase { samples: sample_on_model(&on, sampling, phase.double.as_mut())? })
+}
+
+/// Adds the samples of a phase (placed where it stands) to `samples`, and their figures to
+/// `feasibility`.
+pub fn add_walk_phase(
+    robot: &WalkingRobot,
+    phase: &WalkPhaseSampling,
+    sampled: &SampledPhase,
+    sampling: &StepSampling,
+    feasibility: &mut FeasibilityAccumulator,
+    samples: &mut Vec<Sample>,
+) {
+    let on = phase_on_model(robot, phase, sampling);
+    let placement = Placement::new(phase.index, phase.sole, phase.t_start);
+    samples.reserve(sampled.samples.len());
+    for sample in &sampled.samples {
+        add_feasibility(&on, sample, phase.double.as_ref(), feasibility);
+        samples.push(placement.place(&on, sample));
+    }
+}
+
+fn phase_on_model<'a>(
+    robot: &'a WalkingRobot,
+    phase: &WalkPhaseSampling<'a>,
+    sampling: &StepSampling,
+) -> StepOnModel<'a> {
+    StepOnModel {
         index: phase.index,
         step: phase.step,
         source: &CoMSource::Essential,
         stance: phase.stance,
         polygon: stance_polygon(sampling.sole_polygon, phase.stance),
         canonical_bodies: &robot.stance(phase.stance).canonical_bodies,
-    };
-    let phase_samples = sample_on_model(&on, sampling, phase.double.as_mut())?;
-    let placement = Placement::new(phase.index, phase.sole, phase.t_start);
-    samples.reserve(phase_samples.len());
-    for sample in &phase_samples {
-        add_feasibility(&on, sample, phase.double.as_ref(), feasibility);
-        samples.push(placement.place(&on, sample));
     }
-    Ok(())
 }
 
 /// A step (or a walk's phase) on its stance model, before it is placed in the world.
