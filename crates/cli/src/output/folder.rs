@@ -770,7 +770,8 @@ fn empty_in_parallel(dir: &Path) {
     let per_thread = paths.len().div_ceil(REMOVAL_THREADS).max(1);
     std::thread::scope(|scope| {
         for chunk in paths.chunks(per_thread) {
-            scope.spawn(move || {
+            // Without a thread, the entries are left to `remove_folder`.
+            let _ = std::thread::Builder::new().spawn_scoped(scope, move || {
                 for path in chunk {
                     // A symbolic link is removed, never followed.
                     let _ = match std::fs::symlink_metadata(path) {

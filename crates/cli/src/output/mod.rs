@@ -179,10 +179,17 @@ fn write_all(
     std::thread::scope(|scope| {
         let running: Vec<_> = enabled
             .iter()
-            .map(|&(file, write)| scope.spawn(move || write(result, spec_name, &dir.join(file))))
+            .map(|&(file, write)| {
+                let job = move || write(result, spec_name, &dir.join(file));
+                std::thread::Builder::new().spawn_scoped(scope, job).map_err(|_| job)
+            })
             .collect();
         for thread in running {
-            thread.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic))?;
+            match thread {
+                Ok(thread) => thread.join().unwrap_or_else(|panic| std::panic::resume_unwind(panic))?,
+                // No thread to be had: the file is written here.
+                Err(job) => job()?,
+            }
         }
         Ok::<(), OutputError>(())
     })?;
