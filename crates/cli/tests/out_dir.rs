@@ -211,9 +211,21 @@ fn egait_replaces_its_own_folders_only() {
 
 /// Starts the slow spec into `base/res` and waits until its staging folder exists (made
 /// before the solve).
+/// A spec whose run lasts well beyond the half second the signal tests wait (the Case I gait
+/// takes 0.15 s): the shipped walk made 40 footsteps long, about 2 s of solving; written
+/// into `base`.
+fn long_walk_spec(base: &Path) -> PathBuf {
+    let walk = std::fs::read_to_string(spec("romeo_walk")).unwrap();
+    let long_walk = walk.replace("Straight(distance: 2.7)", "Straight(distance: 11.7)");
+    assert_ne!(walk, long_walk, "romeo_walk.ron walks 2.7 m straight");
+    let path = base.join("long_walk.ron");
+    std::fs::write(&path, long_walk).unwrap();
+    path
+}
+
 fn start_slow_run(base: &Path) -> std::process::Child {
     let child = Command::new(env!("CARGO_BIN_EXE_egait"))
-        .args(["run", &spec("romeo_case1"), "--out", "res", "--quiet"])
+        .args(["run", long_walk_spec(base).to_str().unwrap(), "--out", "res", "--quiet"])
         .current_dir(base)
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
@@ -259,9 +271,10 @@ fn an_inherited_ignored_sigint_stays_ignored() {
     use rustix::process::{Pid, Signal, kill_process};
     use std::os::unix::process::ExitStatusExt;
     let base = scratch("bg");
+    let long_spec = long_walk_spec(&base);
     let mut child = Command::new("sh")
         .args(["-c", "trap '' INT; exec \"$0\" run \"$1\" --out res --quiet"])
-        .args([env!("CARGO_BIN_EXE_egait"), &spec("romeo_case1")])
+        .args([env!("CARGO_BIN_EXE_egait"), long_spec.to_str().unwrap()])
         .current_dir(&base)
         .stdout(Stdio::null())
         .stderr(Stdio::piped())
