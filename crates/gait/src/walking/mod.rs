@@ -4,16 +4,18 @@
 //! Each phase (double support, single support) is integrated with the essential model on
 //! its own rooting: a double support holds every controlled variable but the CoM where it
 //! stands (the other sole stays flat and still), so the essential model holds as it is on
-//! the total ground wrench. The desired ZMP of each single support is the step's path
-//! shifted by corrections that move from a start shift to an end shift; a double support's
-//! goes straight from where the previous single support's ended to where the next one's
-//! starts (from and to the rest points at the ends). The corrections are the free
-//! coefficients the solver shapes so that the walk ends at rest: four per single support,
-//! against four rest conditions in all, so the solver takes the least-norm solution (the
-//! walk closest to the plan's ZMP).
+//! the total ground wrench. Each single support keeps its step's desired ZMP exactly; a
+//! double support's goes from where the phase before ended to where the next one starts
+//! (the rest points at the ends) through a mid-phase point shifted by its correction
+//! (`phases`). The corrections are the free coefficients the solver shapes so that the walk
+//! ends at rest: two per double support, against four rest conditions in all, so each step
+//! is a least-norm one (`min_norm`: the corrections, and the CoM at each landing away from
+//! the midpoint between the feet, as small as the conditions allow). A double support's path
+//! that leaves the support hull is held on its edge (`support`); a walk that does not
+//! converge from the LIP's walk is solved by continuation in its step lengths.
 //!
-//! Unknowns and residuals: see [`shooting::WalkLayout`]; the seed is the LIP's walk
-//! ([`seed`]); the steps are least-norm Gauss-Newton steps ([`min_norm`]).
+//! Unknowns and residuals: see `shooting::WalkLayout`; the seed is the LIP's walk
+//! (`seed`).
 
 mod error;
 mod min_norm;
@@ -36,7 +38,7 @@ use shooting::{JacobianStop, WalkShooting};
 const TRIALS_PER_ITERATION: usize = 10;
 /// Most stages of the continuation in step length.
 const MAX_CONTINUATION_STAGES: usize = 8;
-/// Rounds of holding the double supports' ZMP inside the support hull ([`support`]).
+/// Rounds of holding the double supports' ZMP inside the support hull (`support`).
 const MAX_HOLD_ROUNDS: usize = 4;
 /// The chord method keeps its Jacobian while each step divides the residual by at least
 /// this much.
@@ -79,9 +81,10 @@ impl SolvedWalk {
     }
 }
 
-/// Solves the walk of `problem` (within its solver's time budget): from the LIP's walk
+/// Solves the walk of `problem` (within its solver's time budget); returns it and the index
+/// of the first ZMP correction among its unknowns. From the LIP's walk
 /// directly, or, when that seed cannot be evaluated on the complete model or Newton does not
-/// converge from it, by continuation in the step lengths ([`continuation`]).
+/// converge from it, by continuation in the step lengths (`continuation`).
 pub fn solve_walk(problem: &WalkProblem) -> Result<(SolvedWalk, usize), WalkSolveError> {
     let budget = Budget::new(problem.solver().time_budget);
     match solve_from(problem, None, &budget) {
