@@ -11,10 +11,9 @@ use super::phases::{
 use super::support::HeldPoint;
 use crate::exchange::{Exchange, exchange, post_exchange_state};
 use crate::guess::{bent_knee_guess, solve_with_continuation};
-use crate::plan::{StanceStep, StepPlan, plan_ignores_the_com, plan_step};
+use crate::plan::{StanceStep, plan_ignores_the_com, plan_step};
 use crate::problem::DesiredZmp;
 use crate::robot::WalkingRobot;
-use crate::shooting::newton::difference_step;
 use crate::shooting::{Budget, EvaluatedStep, Infeasible};
 use egait_essential::ode::Options;
 use egait_essential::{EssentialModel, StepEnd, StepSolution, integrate_step};
@@ -132,6 +131,8 @@ pub(crate) struct WalkShooting<'a> {
     rest_end: [f64; 4],
     impact: bool,
     ode: Options,
+    /// The Jacobian's looser integration ([`JACOBIAN_TOLERANCE_FACTOR`]).
+    jacobian_ode: Options,
     ik: IkOptions,
     /// Per phase p >= 1: IK warm start of the configuration at the end of phase p - 1.
     end_warm: Vec<Vec<f64>>,
@@ -171,6 +172,10 @@ impl<'a> WalkShooting<'a> {
             rest_end: [r[0], r[1], 0.0, 0.0],
             impact,
             ode,
+            jacobian_ode: Options::with_tolerances(
+                ode.rtol * JACOBIAN_TOLERANCE_FACTOR,
+                ode.atol * JACOBIAN_TOLERANCE_FACTOR,
+            ),
             ik,
             end_warm,
             segment_warm,
@@ -307,20 +312,22 @@ impl<'a> WalkShooting<'a> {
         self.phases[p].planned.duration * j as f64 / self.layout.segments(p) as f64
     }
 
-    /// Integrates segment j of phase p from `start` with IK warm start `warm`.
+    /// Integrates segment j of phase p from `start` with IK warm start `warm` and the
+    /// integrator's options `ode`.
     fn integrate_segment(
         &self,
         p: usize,
         j: usize,
-        model: &EssentialModel,
-        plan: &StepPlan,
+        step: &EvaluatedStep,
         start: [f64; 4],
         warm: &[f64],
+        ode: &Options,
     ) -> Result<(StepSolution, Vec<f64>), Infeasible> {
+        let (model, plan) = (&step.model, &step.plan);
         let mut data = model.data(warm);
         let t0 = self.node_time(p, j);
         let end = StepEnd::Time(self.node_time(p, j + 1));
-        let sol = integrate_step(model, &mut data, &plan.external, t0, start, end, &self.ode)
+        let sol = integrate_step(model, &mut data, &plan.external, t0, start, end, ode)
             .map_err(|source| Infeasible::Integration { step: p, segment: j, source: Box::new(source) })?;
         Ok((sol, data.q))
     }
@@ -348,6 +355,7 @@ impl<'a> WalkShooting<'a> {
         previous: Option<&StanceStep>,
         zmp: PhaseZmp,
         end_warm: &mut [f64],
+        ode: &Options,
     ) -> Result<(EvaluatedPhase, Vec<[f64; 4]>), Infeasible> {
         let (mut step, def) = self.start_phase(unknowns, p, previous, zmp, end_warm)?;
         let k = self.layout.segments(p);
@@ -355,12 +363,10 @@ impl<'a> WalkShooting<'a> {
         let mut blocks = Vec::with_capacity(k);
         for j in 0..k {
             let start = if j == 0 { step.plan.start } else { state_at(unknowns, self.layout.node(p, j)) };
-            let (sol, next) = match self.integrate_segment(p, j, &step.model, &step.plan, start, &warm) {
+            let (sol, next) = match self.integrate_segment(p, j, &step, start, &warm, ode) {
                 Ok(x) => x,
                 Err(e) => match self.segment_warm[p].get(j) {
-                    Some(w) if j > 0 => {
-                        self.integrate_segment(p, j, &step.model, &step.plan, start, w).map_err(|_| e)?
-                    }
+                    Some(w) if j > 0 => self.integrate_segment(p, j, &step, start, w, ode).map_err(|_| e)?,
                     _ => return Err(e),
                 },
             };
@@ -414,8 +420,7 @@ impl<'a> WalkShooting<'a> {
                             } else {
                                 state_at(unknowns, this.layout.node(p, j))
                             };
-                            let (sol, next) =
-                                this.integrate_segment(p, j, &step.model, &step.plan, start, &warm)?;
+                            let (sol, next) = this.integrate_segment(p, j, step, start, &warm, &this.ode)?;
                             let block = this.segment_residual(unknowns, p, j, &sol);
                             Ok((sol, std::mem::replace(&mut warm, next), block))
                         })
@@ -448,7 +453,7 @@ impl<'a> WalkShooting<'a> {
                 let step = &starts[p].0;
                 let start = if j == 0 { step.plan.start } else { state_at(unknowns, this.layout.node(p, j)) };
                 let warm = &this.segment_warm[p][j];
-                let (sol, next) = this.integrate_segment(p, j, &step.model, &step.plan, start, warm)?;
+                let (sol, next) = this.integrate_segment(p, j, step, start, warm, &this.ode)?;
                 let block = this.segment_residual(unknowns, p, j, &sol);
                 Ok((sol, next, block))
             })
@@ -530,13 +535,14 @@ impl<'a> WalkShooting<'a> {
                 tasks.extend((0..4).map(|i| Column::Segment { p, j, col: self.layout.node(p, j) + i }));
             }
         }
+        let base = self.loose_residual(unknowns, residual, evaluated).map_err(JacobianStop::Infeasible)?;
         let columns: Vec<Vec<(usize, usize, f64)>> = tasks
             .par_iter()
             .map(|task| {
                 if budget.is_spent() {
                     return Err(JacobianStop::OutOfTime);
                 }
-                self.column(unknowns, residual, evaluated, *task).map_err(JacobianStop::Infeasible)
+                self.column(unknowns, &base, evaluated, *task).map_err(JacobianStop::Infeasible)
             })
             .collect::<Result<_, _>>()?;
         entries.extend(columns.into_iter().flatten());
@@ -546,6 +552,36 @@ impl<'a> WalkShooting<'a> {
             entries.push((first + i, h.first + 1, h.coefficients[1]));
         }
         Ok(entries)
+    }
+
+    /// The residual at `unknowns` integrated with the Jacobian's looser options (the base of
+    /// its differences: the same integrator on both sides of each difference), every
+    /// segment in parallel from the evaluation's starts and warm starts; the other rows as
+    /// `residual`.
+    fn loose_residual(
+        &self,
+        unknowns: &[f64],
+        residual: &[f64],
+        evaluated: &[EvaluatedPhase],
+    ) -> Result<Vec<f64>, Infeasible> {
+        let tasks: Vec<(usize, usize)> =
+            (0..self.phases.len()).flat_map(|p| (0..self.layout.segments(p)).map(move |j| (p, j))).collect();
+        let blocks: Vec<[f64; 4]> = tasks
+            .par_iter()
+            .map(|&(p, j)| {
+                let step = &evaluated[p].step;
+                let start = if j == 0 { step.plan.start } else { state_at(unknowns, self.layout.node(p, j)) };
+                let warm = &step.segment_warm_starts[j];
+                let (sol, _) = self.integrate_segment(p, j, step, start, warm, &self.jacobian_ode)?;
+                Ok(self.segment_residual(unknowns, p, j, &sol))
+            })
+            .collect::<Result<_, Infeasible>>()?;
+        let mut base = residual.to_vec();
+        for (&(p, j), block) in tasks.iter().zip(blocks) {
+            let row = self.layout.row(p, j);
+            base[row..row + 4].copy_from_slice(&block);
+        }
+        Ok(base)
     }
 
     /// One column's entries by a forward difference.
@@ -559,12 +595,13 @@ impl<'a> WalkShooting<'a> {
         let mut perturbed = unknowns.to_vec();
         match task {
             Column::Phase { p, col } => {
-                let h = difference_step(unknowns[col]);
+                let h = jacobian_step(unknowns[col]);
                 perturbed[col] += h;
                 let zmp = zmp_paths(&self.phases, self.layout.corrections(&perturbed), self.rest);
                 let mut warm = self.end_warm[p].clone();
                 let previous = if p > 0 { Some(&evaluated[p - 1].def) } else { None };
-                let (_, blocks) = self.evaluate_phase(&perturbed, p, previous, zmp[p], &mut warm)?;
+                let (_, blocks) =
+                    self.evaluate_phase(&perturbed, p, previous, zmp[p], &mut warm, &self.jacobian_ode)?;
                 let row0 = self.layout.row(p, 0);
                 Ok(blocks
                     .iter()
@@ -574,7 +611,7 @@ impl<'a> WalkShooting<'a> {
                     .collect())
             }
             Column::Start { p, col } => {
-                let h = difference_step(unknowns[col]);
+                let h = jacobian_step(unknowns[col]);
                 perturbed[col] += h;
                 let mut warm = self.end_warm[p].clone();
                 let zmp = zmp_paths(&self.phases, self.layout.corrections(unknowns), self.rest)[p];
@@ -584,10 +621,10 @@ impl<'a> WalkShooting<'a> {
                 let (sol, _) = self.integrate_segment(
                     p,
                     0,
-                    &step.model,
-                    &step.plan,
+                    step,
                     start.plan.start,
                     &step.segment_warm_starts[0],
+                    &self.jacobian_ode,
                 )?;
                 let block = self.segment_residual(unknowns, p, 0, &sol);
                 let row = self.layout.row(p, 0);
@@ -598,17 +635,17 @@ impl<'a> WalkShooting<'a> {
                     .collect())
             }
             Column::Segment { p, j, col } => {
-                let h = difference_step(unknowns[col]);
+                let h = jacobian_step(unknowns[col]);
                 perturbed[col] += h;
                 let step = &evaluated[p].step;
                 let start = state_at(&perturbed, self.layout.node(p, j));
                 let (sol, _) = self.integrate_segment(
                     p,
                     j,
-                    &step.model,
-                    &step.plan,
+                    step,
                     start,
                     &step.segment_warm_starts[j],
+                    &self.jacobian_ode,
                 )?;
                 let block = self.segment_residual(unknowns, p, j, &sol);
                 let row = self.layout.row(p, j);
@@ -620,6 +657,17 @@ impl<'a> WalkShooting<'a> {
             }
         }
     }
+}
+
+/// The integrator's tolerances for the Jacobian's differences, relative to the residual's:
+/// the chord steps only need the Jacobian to a few digits, and each difference is taken
+/// between two integrations with the same options.
+const JACOBIAN_TOLERANCE_FACTOR: f64 = 1000.0;
+
+/// The forward-difference step of the Jacobian's columns: far above the looser
+/// integration's error, far below the scale of the walk's nonlinearity.
+fn jacobian_step(u: f64) -> f64 {
+    1e-5 * u.abs().max(1.0)
 }
 
 /// An integrated segment: its solution, the IK configuration at its start, its residual
