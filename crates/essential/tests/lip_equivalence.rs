@@ -9,41 +9,8 @@ use egait_essential::trajectory::{Constant, CycloidAdvance, CycloidLift, Profile
 use egait_essential::{Abscissa, ControlledVariable, DesiredMotion, EssentialModel, ZmpPath};
 use egait_kinematics::TaskModel;
 use egait_rbd::{Data, Model, Rooting, rnea, zmp};
+use egait_test_support::massless_legs_urdf;
 use proptest::prelude::*;
-
-/// A biped whose whole mass is in the pelvis (a rigid body with rotational inertia), with
-/// massless 6-DoF legs ending in sole frames 5 cm under the ankles.
-fn massless_legs_urdf() -> String {
-    let mut s = String::from(
-        r#"<robot name="pelvis_mass"><link name="pelvis"><inertial><origin xyz="0.01 0 0.05"/><mass value="30"/>
-           <inertia ixx="0.6" ixy="0.01" ixz="0" iyy="0.5" iyz="0" izz="0.4"/></inertial></link>"#,
-    );
-    for (side, y) in [("l", 0.09), ("r", -0.09)] {
-        let joints = [
-            ("hip_yaw", "0 0 1", format!("0 {y} 0")),
-            ("hip_roll", "1 0 0", "0 0 0".to_owned()),
-            ("hip_pitch", "0 1 0", "0 0 0".to_owned()),
-            ("knee", "0 1 0", "0 0 -0.3".to_owned()),
-            ("ankle_pitch", "0 1 0", "0 0 -0.3".to_owned()),
-            ("ankle_roll", "1 0 0", "0 0 0".to_owned()),
-        ];
-        let mut parent = "pelvis".to_owned();
-        for (name, axis, xyz) in joints {
-            let child = format!("{side}_{name}_link");
-            s += &format!(
-                r#"<link name="{child}"/><joint name="{side}_{name}" type="revolute"><parent link="{parent}"/>
-                   <child link="{child}"/><origin xyz="{xyz}"/><axis xyz="{axis}"/>
-                   <limit lower="-3" upper="3" effort="100" velocity="10"/></joint>"#
-            );
-            parent = child;
-        }
-        s += &format!(
-            r#"<link name="{side}_sole"/><joint name="{side}_sole_joint" type="fixed"><parent link="{parent}"/>
-               <child link="{side}_sole"/><origin xyz="0 0 -0.05"/></joint>"#
-        );
-    }
-    s + "</robot>"
-}
 
 fn of_time(profile: Profile) -> ControlledVariable {
     ControlledVariable { profile, abscissa: Abscissa::External(0) }

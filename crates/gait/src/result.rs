@@ -148,6 +148,26 @@ impl GroundPose {
         let (s, c) = self.yaw.sin_cos();
         [c * v[0] - s * v[1], s * v[0] + c * v[1]]
     }
+    /// A world point in this pose's frame: the inverse of [`GroundPose::to_world`].
+    #[must_use]
+    pub fn to_local(&self, p: [f64; 2]) -> [f64; 2] {
+        let (s, c) = self.yaw.sin_cos();
+        let (dx, dy) = (p[0] - self.x, p[1] - self.y);
+        [c * dx + s * dy, -s * dx + c * dy]
+    }
+    /// A world vector in this pose's axes: the inverse of [`GroundPose::rotate`].
+    #[must_use]
+    pub fn unrotate(&self, v: [f64; 2]) -> [f64; 2] {
+        let (s, c) = self.yaw.sin_cos();
+        [c * v[0] + s * v[1], -s * v[0] + c * v[1]]
+    }
+    /// The world pose `other` seen from this pose's frame: the inverse of
+    /// [`GroundPose::compose`], `self.compose(&self.relative(&other)) == other`.
+    #[must_use]
+    pub fn relative(&self, other: &GroundPose) -> GroundPose {
+        let [x, y] = self.to_local([other.x, other.y]);
+        GroundPose { x, y, yaw: other.yaw - self.yaw }
+    }
     /// The pose `other`, given in this pose's frame, in the world.
     #[must_use]
     pub fn compose(&self, other: &GroundPose) -> GroundPose {

@@ -155,13 +155,8 @@ pub fn generate(problem: &GaitProblem) -> Result<GaitResult, GaitError> {
         }
         ReducedModel::Lip => lip_steps(problem, &ode, lip)?,
     };
-    let model = robot.left.task.model();
-    let names: Vec<String> = model.joint_names().map(str::to_owned).collect();
-    let effort = model.joints().iter().map(|j| j.limits.map(|l| l.effort)).collect();
-    let limits = model.joints().iter().map(|j| j.limits.map(|l| (l.lower, l.upper))).collect();
     let contact = problem.contact();
-    let mut feasibility =
-        FeasibilityAccumulator::new(names.clone(), effort, limits, contact.friction, contact.zmp_margin);
+    let mut feasibility = feasibility_accumulator(robot, contact);
     let sampling = problem.sampling();
     for i in 0..sampling.steps {
         if let Some(check) = steps[i % steps.len()].exchange.impact.clone() {
@@ -178,6 +173,55 @@ pub fn generate(problem: &GaitProblem) -> Result<GaitResult, GaitError> {
     };
     let walk = sample_steps(robot, &walk_sampling, feasibility)?;
     let feasibility = walk.feasibility.finish();
+    let result = gait_result(
+        robot,
+        Found {
+            model: problem.model(),
+            phase: problem.phase(),
+            periodic: Some(periodic),
+            walk: None,
+            lip_end_state: Some(CoMState::from_array(lip.1)),
+            samples: walk.samples,
+            footprints: walk.footprints,
+            feasibility,
+            steps: sampling.steps,
+            solve_seconds: started.elapsed().as_secs_f64(),
+        },
+    );
+    check_feasibility(problem.enforce(), problem.contact().friction, &result.feasibility)?;
+    Ok(result)
+}
+
+/// The feasibility figures' accumulator for the robot's joints (their effort and position
+/// limits) and the contact.
+fn feasibility_accumulator(
+    robot: &WalkingRobot,
+    contact: &crate::problem::Contact,
+) -> FeasibilityAccumulator {
+    let model = robot.left.task.model();
+    let names = model.joint_names().map(str::to_owned).collect();
+    let effort = model.joints().iter().map(|j| j.limits.map(|l| l.effort)).collect();
+    let limits = model.joints().iter().map(|j| j.limits.map(|l| (l.lower, l.upper))).collect();
+    FeasibilityAccumulator::new(names, effort, limits, contact.friction, contact.zmp_margin)
+}
+
+/// What a run found, to which [`gait_result`] adds the robot's description.
+struct Found {
+    model: ReducedModel,
+    phase: Phase,
+    periodic: Option<PeriodicReport>,
+    walk: Option<WalkReport>,
+    lip_end_state: Option<CoMState>,
+    samples: Vec<crate::result::Sample>,
+    footprints: Vec<Footprint>,
+    feasibility: Feasibility,
+    steps: usize,
+    solve_seconds: f64,
+}
+
+/// The result of a run on `robot`: its joints, bodies and sides, and what was found.
+fn gait_result(robot: &WalkingRobot, found: Found) -> GaitResult {
+    let model = robot.left.task.model();
     let joint_sides = robot.joint_sides().to_vec();
     let body_sides = (0..model.n_bodies())
         .map(|b| match model.body_q_indices()[b] {
@@ -186,27 +230,37 @@ pub fn generate(problem: &GaitProblem) -> Result<GaitResult, GaitError> {
             j => joint_sides[j].side,
         })
         .collect();
-    let result = GaitResult {
+    let Found {
+        model: reduced,
+        phase,
+        periodic,
+        walk,
+        lip_end_state,
+        samples,
+        footprints,
+        feasibility,
+        steps,
+        solve_seconds,
+    } = found;
+    GaitResult {
         robot: robot.name.clone(),
-        joint_names: names,
+        joint_names: model.joint_names().map(str::to_owned).collect(),
         body_names: model.body_names().to_vec(),
         body_parents: model.parents().to_vec(),
         joint_sides,
         body_sides,
         mass: model.total_mass(),
-        model: problem.model(),
-        phase: problem.phase(),
-        periodic: Some(periodic),
-        walk: None,
-        lip_end_state: Some(CoMState::from_array(lip.1)),
-        samples: walk.samples,
-        footprints: walk.footprints,
+        model: reduced,
+        phase,
+        periodic,
+        walk,
+        lip_end_state,
+        samples,
+        footprints,
         feasibility,
-        steps: sampling.steps,
-        solve_seconds: started.elapsed().as_secs_f64(),
-    };
-    check_feasibility(problem.enforce(), problem.contact().friction, &result.feasibility)?;
-    Ok(result)
+        steps,
+        solve_seconds,
+    }
 }
 
 /// The cycle's steps, each evaluated on its real stance model: the orbit's own steps for a
@@ -317,13 +371,8 @@ pub fn generate_walk(problem: &WalkProblem) -> Result<GaitResult, GaitError> {
     let robot = problem.robot();
     let (solved, first_correction) =
         crate::walking::solve_walk(problem).map_err(|e| GaitError::Walk(Box::new(e)))?;
-    let model = robot.left.task.model();
-    let names: Vec<String> = model.joint_names().map(str::to_owned).collect();
-    let effort = model.joints().iter().map(|j| j.limits.map(|l| l.effort)).collect();
-    let limits = model.joints().iter().map(|j| j.limits.map(|l| (l.lower, l.upper))).collect();
     let contact = problem.contact();
-    let mut feasibility =
-        FeasibilityAccumulator::new(names.clone(), effort, limits, contact.friction, contact.zmp_margin);
+    let mut feasibility = feasibility_accumulator(robot, contact);
     let sampling = StepSampling {
         steps: &[],
         output_steps: 0,
@@ -411,32 +460,21 @@ pub fn generate_walk(problem: &WalkProblem) -> Result<GaitResult, GaitError> {
         continuation: solved.continuation.clone(),
         zmp_max_shift: solved.zmp_max_shift(first_correction),
     };
-    let joint_sides = robot.joint_sides().to_vec();
-    let body_sides = (0..model.n_bodies())
-        .map(|b| match model.body_q_indices()[b] {
-            usize::MAX => Side::Left,
-            j => joint_sides[j].side,
-        })
-        .collect();
-    let result = GaitResult {
-        robot: robot.name.clone(),
-        joint_names: names,
-        body_names: model.body_names().to_vec(),
-        body_parents: model.parents().to_vec(),
-        joint_sides,
-        body_sides,
-        mass: model.total_mass(),
-        model: ReducedModel::Essential,
-        phase: Phase::Time,
-        periodic: None,
-        walk: Some(report),
-        lip_end_state: None,
-        samples,
-        footprints: walk_footprints(problem),
-        feasibility,
-        steps: problem.steps().len(),
-        solve_seconds: started.elapsed().as_secs_f64(),
-    };
+    let result = gait_result(
+        robot,
+        Found {
+            model: ReducedModel::Essential,
+            phase: Phase::Time,
+            periodic: None,
+            walk: Some(report),
+            lip_end_state: None,
+            samples,
+            footprints: walk_footprints(problem),
+            feasibility,
+            steps: problem.steps().len(),
+            solve_seconds: started.elapsed().as_secs_f64(),
+        },
+    );
     check_feasibility(problem.enforce(), problem.contact().friction, &result.feasibility)?;
     if problem.enforce().zmp_outside {
         let mut found = Vec::new();
@@ -465,9 +503,7 @@ fn double_support_sampler(
     let contact = problem.contact();
     let rooted = def.planned.stance;
     let other = rooted.other();
-    let other_world = def.planned.soles[crate::walking::phases::slot(other)];
-    let local = crate::walking::phases::in_frame(&def.frame, [other_world.x, other_world.y]);
-    let other_pose = GroundPose { x: local[0], y: local[1], yaw: other_world.yaw - def.frame.yaw };
+    let other_pose = def.other_sole();
     let (trailing, trailing_pose, leading_pose) = if trailing_is_rooted {
         (rooted, GroundPose::default(), other_pose)
     } else {

@@ -19,6 +19,7 @@ use egait_rbd::{
     Data, FrameId, Model, Rooting, Vec3, center_of_mass, com_acceleration, forward_kinematics,
     forward_kinematics_acceleration, frame_jacobian, rnea, zmp,
 };
+use egait_test_support::massless_legs_urdf;
 use faer::Mat;
 use proptest::prelude::*;
 use std::sync::OnceLock;
@@ -664,41 +665,6 @@ fn generated_plans_with_backward_and_zero_steps_are_walks() {
 // ---------------------------------------------------------------------------------------
 // 3. The massless-leg biped: the essential model is the LIP
 // ---------------------------------------------------------------------------------------
-
-/// A biped whose whole mass is in the pelvis (a rigid body with rotational inertia), with
-/// massless 6-DoF legs ending in sole frames 5 cm under the ankles (the URDF of
-/// crates/essential/tests/lip_equivalence.rs).
-fn massless_legs_urdf() -> String {
-    let mut s = String::from(
-        r#"<robot name="pelvis_mass"><link name="pelvis"><inertial><origin xyz="0.01 0 0.05"/><mass value="30"/>
-           <inertia ixx="0.6" ixy="0.01" ixz="0" iyy="0.5" iyz="0" izz="0.4"/></inertial></link>"#,
-    );
-    for (side, y) in [("l", 0.09), ("r", -0.09)] {
-        let joints = [
-            ("hip_yaw", "0 0 1", format!("0 {y} 0")),
-            ("hip_roll", "1 0 0", "0 0 0".to_owned()),
-            ("hip_pitch", "0 1 0", "0 0 0".to_owned()),
-            ("knee", "0 1 0", "0 0 -0.3".to_owned()),
-            ("ankle_pitch", "0 1 0", "0 0 -0.3".to_owned()),
-            ("ankle_roll", "1 0 0", "0 0 0".to_owned()),
-        ];
-        let mut parent = "pelvis".to_owned();
-        for (name, axis, xyz) in joints {
-            let child = format!("{side}_{name}_link");
-            s += &format!(
-                r#"<link name="{child}"/><joint name="{side}_{name}" type="revolute"><parent link="{parent}"/>
-                   <child link="{child}"/><origin xyz="{xyz}"/><axis xyz="{axis}"/>
-                   <limit lower="-3" upper="3" effort="100" velocity="10"/></joint>"#
-            );
-            parent = child;
-        }
-        s += &format!(
-            r#"<link name="{side}_sole"/><joint name="{side}_sole_joint" type="fixed"><parent link="{parent}"/>
-               <child link="{side}_sole"/><origin xyz="0 0 -0.05"/></joint>"#
-        );
-    }
-    s + "</robot>"
-}
 
 /// Proves the walk reduces to the LIP when the LIP's assumptions hold exactly (all the mass
 /// in the pelvis, held level at constant CoM height; massless legs): at every sample the CoM

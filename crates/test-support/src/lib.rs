@@ -14,4 +14,4 @@ pub mod robots;
 
 pub use errors::{abs_err, max_abs, rel_err};
 pub use property::{Worst, deterministic_runner, run_property, runner};
-pub use robots::{romeo, romeo_task, romeo_with_backward_pelvis};
+pub use robots::{massless_legs_urdf, romeo, romeo_task, romeo_with_backward_pelvis};

@@ -38,14 +38,6 @@ pub fn wrench_from_reference(sole: &GroundPose, w: &Wrench) -> Wrench {
     Wrench { force: [fx, fy, w.force[2]], moment: [mx, my, moment[2]] }
 }
 
-/// The pose of `sole` seen from the frame `frame` (both given in the same reference frame).
-#[must_use]
-pub(crate) fn pose_in(frame: &GroundPose, sole: &GroundPose) -> GroundPose {
-    let (s, c) = frame.yaw.sin_cos();
-    let (dx, dy) = (sole.x - frame.x, sole.y - frame.y);
-    GroundPose { x: c * dx + s * dy, y: -s * dx + c * dy, yaw: sole.yaw - frame.yaw }
-}
-
 /// The 6 x 6 matrix of [`wrench_to_reference`] on `[fx, fy, fz, mx, my, mz]`: `out[r][k]` is
 /// component `r` of the image of the unit wrench `k`.
 #[must_use]
@@ -101,7 +93,7 @@ mod tests {
     #[test]
     fn relative_poses_compose_back() {
         let frame = GroundPose { x: -0.1, y: 0.4, yaw: -0.3 };
-        let composed = frame.compose(&pose_in(&frame, &SOLE));
+        let composed = frame.compose(&frame.relative(&SOLE));
         assert!((composed.x - SOLE.x).abs() < 1e-15 && (composed.y - SOLE.y).abs() < 1e-15);
         assert!((composed.yaw - SOLE.yaw).abs() < 1e-15);
         let matrix = wrench_to_reference_matrix(&SOLE);

@@ -4,7 +4,7 @@ use super::cost;
 use super::error::{FootRole, SplitError};
 use super::foot::{FootCone, SupportFoot, WORKING_FRICTION_FACTOR, WORKING_MARGIN};
 use super::planar::{
-    pose_in, wrench_from_array, wrench_from_reference, wrench_to_reference, wrench_to_reference_matrix,
+    wrench_from_array, wrench_from_reference, wrench_to_reference, wrench_to_reference_matrix,
 };
 use super::qp::{SplitQp, Unsolved};
 use crate::polygon::{self, HullTolerance};
@@ -148,7 +148,7 @@ impl WrenchSplitter {
             let working = polygon::inset(&foot.polygon, feet.margin + WORKING_MARGIN);
             corners.extend(working.iter().map(|&p| foot.pose.to_world(p)));
         }
-        let g = wrench_to_reference_matrix(&pose_in(&feet.leading.pose, &feet.trailing.pose));
+        let g = wrench_to_reference_matrix(&feet.leading.pose.relative(&feet.trailing.pose));
         Ok(WrenchSplitter {
             trailing_pose: feet.trailing.pose,
             leading_pose: feet.leading.pose,

@@ -52,7 +52,6 @@ pub use relative::{RelativeStep, RightStanceStep};
 use crate::result::{GroundPose, Stance};
 use limits::finite_pose;
 use path::outward;
-use relative::in_frame;
 
 /// The most steps a plan may have (a generated plan that needs more is refused, rather than
 /// filling the memory).
@@ -84,7 +83,7 @@ impl FootstepPlan {
     pub fn new(start: [GroundPose; 2], steps: Vec<Footstep>) -> Result<FootstepPlan, FootstepError> {
         finite_pose("start[0]", &start[0])?;
         finite_pose("start[1]", &start[1])?;
-        let lateral = in_frame(&start[slot(Stance::Right)], &start[slot(Stance::Left)]).y;
+        let lateral = start[slot(Stance::Right)].relative(&start[slot(Stance::Left)]).y;
         if lateral <= 0.0 {
             return Err(FootstepError::FeetCrossed { field: "start".into(), foot: Stance::Left, lateral });
         }
@@ -94,7 +93,7 @@ impl FootstepPlan {
             if i > 0 && steps[i - 1].foot == step.foot {
                 return Err(FootstepError::NotAlternating { index: i, foot: step.foot });
             }
-            let lateral = in_frame(&soles[slot(step.foot.other())], &step.pose).y;
+            let lateral = soles[slot(step.foot.other())].relative(&step.pose).y;
             if outward(step.foot, lateral) <= 0.0 {
                 return Err(FootstepError::FeetCrossed {
                     field: format!("steps[{i}]"),

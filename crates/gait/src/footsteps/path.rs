@@ -1,7 +1,6 @@
 //! The path the midpoint between the soles follows, in pieces (straight, arc, turn in
 //! place), and the fewest equal steps that walk a piece within the limits.
 
-use super::relative::in_frame;
 use super::{FootstepError, MAX_STEPS, StepLimits};
 use crate::result::{GroundPose, Stance};
 
@@ -89,7 +88,7 @@ impl Segment {
 fn step_fits(increment: &GroundPose, foot: Stance, limits: &StepLimits) -> bool {
     let stance = sole_of(&GroundPose::default(), foot.other(), limits.width);
     let landing = sole_of(increment, foot, limits.width);
-    let step = in_frame(&stance, &landing);
+    let step = stance.relative(&landing);
     step.x.abs() <= limits.max_length
         && step.yaw.abs() <= limits.max_turn
         && outward(foot, step.y) >= 0.5 * limits.width

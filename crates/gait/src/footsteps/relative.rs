@@ -27,7 +27,7 @@ pub struct RelativeStep {
 impl RelativeStep {
     /// The step of the `stance` sole at `stance_pose` that lands the other sole at `landing`.
     pub(super) fn between(stance: Stance, stance_pose: &GroundPose, landing: &GroundPose) -> RelativeStep {
-        let local = in_frame(stance_pose, landing);
+        let local = stance_pose.relative(landing);
         RelativeStep { stance, length: local.x, width: local.y.abs(), yaw: wrap_angle(local.yaw) }
     }
 
@@ -93,25 +93,17 @@ impl RightStanceStep {
     }
 }
 
-/// `pose` (in the world) in the frame of `frame` (in the world): the inverse of
-/// [`GroundPose::compose`], `frame.compose(&in_frame(frame, pose)) == pose`.
-pub(super) fn in_frame(frame: &GroundPose, pose: &GroundPose) -> GroundPose {
-    let (s, c) = frame.yaw.sin_cos();
-    let (dx, dy) = (pose.x - frame.x, pose.y - frame.y);
-    GroundPose { x: c * dx + s * dy, y: -s * dx + c * dy, yaw: pose.yaw - frame.yaw }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
-    fn in_frame_undoes_compose() {
+    fn relative_undoes_compose() {
         let frames = [GroundPose { x: 1.0, y: -2.0, yaw: 0.7 }, GroundPose { x: -0.3, y: 0.4, yaw: -3.0 }];
         let pose = GroundPose { x: 0.25, y: 0.15, yaw: 0.2 };
         for frame in frames {
             let world = frame.compose(&pose);
-            let back = in_frame(&frame, &world);
+            let back = frame.relative(&world);
             assert!((back.x - pose.x).abs() < 1e-15 && (back.y - pose.y).abs() < 1e-15, "{back:?}");
             assert!((back.yaw - pose.yaw).abs() < 1e-15, "{back:?}");
         }

@@ -5,7 +5,7 @@
 
 use super::builder::GaitProblem;
 use super::cost::{max_samples, sample_count};
-use super::options::{Phase, ReducedModel, SymmetryMethod};
+use super::options::{Contact, Phase, ReducedModel, SolverOptions, SymmetryMethod};
 use super::step::{JointTarget, Step, SwingShape};
 use crate::polygon;
 use crate::robot::WalkingRobot;
@@ -283,12 +283,7 @@ pub(super) fn check_problem(problem: &GaitProblem) -> Result<(), ProblemError> {
         check_step(i, step)?;
         check_names(i, step, &problem.robot)?;
     }
-    let c = &problem.contact;
-    if let Some(defect) = polygon_defect(&c.sole_polygon) {
-        return Err(ProblemError::Polygon(defect));
-    }
-    number(|| "contact.zmp_margin".into(), c.zmp_margin, NonNegative)?;
-    number(|| "contact.friction".into(), c.friction, Positive)?;
+    check_contact(&problem.contact)?;
     let s = &problem.sampling;
     number(|| "sampling.period".into(), s.period, Positive)?;
     let shortest = problem.steps.iter().map(|s| s.duration).fold(f64::INFINITY, f64::min);
@@ -314,7 +309,24 @@ pub(super) fn check_problem(problem: &GaitProblem) -> Result<(), ProblemError> {
     if samples > max {
         return Err(ProblemError::TooManySamples { samples, steps: s.steps, period: s.period, max });
     }
-    let o = &problem.solver;
+    check_solver(&problem.solver)?;
+    check_options(problem)
+}
+
+/// The contact's checks (shared by periodic gaits and walks): a convex sole polygon around
+/// the sole origin, a margin >= 0, mu > 0.
+pub(super) fn check_contact(c: &Contact) -> Result<(), ProblemError> {
+    use Domain::*;
+    if let Some(defect) = polygon_defect(&c.sole_polygon) {
+        return Err(ProblemError::Polygon(defect));
+    }
+    number(|| "contact.zmp_margin".into(), c.zmp_margin, NonNegative)?;
+    number(|| "contact.friction".into(), c.friction, Positive)
+}
+
+/// The solver options' checks (shared by periodic gaits and walks).
+pub(super) fn check_solver(o: &SolverOptions) -> Result<(), ProblemError> {
+    use Domain::*;
     number(|| "solver.rtol".into(), o.rtol, Positive)?;
     number(|| "solver.atol".into(), o.atol, Positive)?;
     number(|| "solver.tolerance".into(), o.tolerance, Positive)?;
@@ -335,5 +347,5 @@ pub(super) fn check_problem(problem: &GaitProblem) -> Result<(), ProblemError> {
             max: MAX_SEGMENTS,
         });
     }
-    check_options(problem)
+    Ok(())
 }

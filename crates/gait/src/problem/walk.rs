@@ -25,7 +25,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-use super::check::{Domain, ProblemError, check_names, check_step, number, polygon_defect};
+use super::check::{Domain, ProblemError, check_contact, check_names, check_solver, check_step, number};
 use super::cost::max_samples;
 use super::options::{Contact, Enforce, ImpactModel, SolverOptions};
 use super::step::Step;
@@ -374,32 +374,8 @@ impl WalkProblemBuilder {
         number(|| "start_double_support".into(), self.start_double_support, Domain::Positive)?;
         number(|| "end_double_support".into(), self.end_double_support, Domain::Positive)?;
         let c = &self.contact;
-        if let Some(defect) = polygon_defect(&c.sole_polygon) {
-            return Err(ProblemError::Polygon(defect));
-        }
-        number(|| "contact.zmp_margin".into(), c.zmp_margin, Domain::NonNegative)?;
-        number(|| "contact.friction".into(), c.friction, Domain::Positive)?;
-        let o = &self.solver;
-        number(|| "solver.rtol".into(), o.rtol, Domain::Positive)?;
-        number(|| "solver.atol".into(), o.atol, Domain::Positive)?;
-        number(|| "solver.tolerance".into(), o.tolerance, Domain::Positive)?;
-        number(|| "solver.time_budget".into(), o.time_budget, Domain::Positive)?;
-        if o.max_iterations == 0 {
-            return Err(ProblemError::Count {
-                field: "solver.max_iterations",
-                value: 0,
-                min: 1,
-                max: usize::MAX,
-            });
-        }
-        if o.segments == 0 || o.segments > super::MAX_SEGMENTS {
-            return Err(ProblemError::Count {
-                field: "solver.segments",
-                value: o.segments,
-                min: 1,
-                max: super::MAX_SEGMENTS,
-            });
-        }
+        check_contact(c)?;
+        check_solver(&self.solver)?;
         // A single support's ZMP is the step's, exactly, and at the ends of a double support a
         // lone foot carries the whole load: its key points must be inside the sole less the
         // margin (steps are written for a right stance: the right sole's polygon).

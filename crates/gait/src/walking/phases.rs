@@ -36,7 +36,13 @@ pub(crate) struct WalkPhaseDef {
     pub(crate) com_height: f64,
 }
 
-impl WalkPhaseDef {}
+impl WalkPhaseDef {
+    /// The sole the phase is not rooted at (the swing foot's, or the other foot's in a double
+    /// support), in the phase's frame.
+    pub(crate) fn other_sole(&self) -> GroundPose {
+        self.frame.relative(&self.planned.soles[slot(self.planned.stance.other())])
+    }
+}
 
 /// The phases of `problem`, each with its frame, definition and segments.
 pub(crate) fn resolve_phases(problem: &WalkProblem) -> Vec<WalkPhaseDef> {
@@ -176,19 +182,6 @@ impl PhaseZmp {
     }
 }
 
-/// A world point in `frame`.
-pub(crate) fn in_frame(frame: &GroundPose, p: [f64; 2]) -> [f64; 2] {
-    let (s, c) = frame.yaw.sin_cos();
-    let (dx, dy) = (p[0] - frame.x, p[1] - frame.y);
-    [c * dx + s * dy, -s * dx + c * dy]
-}
-
-/// A world vector in `frame`'s axes.
-pub(crate) fn vector_in_frame(frame: &GroundPose, v: [f64; 2]) -> [f64; 2] {
-    let (s, c) = frame.yaw.sin_cos();
-    [c * v[0] + s * v[1], -s * v[0] + c * v[1]]
-}
-
 /// The desired ZMP of every phase, each in its phase's frame: the single supports' as their
 /// steps give them; each double support's from where the phase before ended (the start rest
 /// point for the first) to where the phase after starts (the end rest point for the last),
@@ -208,7 +201,7 @@ pub(crate) fn zmp_paths(phases: &[WalkPhaseDef], corrections: &[f64], rest: [[f6
             (None, Some(k)) => {
                 let from = if p == 0 { rest[0] } else { world_ends(p - 1).map_or(rest[0], |e| e.1) };
                 let to = world_ends(p + 1).map_or(rest[1], |e| e.0);
-                let (a, b) = (in_frame(&phase.frame, from), in_frame(&phase.frame, to));
+                let (a, b) = (phase.frame.to_local(from), phase.frame.to_local(to));
                 let c = &corrections[CORRECTION_DIM * k..CORRECTION_DIM * (k + 1)];
                 let mid = [0.5 * (a[0] + b[0]) + c[0], 0.5 * (a[1] + b[1]) + c[1]];
                 PhaseZmp::Transfer { from: a, mid, to: b }

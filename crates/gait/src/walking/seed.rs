@@ -4,7 +4,7 @@
 //! step solves it; its node states and corrections seed the essential model's.
 
 use super::min_norm::{LeastNormStep, Objective};
-use super::phases::{PhaseZmp, WalkPhaseDef, corrections_of, in_frame, vector_in_frame, zmp_paths};
+use super::phases::{PhaseZmp, WalkPhaseDef, corrections_of, zmp_paths};
 use super::shooting::WalkLayout;
 
 /// Integration step of the LIP seed \[s\] (RK4 on a smooth ZMP path: far below the seed's
@@ -33,7 +33,7 @@ impl LipShooting<'_> {
             (f.to_world([e[0], e[1]]), f.rotate([e[2], e[3]]))
         };
         let f = &self.phases[p].frame;
-        let (x, v) = (in_frame(f, world_p), vector_in_frame(f, world_v));
+        let (x, v) = (f.to_local(world_p), f.unrotate(world_v));
         [x[0], x[1], v[0], v[1]]
     }
 
@@ -69,7 +69,7 @@ impl LipShooting<'_> {
                 } else if p + 1 < self.phases.len() {
                     state(u, self.layout.end(p))
                 } else {
-                    let r = in_frame(&self.phases[p].frame, self.rest[1]);
+                    let r = self.phases[p].frame.to_local(self.rest[1]);
                     [r[0], r[1], 0.0, 0.0]
                 };
                 std::array::from_fn(|i| end[i] - target[i])

@@ -5,7 +5,7 @@
 
 use super::min_norm::Objective;
 use super::phases::{
-    CORRECTION_DIM, LANDING_COM_WEIGHT, PhaseZmp, WalkPhaseDef, corrections_of, hold_still, in_frame,
+    CORRECTION_DIM, LANDING_COM_WEIGHT, PhaseZmp, WalkPhaseDef, corrections_of, hold_still,
     landing_midpoints, zmp_paths,
 };
 use super::support::HeldPoint;
@@ -160,7 +160,7 @@ impl<'a> WalkShooting<'a> {
         let layout = WalkLayout::new(&phases);
         let rest_start = standing_start(robot, &phases, rest[0], &ik)?;
         let last = phases.last().expect("a walk has phases");
-        let r = in_frame(&last.frame, rest[1]);
+        let r = last.frame.to_local(rest[1]);
         let end_warm = vec![rest_start.post.q.clone(); phases.len()];
         let segment_warm = vec![Vec::new(); phases.len()];
         Ok(WalkShooting {
@@ -227,7 +227,7 @@ impl<'a> WalkShooting<'a> {
             *w = 1.0;
         }
         for (p, mid) in landing_midpoints(&self.phases) {
-            let local = in_frame(&self.phases[p].frame, mid);
+            let local = self.phases[p].frame.to_local(mid);
             let e = self.layout.end(p);
             for i in 0..2 {
                 weights[e + i] = LANDING_COM_WEIGHT;
@@ -714,8 +714,8 @@ fn standing_start(
     let task = &stance.task;
     let step = phases.iter().find_map(|p| p.step.as_ref()).expect("a walk has a single support");
     let other = first.planned.soles[super::phases::slot(first.planned.stance.other())];
-    let r = in_frame(&first.frame, rest);
-    let o = in_frame(&first.frame, [other.x, other.y]);
+    let r = first.frame.to_local(rest);
+    let o = first.frame.to_local([other.x, other.y]);
     let mut xi = vec![0.0; task.n()];
     xi[0] = r[0];
     xi[1] = r[1];

@@ -6,10 +6,9 @@
 //! crossed (an active set: one equality row per double support and edge, added to the
 //! residual), then solves again.
 
-use super::phases::{CORRECTION_DIM, PhaseZmp, WalkPhaseDef, in_frame, slot};
+use super::phases::{CORRECTION_DIM, PhaseZmp, WalkPhaseDef};
 use crate::double_support::WORKING_MARGIN;
 use crate::polygon::{self, HalfPlane, HullTolerance};
-use crate::result::GroundPose;
 use crate::sampling::stance_polygon;
 
 /// How far inside the hull's edge (less the margin) a held path stays \[m\]: the wrench
@@ -52,9 +51,7 @@ fn bump(s: f64) -> f64 {
 fn hull_planes(phase: &WalkPhaseDef, sole_polygon: &[[f64; 2]], margin: f64) -> Vec<HalfPlane> {
     let stance = phase.planned.stance;
     let other = stance.other();
-    let other_world = phase.planned.soles[slot(other)];
-    let local = in_frame(&phase.frame, [other_world.x, other_world.y]);
-    let other_pose = GroundPose { x: local[0], y: local[1], yaw: other_world.yaw - phase.frame.yaw };
+    let other_pose = phase.other_sole();
     let inset = |foot| polygon::inset(&stance_polygon(sole_polygon, foot), margin + WORKING_MARGIN);
     let mut corners = inset(stance);
     corners.extend(inset(other).iter().map(|&v| other_pose.to_world(v)));
@@ -121,7 +118,7 @@ pub(crate) fn violated_points(
 mod tests {
     use super::*;
     use crate::problem::{Contact, PlannedPhase};
-    use crate::result::{PhaseSupport, Stance};
+    use crate::result::{GroundPose, PhaseSupport, Stance};
 
     /// A double support rooted at the left sole, the right sole 0.3 m behind and 0.15 m to
     /// the right; its ZMP goes from the right ankle to the left one, its correction `c`.
