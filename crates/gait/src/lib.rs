@@ -56,6 +56,7 @@ pub mod exchange;
 pub mod feasibility;
 pub mod footsteps;
 mod guess;
+pub mod optimize;
 pub mod plan;
 mod polygon;
 pub mod problem;

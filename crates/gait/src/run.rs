@@ -12,8 +12,8 @@ use crate::sampling::{
     CoMSource, DoubleSupportSampler, LoadShare, SamplingError, StepSampling, WalkPhaseSampling,
     add_walk_phase, sample_steps, sample_walk_phase_on_model, stance_polygon,
 };
-use crate::search::{Orbit, find_orbit, lip_periodic, step_defs, with_mirrored_step};
-use crate::shooting::{CycleClosure, EvaluatedStep, Infeasible, PeriodicShooting, SearchError};
+use crate::search::{Orbit, find_orbit, find_orbit_from, lip_periodic, step_defs, with_mirrored_step};
+use crate::shooting::{Budget, CycleClosure, EvaluatedStep, Infeasible, PeriodicShooting, SearchError};
 use egait_essential::lip::LipParameters;
 use egait_essential::ode::Options;
 use rayon::prelude::*;
@@ -130,15 +130,38 @@ impl From<SamplingError> for GaitError {
 /// Generates the gait of `problem`: its periodic orbit, the output steps sampled on the
 /// complete model, and the feasibility figures; fails when an enforced check fails.
 pub fn generate(problem: &GaitProblem) -> Result<GaitResult, GaitError> {
+    generate_from(problem, None).map(|(result, _)| result)
+}
+
+/// [`generate`] with the periodic search started from `seed` (the unknowns of an earlier
+/// orbit of a nearby problem, as this function returns them): an optimization or a sweep
+/// moving the problem a little at a time. When the seeded search fails, the search starts
+/// over from the LIP (and its continuation), as [`generate`] does. Also returns the orbit's
+/// unknowns (empty for the LIP model), the next call's seed.
+pub fn generate_from(
+    problem: &GaitProblem,
+    seed: Option<&[f64]>,
+) -> Result<(GaitResult, Vec<f64>), GaitError> {
     let started = Instant::now();
     let robot = problem.robot();
     let defs = step_defs(problem);
     let lip = lip_periodic(&defs[0], problem.gravity()).map_err(|e| SearchError::Seed(e.into()))?;
     let solver = problem.solver();
     let ode = Options::with_tolerances(solver.rtol, solver.atol);
+    let mut unknowns = Vec::new();
     let (steps, periodic, sources) = match problem.model() {
         ReducedModel::Essential => {
-            let orbit = find_orbit(problem)?;
+            let orbit = match seed {
+                Some(seed) => {
+                    let budget = Budget::new(problem.solver().time_budget);
+                    match find_orbit_from(problem, Some(seed.to_vec()), budget) {
+                        Ok(orbit) => orbit,
+                        Err(_) => find_orbit(problem)?,
+                    }
+                }
+                None => find_orbit(problem)?,
+            };
+            unknowns = orbit.solved.unknowns.clone();
             let steps = real_steps(problem, &orbit, &ode)?;
             let report = PeriodicReport {
                 converged: true,
@@ -189,7 +212,7 @@ pub fn generate(problem: &GaitProblem) -> Result<GaitResult, GaitError> {
         },
     );
     check_feasibility(problem.enforce(), problem.contact().friction, &result.feasibility)?;
-    Ok(result)
+    Ok((result, unknowns))
 }
 
 /// The feasibility figures' accumulator for the robot's joints (their effort and position

@@ -97,6 +97,19 @@ impl GaitProblem {
         self.robot.gravity()
     }
 
+    /// The same problem with these steps, sampling and enforced checks, checked as
+    /// [`GaitProblemBuilder::build`] checks: an optimization's or a sweep's trial.
+    pub(crate) fn with_steps(
+        &self,
+        steps: Vec<Step>,
+        sampling: Sampling,
+        enforce: Enforce,
+    ) -> Result<GaitProblem, ProblemError> {
+        let problem = GaitProblem { steps, sampling, enforce, ..self.clone() };
+        check_problem(&problem)?;
+        Ok(problem)
+    }
+
     /// The same problem with its refinements scaled by `lambda` (see
     /// [`Step::with_refinements_scaled`]): the continuation's stages.
     pub(crate) fn with_refinements_scaled(&self, lambda: f64) -> GaitProblem {
