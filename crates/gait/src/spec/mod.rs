@@ -28,6 +28,7 @@ mod cost;
 mod error;
 mod fields;
 mod load;
+mod optimize;
 mod parse;
 mod problem;
 mod reach;

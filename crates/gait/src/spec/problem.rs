@@ -42,6 +42,15 @@ pub enum BuildError {
         /// What would be accepted.
         accepted: String,
     },
+    /// The `optimize` or `sweep` block cannot be posed (a spec that passed
+    /// [`super::validate`] does not get here).
+    #[error("`{field}`: {source}")]
+    Optimize {
+        /// The spec field the error is about.
+        field: String,
+        /// Why.
+        source: crate::optimize::OptimizeError,
+    },
     /// The footstep plan cannot be made.
     #[error("`{field}`: {source}")]
     Footsteps {

@@ -2,6 +2,7 @@
 //! standing to standing (RON). Every field, its unit and default is documented in
 //! `specs/README.md`.
 
+use crate::optimize::{Constraints, Objective};
 use crate::problem::{Enforce, JointTarget, Phase, ReducedModel, SolverOptions, SwingShape};
 use crate::result::Stance;
 use serde::{Deserialize, Serialize};
@@ -76,6 +77,77 @@ pub struct GaitSpec {
     /// of every footstep; `None`: the periodic gait.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub walk: Option<WalkSpec>,
+    /// The step's free numbers optimized within bounds for an objective under the joint,
+    /// torque and contact constraints (`egait run` writes the optimized gait); `None`: the
+    /// gait as written.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub optimize: Option<OptimizeSpec>,
+    /// A grid of one or two of the step's numbers, each point's gait solved and checked
+    /// (`egait sweep`); `None`: no sweep.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sweep: Option<SweepSpec>,
+}
+
+/// An optimization of the step's free numbers (`crate::optimize`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OptimizeSpec {
+    /// The decision variables: a place of the step (`com_height`, `pelvis_end.pitch`,
+    /// `zmp.x`, `upper_body.RShoulderPitch`...) and its bounds; each starts at the step's
+    /// value.
+    pub variables: Vec<VariableSpec>,
+    /// What is minimized (the speed: maximized).
+    #[serde(default)]
+    pub objective: Objective,
+    /// What the gait must satisfy.
+    #[serde(default)]
+    pub constraints: Constraints,
+    /// Most evaluations (periodic searches).
+    #[serde(default = "defaults::max_evaluations")]
+    pub max_evaluations: usize,
+    /// COBYLA's first steps, a fraction of each variable's range.
+    #[serde(default = "defaults::initial_step")]
+    pub initial_step: f64,
+    /// COBYLA stops when its steps are this fraction of each range.
+    #[serde(default = "defaults::tolerance")]
+    pub tolerance: f64,
+}
+
+/// One decision variable.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VariableSpec {
+    /// Where it is in the step (the spec's own field names).
+    pub place: String,
+    /// Lower bound.
+    pub min: f64,
+    /// Upper bound.
+    pub max: f64,
+}
+
+/// A sweep over a grid of one or two places.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepSpec {
+    /// One or two axes; with two, the first is the map's x axis.
+    pub axes: Vec<AxisSpec>,
+    /// What a point must satisfy to be feasible.
+    #[serde(default)]
+    pub constraints: Constraints,
+}
+
+/// One axis of a sweep: `count` values evenly spaced from `from` to `to`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AxisSpec {
+    /// Where it is in the step.
+    pub place: String,
+    /// First value.
+    pub from: f64,
+    /// Last value.
+    pub to: f64,
+    /// Number of values (>= 1).
+    pub count: usize,
 }
 
 /// A walk from standing to standing: an initial double support at rest, each footstep's
@@ -458,6 +530,18 @@ pub mod defaults {
     /// Four steps.
     pub fn output_steps() -> usize {
         Sampling::default().steps
+    }
+    /// The optimizer's default evaluations.
+    pub fn max_evaluations() -> usize {
+        crate::optimize::OptimizerOptions::default().max_evaluations
+    }
+    /// The optimizer's default first steps.
+    pub fn initial_step() -> f64 {
+        crate::optimize::OptimizerOptions::default().initial_step
+    }
+    /// The optimizer's default stopping steps.
+    pub fn tolerance() -> f64 {
+        crate::optimize::OptimizerOptions::default().tolerance
     }
     /// `true`.
     pub fn yes() -> bool {
