@@ -390,10 +390,21 @@ fn check_feasibility(enforce: Enforce, mu: f64, f: &Feasibility) -> Result<(), G
 /// split between the feet and the torques of both feet's wrenches), the feasibility figures
 /// over the whole walk; fails when an enforced check fails.
 pub fn generate_walk(problem: &WalkProblem) -> Result<GaitResult, GaitError> {
+    generate_walk_from(problem, None).map(|(result, _)| result)
+}
+
+/// [`generate_walk`] with the walk's Newton started from `seed` (the unknowns of an earlier
+/// walk with the same phases, as this function returns them; see
+/// [`crate::walking::solve_walk_from`]). Also returns the walk's unknowns.
+pub fn generate_walk_from(
+    problem: &WalkProblem,
+    seed: Option<&[f64]>,
+) -> Result<(GaitResult, Vec<f64>), GaitError> {
     let started = Instant::now();
     let robot = problem.robot();
     let (solved, first_correction) =
-        crate::walking::solve_walk(problem).map_err(|e| GaitError::Walk(Box::new(e)))?;
+        crate::walking::solve_walk_from(problem, seed).map_err(|e| GaitError::Walk(Box::new(e)))?;
+    let unknowns = solved.unknowns.clone();
     let contact = problem.contact();
     let mut feasibility = feasibility_accumulator(robot, contact);
     let sampling = StepSampling {
@@ -511,7 +522,7 @@ pub fn generate_walk(problem: &WalkProblem) -> Result<GaitResult, GaitError> {
             return Err(GaitError::Infeasible(found));
         }
     }
-    Ok(result)
+    Ok((result, unknowns))
 }
 
 /// The split and the two-feet dynamics of double-support phase `p`.

@@ -1,9 +1,9 @@
 //! Why an optimization or a sweep cannot be posed or run, and the checks that say so.
 
+use super::evaluate::Subject;
 use super::limits::JointLimitTable;
 use super::place::{Place, PlaceError};
 use super::{Constraints, OptimizerOptions, Variable};
-use crate::problem::GaitProblem;
 use crate::run::GaitError;
 
 /// Why an optimization or a sweep cannot be posed or run.
@@ -68,7 +68,7 @@ pub enum OptimizeError {
 
 /// Every variable's place exists in every step, once, within finite ordered bounds that hold
 /// its start value.
-pub(super) fn check_variables(problem: &GaitProblem, variables: &[Variable]) -> Result<(), OptimizeError> {
+pub(super) fn check_variables(subject: &Subject, variables: &[Variable]) -> Result<(), OptimizeError> {
     if variables.is_empty() {
         return Err(OptimizeError::NoVariable);
     }
@@ -76,7 +76,7 @@ pub(super) fn check_variables(problem: &GaitProblem, variables: &[Variable]) -> 
         if variables[..i].iter().any(|w| w.place == v.place) {
             return Err(OptimizeError::Duplicate(v.place.to_string()));
         }
-        let start = start_value(problem, &v.place)?;
+        let start = start_value(subject, &v.place)?;
         if !(v.min.is_finite() && v.max.is_finite() && v.min < v.max && (v.min..=v.max).contains(&start)) {
             return Err(OptimizeError::Bounds { place: v.place.to_string(), min: v.min, max: v.max, start });
         }
@@ -84,14 +84,9 @@ pub(super) fn check_variables(problem: &GaitProblem, variables: &[Variable]) -> 
     Ok(())
 }
 
-/// The place's value in the problem's first step (every step must have it).
-pub(super) fn start_value(problem: &GaitProblem, place: &Place) -> Result<f64, OptimizeError> {
-    let read =
-        |step| place.read(step).map_err(|source| OptimizeError::Place { place: place.to_string(), source });
-    for step in &problem.steps()[1..] {
-        read(step)?;
-    }
-    read(&problem.steps()[0])
+/// The place's value in the subject's first step (every step must have it).
+pub(super) fn start_value(subject: &Subject, place: &Place) -> Result<f64, OptimizeError> {
+    subject.read(place).map_err(|source| OptimizeError::Place { place: place.to_string(), source })
 }
 
 /// COBYLA's options in their domains.

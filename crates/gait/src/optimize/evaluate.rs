@@ -1,59 +1,189 @@
-//! One trial of an optimization or a sweep: the problem with the places set, its periodic
-//! gait generated over one cycle (from the previous trial's orbit when there is one), and
-//! the gait's measures.
+//! What an optimization or a sweep varies ([`Subject`]: a periodic gait or a walk) and one
+//! trial of it: the problem with the places set, its gait generated (a periodic gait over
+//! one cycle; from the previous trial's orbit or walk when there is one), and the gait's
+//! measures.
 
 use super::limits::JointLimitTable;
 use super::measure::Measures;
-use super::place::Place;
-use crate::problem::{Enforce, GaitProblem, Sampling};
-use crate::run::generate_from;
+use super::place::{Place, PlaceError};
+use crate::problem::{Contact, Enforce, GaitProblem, Sampling, WalkProblem};
+use crate::result::GaitResult;
+use crate::robot::WalkingRobot;
+use crate::run::{GaitError, generate_from, generate_walk_from};
+
+/// The gait an optimization or a sweep varies.
+#[derive(Clone, Debug)]
+pub enum Subject {
+    /// A periodic gait: the places are set in every step of its cycle.
+    Periodic(GaitProblem),
+    /// A walk from standing to standing: the places are set in every footstep's step
+    /// (`double_support`: after every footstep but the last); the step length and width are
+    /// the footstep plan's, not places.
+    Walk(WalkProblem),
+}
+
+impl From<GaitProblem> for Subject {
+    fn from(p: GaitProblem) -> Subject {
+        Subject::Periodic(p)
+    }
+}
+
+impl From<WalkProblem> for Subject {
+    fn from(p: WalkProblem) -> Subject {
+        Subject::Walk(p)
+    }
+}
 
 /// A trial's gait.
 pub(super) struct Trial {
-    /// Its orbit's unknowns: the next trial's seed.
+    /// Its orbit's or walk's unknowns: the next trial's seed.
     pub unknowns: Vec<f64>,
     /// Its figures.
     pub measures: Measures,
 }
 
-/// `base` with every `places[i]` set to `values[i]` in every step; sampled over `steps`
-/// output steps (the problem's own when `None`), with nothing enforced when `relaxed` (a
-/// trial is measured, not refused).
-pub(super) fn problem_at(
-    base: &GaitProblem,
-    places: &[&Place],
-    values: &[f64],
-    steps: Option<usize>,
-    relaxed: bool,
-) -> Result<GaitProblem, String> {
-    let mut cycle = base.steps().to_vec();
-    for (place, &value) in places.iter().zip(values) {
-        for step in &mut cycle {
-            place.set(step, value).map_err(|e| e.to_string())?;
+/// The steps a periodic trial samples: one cycle (a step and its mirror image, or the two
+/// distinct steps), every joint's torque on both feet.
+const CYCLE_STEPS: usize = 2;
+
+impl Subject {
+    /// The periodic gait, if it is one.
+    pub fn periodic(&self) -> Option<&GaitProblem> {
+        match self {
+            Subject::Periodic(p) => Some(p),
+            Subject::Walk(_) => None,
         }
     }
-    let sampling = Sampling { steps: steps.unwrap_or(base.sampling().steps), ..base.sampling() };
-    let enforce = if relaxed { Enforce::default() } else { base.enforce() };
-    base.with_steps(cycle, sampling, enforce).map_err(|e| e.to_string())
-}
 
-/// The steps of one cycle: two (a step and its mirror image, or the two distinct steps),
-/// every joint's torque on both feet.
-pub(super) const CYCLE_STEPS: usize = 2;
+    /// The walk, if it is one.
+    pub fn walk(&self) -> Option<&WalkProblem> {
+        match self {
+            Subject::Periodic(_) => None,
+            Subject::Walk(w) => Some(w),
+        }
+    }
 
-/// The distance `problem`'s sampled steps walk \[m\].
-pub(super) fn distance(problem: &GaitProblem) -> f64 {
-    let steps = problem.steps();
-    (0..problem.sampling().steps).map(|i| steps[i % steps.len()].length).sum()
-}
+    /// The robot.
+    pub fn robot(&self) -> &WalkingRobot {
+        match self {
+            Subject::Periodic(p) => p.robot(),
+            Subject::Walk(p) => p.robot(),
+        }
+    }
 
-/// Generates `problem`'s gait from `seed` and measures it against `limits`.
-pub(super) fn run_trial(
-    problem: &GaitProblem,
-    seed: Option<&[f64]>,
-    limits: &JointLimitTable,
-) -> Result<Trial, crate::run::GaitError> {
-    let (gait, unknowns) = generate_from(problem, seed)?;
-    let measures = Measures::of(&gait, limits, distance(problem), problem.contact().zmp_margin);
-    Ok(Trial { unknowns, measures })
+    /// The contact.
+    pub fn contact(&self) -> &Contact {
+        match self {
+            Subject::Periodic(p) => p.contact(),
+            Subject::Walk(p) => p.contact(),
+        }
+    }
+
+    /// The place's value (in the first step; every step must have it).
+    pub fn read(&self, place: &Place) -> Result<f64, PlaceError> {
+        match self {
+            Subject::Periodic(p) => {
+                if *place == Place::DoubleSupport {
+                    return Err(PlaceError::NotInThisGait {
+                        place: place.to_string(),
+                        reason: "a periodic gait has no double support (a walk's place)",
+                    });
+                }
+                for step in &p.steps()[1..] {
+                    place.read(step)?;
+                }
+                place.read(&p.steps()[0])
+            }
+            Subject::Walk(w) => {
+                if matches!(place, Place::Length | Place::Width) {
+                    return Err(PlaceError::NotInThisGait {
+                        place: place.to_string(),
+                        reason: "a walk's step length and width are its footstep plan's",
+                    });
+                }
+                let steps = w.steps();
+                if *place == Place::DoubleSupport {
+                    return match steps.len() {
+                        1 => Err(PlaceError::NotInThisGait {
+                            place: place.to_string(),
+                            reason: "a walk of one footstep has no double support between steps",
+                        }),
+                        _ => Ok(steps[0].double_support),
+                    };
+                }
+                for s in &steps[1..] {
+                    place.read(&s.step)?;
+                }
+                place.read(&steps[0].step)
+            }
+        }
+    }
+
+    /// The subject with every `places[i]` set to `values[i]`; a trial's (`trial`: a
+    /// periodic gait sampled over one cycle, nothing enforced: a trial is measured, not
+    /// refused) or the output's (the problem's own sampling and checks).
+    pub(super) fn at(&self, places: &[&Place], values: &[f64], trial: bool) -> Result<Subject, String> {
+        let set = |step: &mut crate::problem::Step| -> Result<(), String> {
+            for (place, &value) in places.iter().zip(values) {
+                if place.in_step() {
+                    place.set(step, value).map_err(|e| e.to_string())?;
+                }
+            }
+            Ok(())
+        };
+        match self {
+            Subject::Periodic(p) => {
+                let mut cycle = p.steps().to_vec();
+                cycle.iter_mut().try_for_each(set)?;
+                let steps = if trial { CYCLE_STEPS } else { p.sampling().steps };
+                let sampling = Sampling { steps, ..p.sampling() };
+                let enforce = if trial { Enforce::default() } else { p.enforce() };
+                p.with_steps(cycle, sampling, enforce).map(Subject::Periodic).map_err(|e| e.to_string())
+            }
+            Subject::Walk(w) => {
+                let mut steps = w.steps().to_vec();
+                let n = steps.len();
+                for (i, s) in steps.iter_mut().enumerate() {
+                    set(&mut s.step)?;
+                    if let Some(k) = places.iter().position(|p| **p == Place::DoubleSupport)
+                        && i + 1 < n
+                    {
+                        s.double_support = values[k];
+                    }
+                }
+                let enforce = if trial { Enforce::default() } else { w.enforce() };
+                w.with_steps(steps, enforce).map(Subject::Walk).map_err(|e| e.to_string())
+            }
+        }
+    }
+
+    /// The distance the gait's samples walk \[m\]: the sampled steps' lengths of a periodic
+    /// gait, from the rest point to the rest point for a walk.
+    fn distance(&self) -> f64 {
+        match self {
+            Subject::Periodic(p) => {
+                let steps = p.steps();
+                (0..p.sampling().steps).map(|i| steps[i % steps.len()].length).sum()
+            }
+            Subject::Walk(w) => {
+                let (a, b) = (w.rest_point(false), w.rest_point(true));
+                (b[0] - a[0]).hypot(b[1] - a[1])
+            }
+        }
+    }
+
+    /// Generates the gait from `seed` (an earlier trial's unknowns) and measures it against
+    /// `limits`.
+    pub(super) fn run(
+        &self,
+        seed: Option<&[f64]>,
+        limits: &JointLimitTable,
+    ) -> Result<(GaitResult, Trial), GaitError> {
+        let (gait, unknowns) = match self {
+            Subject::Periodic(p) => generate_from(p, seed)?,
+            Subject::Walk(w) => generate_walk_from(w, seed)?,
+        };
+        let measures = Measures::of(&gait, limits, self.distance(), self.contact().zmp_margin);
+        Ok((gait, Trial { unknowns, measures }))
+    }
 }

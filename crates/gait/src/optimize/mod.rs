@@ -45,13 +45,12 @@ mod sweep;
 
 pub use constraint::ConstraintMargin;
 pub use error::OptimizeError;
+pub use evaluate::Subject;
 pub use limits::{JointLimitOverride, JointLimitTable};
 pub use measure::Measures;
 pub use place::{Place, PlaceError};
 pub use solve::{EvaluationRecord, OptimizationReport, Optimized, VariableValue, optimize};
 pub use sweep::{Sweep, SweepAxis, SweepPoint, SweepReport, sweep};
-
-use crate::problem::GaitProblem;
 
 /// A decision variable: a place of the step and its bounds; it starts at the problem's
 /// own value, which must lie within them.
@@ -175,10 +174,11 @@ impl Default for OptimizerOptions {
     }
 }
 
-/// A periodic gait whose places are to be optimized: checked by [`Optimization::new`].
+/// A periodic gait or a walk whose places are to be optimized: checked by
+/// [`Optimization::new`].
 #[derive(Clone, Debug)]
 pub struct Optimization {
-    problem: GaitProblem,
+    subject: Subject,
     variables: Vec<Variable>,
     objective: Objective,
     constraints: Constraints,
@@ -187,28 +187,30 @@ pub struct Optimization {
 }
 
 impl Optimization {
-    /// The optimization of `problem`'s `variables` for `objective` under `constraints`:
-    /// every variable's place exists in every step, is named once, has finite bounds
-    /// min < max that hold its start value; every overridden joint is the robot's; the
-    /// options are in their domains.
+    /// The optimization of the `variables` of `subject` (a [`crate::problem::GaitProblem`]
+    /// or a [`crate::problem::WalkProblem`]) for `objective` under `constraints`: every
+    /// variable's place exists in every step, is named once, has finite bounds min < max
+    /// that hold its start value; every overridden joint is the robot's; the options are in
+    /// their domains.
     pub fn new(
-        problem: GaitProblem,
+        subject: impl Into<Subject>,
         variables: Vec<Variable>,
         objective: Objective,
         constraints: Constraints,
         options: OptimizerOptions,
     ) -> Result<Optimization, OptimizeError> {
-        error::check_variables(&problem, &variables)?;
+        let subject = subject.into();
+        error::check_variables(&subject, &variables)?;
         error::check_options(&options)?;
-        let limits = JointLimitTable::new(problem.robot(), &constraints.joints)
+        let limits = JointLimitTable::new(subject.robot(), &constraints.joints)
             .map_err(OptimizeError::UnknownJoint)?;
         error::check_constraints(&constraints, &limits)?;
-        Ok(Optimization { problem, variables, objective, constraints, options, limits })
+        Ok(Optimization { subject, variables, objective, constraints, options, limits })
     }
 
-    /// The problem at the start.
-    pub fn problem(&self) -> &GaitProblem {
-        &self.problem
+    /// The gait at the start.
+    pub fn subject(&self) -> &Subject {
+        &self.subject
     }
     /// The variables.
     pub fn variables(&self) -> &[Variable] {

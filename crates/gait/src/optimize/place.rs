@@ -33,6 +33,9 @@ pub enum Place {
     ZmpPathX(usize),
     /// A ZMP path's y at the start (`zmp.y0`), mid-step (`zmp.y1`) or end (`zmp.y2`) \[m\].
     ZmpPathY(usize),
+    /// The double support after every footstep but the last \[s\] (`double_support`; a
+    /// walk's).
+    DoubleSupport,
     /// An upper-body joint's value at the end of the step \[rad\]
     /// (`upper_body.<joint>`): a `Constant` target stays constant, a `Ramp(k0, kf)` moves
     /// its kf (an arm swing), a joint without a target gets a constant one.
@@ -45,10 +48,19 @@ pub enum PlaceError {
     /// Not a place's name.
     #[error(
         "unknown place {0:?}: expected length, width, duration, com_height, com_bump, swing_height, \
-         pelvis_end.roll, pelvis_end.pitch, zmp.x, zmp.y, zmp.x0, zmp.x1, zmp.y0, zmp.y1, zmp.y2 or \
-         upper_body.<joint>"
+         pelvis_end.roll, pelvis_end.pitch, zmp.x, zmp.y, zmp.x0, zmp.x1, zmp.y0, zmp.y1, zmp.y2, \
+         double_support (a walk's) or upper_body.<joint>"
     )]
     Unknown(String),
+    /// The place does not exist in this kind of gait: a walk's step length and width are
+    /// its footstep plan's, a periodic gait has no double support.
+    #[error("{place}: {reason}")]
+    NotInThisGait {
+        /// The place.
+        place: String,
+        /// Why.
+        reason: &'static str,
+    },
     /// The step's ZMP has the other form (a fixed point for `zmp.x0`, a path for `zmp.x`).
     #[error("{place} needs a {needs} desired ZMP; the step has a {has} one")]
     ZmpForm {
@@ -88,6 +100,7 @@ impl Place {
             "zmp.y0" => Place::ZmpPathY(0),
             "zmp.y1" => Place::ZmpPathY(1),
             "zmp.y2" => Place::ZmpPathY(2),
+            "double_support" => Place::DoubleSupport,
             _ => match name.strip_prefix("upper_body.") {
                 Some(joint) if !joint.is_empty() => Place::Joint(joint.to_owned()),
                 _ => return Err(PlaceError::Unknown(name.to_owned())),
@@ -128,6 +141,7 @@ impl Place {
             Place::Joint(name) => {
                 step.upper_body.iter().find(|(n, _)| n == name).map_or(0.0, |(_, target)| target.end())
             }
+            Place::DoubleSupport => return Err(self.not_a_step_number()),
         })
     }
 
@@ -158,6 +172,7 @@ impl Place {
                 Some((_, JointTarget::Constant(v) | JointTarget::Ramp(_, v))) => *v = value,
                 None => step.upper_body.push((name.clone(), JointTarget::Constant(value))),
             },
+            Place::DoubleSupport => return Err(self.not_a_step_number()),
         }
         Ok(())
     }
@@ -166,10 +181,20 @@ impl Place {
     #[must_use]
     pub fn unit(&self) -> &'static str {
         match self {
-            Place::Duration => "s",
+            Place::Duration | Place::DoubleSupport => "s",
             Place::PelvisRoll | Place::PelvisPitch | Place::Joint(_) => "rad",
             _ => "m",
         }
+    }
+
+    /// Whether it is a number of a step ([`Place::read`] and [`Place::set`] take it).
+    #[must_use]
+    pub fn in_step(&self) -> bool {
+        *self != Place::DoubleSupport
+    }
+
+    fn not_a_step_number(&self) -> PlaceError {
+        PlaceError::NotInThisGait { place: self.to_string(), reason: "not a number of a step (a walk's)" }
     }
 
     fn zmp_form(&self, needs: &'static str, has: &'static str) -> PlaceError {
@@ -193,6 +218,7 @@ impl fmt::Display for Place {
             Place::ZmpPathX(i) => write!(f, "zmp.x{i}"),
             Place::ZmpPathY(i) => write!(f, "zmp.y{i}"),
             Place::Joint(name) => write!(f, "upper_body.{name}"),
+            Place::DoubleSupport => f.write_str("double_support"),
         }
     }
 }

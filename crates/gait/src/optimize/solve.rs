@@ -5,11 +5,10 @@
 
 use super::constraint::{self, ConstraintMargin};
 use super::error::{OptimizeError, start_value};
-use super::evaluate::{CYCLE_STEPS, Trial, distance, problem_at, run_trial};
+use super::evaluate::{Subject, Trial};
 use super::measure::Measures;
 use super::place::Place;
 use super::{Objective, Optimization};
-use crate::problem::GaitProblem;
 use crate::result::GaitResult;
 use cobyla::{RhoBeg, StopTols, minimize};
 use std::cell::RefCell;
@@ -91,7 +90,7 @@ pub struct Optimized {
     /// The optimized gait, sampled and checked as the problem says.
     pub gait: GaitResult,
     /// The problem with the optimized values.
-    pub problem: GaitProblem,
+    pub problem: Subject,
     /// What the optimization did.
     pub report: OptimizationReport,
 }
@@ -99,7 +98,7 @@ pub struct Optimized {
 /// Optimizes `optimization`'s variables (see the module's documentation).
 pub fn optimize(optimization: &Optimization) -> Result<Optimized, OptimizeError> {
     let started = Instant::now();
-    let base = optimization.problem();
+    let base = optimization.subject();
     let variables = optimization.variables();
     let start: Vec<f64> = variables.iter().map(|v| start_value(base, &v.place)).collect::<Result<_, _>>()?;
     let mut search = Search::new(optimization);
@@ -159,7 +158,7 @@ struct Best {
 
 impl<'a> Search<'a> {
     fn new(optimization: &'a Optimization) -> Search<'a> {
-        let robot = optimization.problem().robot();
+        let robot = optimization.subject().robot();
         Search {
             optimization,
             places: optimization.variables().iter().map(|v| &v.place).collect(),
@@ -176,10 +175,13 @@ impl<'a> Search<'a> {
     /// The start's trial: it must solve (there is nothing to improve on otherwise), and it
     /// sets what a failed trial costs.
     fn first(&mut self, start: &[f64]) -> Result<(), OptimizeError> {
-        let problem = problem_at(self.optimization.problem(), &self.places, start, Some(CYCLE_STEPS), true)
+        let subject = self
+            .optimization
+            .subject()
+            .at(&self.places, start, true)
             .map_err(|reason| OptimizeError::Trial { values: start.to_vec(), reason })?;
-        let trial = run_trial(&problem, None, self.optimization.limits())
-            .map_err(|e| OptimizeError::Start(Box::new(e)))?;
+        let (_, trial) =
+            subject.run(None, self.optimization.limits()).map_err(|e| OptimizeError::Start(Box::new(e)))?;
         let f = self.record(start, Ok(trial));
         self.failure_objective = f + f.abs() + 1.0;
         Ok(())
@@ -192,10 +194,10 @@ impl<'a> Search<'a> {
         {
             return (*f, c.clone());
         }
-        let trial = problem_at(self.optimization.problem(), &self.places, x, Some(CYCLE_STEPS), true)
-            .and_then(|p| {
-                run_trial(&p, self.seed.as_deref(), self.optimization.limits()).map_err(|e| e.to_string())
-            });
+        let trial = self.optimization.subject().at(&self.places, x, true).and_then(|subject| {
+            let run = subject.run(self.seed.as_deref(), self.optimization.limits());
+            run.map(|(_, trial)| trial).map_err(|e| e.to_string())
+        });
         self.record(x, trial);
         let (_, f, c) = self.last.as_ref().expect("just recorded");
         (*f, c.clone())
@@ -248,7 +250,7 @@ impl<'a> Search<'a> {
             o.limits(),
             measures,
             self.weight,
-            o.problem().contact().friction,
+            o.subject().contact().friction,
         )
     }
 
@@ -261,12 +263,14 @@ impl<'a> Search<'a> {
         started: Instant,
     ) -> Result<Optimized, OptimizeError> {
         let best = self.best.as_ref().expect("the start is a trial");
-        let problem = problem_at(optimization.problem(), &self.places, &best.values, None, false)
+        let problem = optimization
+            .subject()
+            .at(&self.places, &best.values, false)
             .map_err(|reason| OptimizeError::Trial { values: best.values.clone(), reason })?;
-        let (gait, _) = crate::run::generate_from(&problem, Some(&best.unknowns))
+        let (gait, output) = problem
+            .run(Some(&best.unknowns), optimization.limits())
             .map_err(|e| OptimizeError::Final(Box::new(e)))?;
-        let measures =
-            Measures::of(&gait, optimization.limits(), distance(&problem), problem.contact().zmp_margin);
+        let measures = output.measures;
         let constraints = self.margins(&measures);
         let objective = optimization.objective();
         let variables = optimization

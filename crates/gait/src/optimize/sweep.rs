@@ -5,11 +5,10 @@
 use super::Constraints;
 use super::constraint::{self, ConstraintMargin};
 use super::error::{OptimizeError, start_value};
-use super::evaluate::{CYCLE_STEPS, problem_at, run_trial};
+use super::evaluate::Subject;
 use super::limits::JointLimitTable;
 use super::measure::Measures;
 use super::place::Place;
-use crate::problem::GaitProblem;
 use rayon::prelude::*;
 use std::time::Instant;
 
@@ -48,7 +47,7 @@ impl SweepAxis {
 /// A sweep to run: checked by [`Sweep::new`].
 #[derive(Clone, Debug)]
 pub struct Sweep {
-    problem: GaitProblem,
+    subject: Subject,
     axes: Vec<SweepAxis>,
     constraints: Constraints,
     limits: JointLimitTable,
@@ -58,14 +57,15 @@ pub struct Sweep {
 pub const MAX_SWEEP_POINTS: usize = 10_000;
 
 impl Sweep {
-    /// The sweep of `problem` over one or two `axes` (distinct places that exist in every
+    /// The sweep of `subject` (a periodic gait or a walk) over one or two `axes` (distinct places that exist in every
     /// step, each with 1 to 10000 finite values, at most [`MAX_SWEEP_POINTS`] in all),
     /// each point held to `constraints`.
     pub fn new(
-        problem: GaitProblem,
+        subject: impl Into<Subject>,
         axes: Vec<SweepAxis>,
         constraints: Constraints,
     ) -> Result<Sweep, OptimizeError> {
+        let subject = subject.into();
         if axes.is_empty() || axes.len() > 2 {
             return Err(OptimizeError::Number {
                 field: "axes",
@@ -78,7 +78,7 @@ impl Sweep {
         }
         let mut points = 1usize;
         for axis in &axes {
-            start_value(&problem, &axis.place)?;
+            start_value(&subject, &axis.place)?;
             if axis.values.is_empty() || axis.values.iter().any(|v| !v.is_finite()) {
                 return Err(OptimizeError::Number {
                     field: "values",
@@ -95,19 +95,19 @@ impl Sweep {
                 rule: "at most 10000 grid points",
             });
         }
-        let limits = JointLimitTable::new(problem.robot(), &constraints.joints)
+        let limits = JointLimitTable::new(subject.robot(), &constraints.joints)
             .map_err(OptimizeError::UnknownJoint)?;
         super::error::check_constraints(&constraints, &limits)?;
-        Ok(Sweep { problem, axes, constraints, limits })
+        Ok(Sweep { subject, axes, constraints, limits })
     }
 
     /// The axes.
     pub fn axes(&self) -> &[SweepAxis] {
         &self.axes
     }
-    /// The problem every point varies.
-    pub fn problem(&self) -> &GaitProblem {
-        &self.problem
+    /// The gait every point varies.
+    pub fn subject(&self) -> &Subject {
+        &self.subject
     }
     /// The constraints.
     pub fn constraints(&self) -> &Constraints {
@@ -161,21 +161,22 @@ pub struct SweepReport {
     pub seconds: f64,
 }
 
-/// Solves every point of `sweep`, in parallel: each point's periodic search starts from the
-/// LIP, so the map does not depend on the order the points run in.
+/// Solves every point of `sweep`, in parallel: each point's search starts from the LIP, so
+/// the map does not depend on the order the points run in.
 #[must_use]
 pub fn sweep(sweep: &Sweep) -> SweepReport {
     let started = Instant::now();
     let places: Vec<&Place> = sweep.axes.iter().map(|a| &a.place).collect();
-    let robot = sweep.problem.robot();
+    let robot = sweep.subject.robot();
     let weight = robot.left.task.model().total_mass() * robot.gravity();
-    let mu = sweep.problem.contact().friction;
+    let mu = sweep.subject.contact().friction;
     let points = sweep
         .grid()
         .into_par_iter()
         .map(|values| {
-            let trial = problem_at(&sweep.problem, &places, &values, Some(CYCLE_STEPS), true)
-                .and_then(|p| run_trial(&p, None, &sweep.limits).map_err(|e| e.to_string()));
+            let trial = sweep.subject.at(&places, &values, true).and_then(|subject| {
+                subject.run(None, &sweep.limits).map(|(_, t)| t).map_err(|e| e.to_string())
+            });
             match trial {
                 Ok(trial) => {
                     let m = trial.measures;

@@ -112,6 +112,29 @@ impl WalkProblem {
         }
     }
 
+    /// The same walk with these footstep motions and enforced checks, checked as
+    /// [`WalkProblemBuilder::build`] checks (the plan's geometry applied again): an
+    /// optimization's or a sweep's trial.
+    pub(crate) fn with_steps(
+        &self,
+        steps: Vec<WalkStep>,
+        enforce: Enforce,
+    ) -> Result<WalkProblem, ProblemError> {
+        let template = steps.first().map_or_else(|| Step::new(0.0, 0.0, 1.0, 1.0, 0.0), |s| s.step.clone());
+        let mut builder = WalkProblem::builder(self.robot.clone(), self.footsteps.clone(), template)
+            .start_double_support(self.start_double_support)
+            .end_double_support(self.end_double_support)
+            .impact(self.impact)
+            .solver(self.solver.clone())
+            .contact(self.contact.clone())
+            .sample_period(self.sample_period)
+            .enforce(enforce);
+        for (i, s) in steps.into_iter().enumerate() {
+            builder = builder.footstep(i, s.step, s.double_support);
+        }
+        builder.build()
+    }
+
     /// The walking robot.
     pub fn robot(&self) -> &WalkingRobot {
         &self.robot

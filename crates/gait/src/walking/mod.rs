@@ -86,7 +86,25 @@ impl SolvedWalk {
 /// directly, or, when that seed cannot be evaluated on the complete model or Newton does not
 /// converge from it, by continuation in the step lengths (`continuation`).
 pub fn solve_walk(problem: &WalkProblem) -> Result<(SolvedWalk, usize), WalkSolveError> {
+    solve_walk_from(problem, None)
+}
+
+/// [`solve_walk`] with Newton started from `seed`, the unknowns of an earlier solution
+/// ([`SolvedWalk::unknowns`]) of a walk with the same phases (an optimization's previous
+/// trial); when the seed does not fit the walk's unknowns or Newton fails from it, as
+/// [`solve_walk`] (the LIP's walk, then the continuation).
+pub fn solve_walk_from(
+    problem: &WalkProblem,
+    seed: Option<&[f64]>,
+) -> Result<(SolvedWalk, usize), WalkSolveError> {
     let budget = Budget::new(problem.solver().time_budget);
+    if let Some(seed) = seed {
+        match solve_from(problem, Some(seed.to_vec()), &budget) {
+            Ok(solved) => return Ok(solved),
+            Err(e @ WalkSolveError::OutOfTime { .. }) => return Err(e),
+            Err(_) => {}
+        }
+    }
     match solve_from(problem, None, &budget) {
         Ok(solved) => Ok(solved),
         Err(e @ WalkSolveError::OutOfTime { .. }) => Err(e),
@@ -163,8 +181,8 @@ fn solve_from(
     let first_correction = shooting.layout.n_states();
     let objective = shooting.objective();
     let mut unknowns = match seed {
-        Some(seed) => seed,
-        None => seed::lip_seed(&shooting.phases, &shooting.layout, rest, problem.gravity(), &objective),
+        Some(seed) if seed.len() == shooting.layout.n_unknowns() => seed,
+        _ => seed::lip_seed(&shooting.phases, &shooting.layout, rest, problem.gravity(), &objective),
     };
     let mut m = shooting.n_rows();
     let mut residual = vec![0.0; m];
