@@ -50,7 +50,7 @@ pub use limits::{JointLimitOverride, JointLimitTable};
 pub use measure::Measures;
 pub use place::{Place, PlaceError};
 pub use solve::{EvaluationRecord, OptimizationReport, Optimized, VariableValue, optimize};
-pub use sweep::{Sweep, SweepAxis, SweepPoint, SweepReport, sweep};
+pub use sweep::{MAX_SWEEP_POINTS, Sweep, SweepAxis, SweepPoint, SweepReport, sweep};
 
 /// A decision variable: a place of the step and its bounds; it starts at the problem's
 /// own value, which must lie within them.

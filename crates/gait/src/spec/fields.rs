@@ -147,6 +147,72 @@ const FIELDS: &[(&str, &str)] = &[
     ("walk.overrides[].upper_body[]", "a pair (\"Joint\", Constant(q) | Ramp(q0, q1)) [rad]"),
     ("walk.overrides[].upper_body[].0", "the name of a moving, non-leg URDF joint, in double quotes"),
     ("walk.overrides[].upper_body[].1", "`Constant(q)` or `Ramp(q0, q1)` with finite angles [rad]"),
+    (
+        "optimize",
+        "`(variables: [(place: \"name\", min: .., max: ..), ...], objective: .., constraints: (...), max_evaluations: n, initial_step: f, tolerance: f)`, every field but `variables` optional; not with `walk` or `model: Lip`",
+    ),
+    (
+        "optimize.variables",
+        "a list of at least one `(place: \"name\", min: .., max: ..)`, each place at most once",
+    ),
+    ("optimize.variables[]", "a variable `(place: \"name\", min: .., max: ..)`"),
+    (
+        "optimize.variables[].place",
+        "a place of the step in double quotes: \"length\", \"width\", \"duration\", \"com_height\", \"com_bump\", \"swing_height\", \"pelvis_end.roll\", \"pelvis_end.pitch\", \"zmp.x\", \"zmp.y\" (a Fixed ZMP), \"zmp.x0\", \"zmp.x1\", \"zmp.y0\", \"zmp.y1\", \"zmp.y2\" (a Path ZMP) or \"upper_body.<joint>\" (a moving joint off the legs), each at most once",
+    ),
+    (
+        "optimize.variables[].min",
+        "a finite number below `max`, at most the step's value, within the step field's own range",
+    ),
+    (
+        "optimize.variables[].max",
+        "a finite number above `min`, at least the step's value, within the step field's own range",
+    ),
+    ("optimize.objective", "`MaxTorqueRatio` | `RmsTorque` | `Energy` | `Speed` (default `MaxTorqueRatio`)"),
+    ("optimize.max_evaluations", "a whole number from 1 to 10000 (default 150)"),
+    ("optimize.initial_step", "a fraction of each variable's range in (0, 1] (default 0.2)"),
+    ("optimize.tolerance", "a fraction of each variable's range in (0, initial_step) (default 0.001)"),
+    (
+        "sweep",
+        "`(axes: [(place: \"name\", from: .., to: .., count: n), ...], constraints: (...))` with one or two axes; not with `walk` or `model: Lip`",
+    ),
+    (
+        "sweep.axes",
+        "one or two axes `(place: \"name\", from: .., to: .., count: n)` on different places, at most 10000 points in all",
+    ),
+    ("sweep.axes[]", "an axis `(place: \"name\", from: .., to: .., count: n)`"),
+    (
+        "sweep.axes[].place",
+        "a place of the step in double quotes: \"length\", \"width\", \"duration\", \"com_height\", \"com_bump\", \"swing_height\", \"pelvis_end.roll\", \"pelvis_end.pitch\", \"zmp.x\", \"zmp.y\" (a Fixed ZMP), \"zmp.x0\", \"zmp.x1\", \"zmp.y0\", \"zmp.y1\", \"zmp.y2\" (a Path ZMP) or \"upper_body.<joint>\" (a moving joint off the legs), each at most once",
+    ),
+    ("sweep.axes[].from", "a finite number within the step field's own range"),
+    ("sweep.axes[].to", "a finite number within the step field's own range"),
+    ("sweep.axes[].count", "a whole number from 1 to 10000, the axes' counts multiplying to at most 10000"),
+    (
+        "*.constraints",
+        "`(joint_limits: bool, effort_limits: bool, zmp_margin: m, friction: bool, swing_clearance: m, joints: [...])`, every field optional",
+    ),
+    ("*.constraints.*", "`true` | `false` (default `true`)"),
+    ("*.constraints.zmp_margin", "`None` or a depth inside the sole in [-0.5, 0.5] [m] (default 0.02)"),
+    ("*.constraints.swing_clearance", "`None` (default) or a height in [0, 1] [m]"),
+    (
+        "*.constraints.joints",
+        "a list of `(joint: \"Name\", lower: rad, upper: rad, effort: N m)`, every field but `joint` optional, each joint at most once",
+    ),
+    (
+        "*.constraints.joints[]",
+        "`(joint: \"Name\", lower: rad, upper: rad, effort: N m)`, every field but `joint` optional",
+    ),
+    ("*.constraints.joints[].joint", "the name of a moving URDF joint, in double quotes"),
+    (
+        "*.constraints.joints[].lower",
+        "a finite angle [rad] below the upper limit (the override's, or the URDF's)",
+    ),
+    (
+        "*.constraints.joints[].upper",
+        "a finite angle [rad] above the lower limit (the override's, or the URDF's)",
+    ),
+    ("*.constraints.joints[].effort", "a finite effort > 0 [N m]"),
 ];
 
 /// Splits a rendered path into pattern components: `steps[1].zmp.x` -> `steps`, `[]`,
@@ -209,5 +275,8 @@ mod tests {
         assert!(accepted("steps[0].bogus").starts_with("a step"));
         assert!(accepted("").starts_with("a gait spec"));
         assert!(accepted("[[[.").starts_with("a gait spec"));
+        assert_eq!(accepted("sweep.constraints.friction"), "`true` | `false` (default `true`)");
+        assert!(accepted("optimize.constraints.zmp_margin").contains("[-0.5, 0.5]"));
+        assert!(accepted("optimize.constraints.joints[2].effort").starts_with("a finite effort"));
     }
 }

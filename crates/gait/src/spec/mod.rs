@@ -29,6 +29,7 @@ mod error;
 mod fields;
 mod load;
 mod optimize;
+mod optimize_validate;
 mod parse;
 mod problem;
 mod reach;

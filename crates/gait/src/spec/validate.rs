@@ -28,6 +28,13 @@ use std::path::Path;
 /// appears once per step; `mirror_pairs` name joints; `foot_yaw_start`, when given, is the
 /// yaw the previous step lands with.
 ///
+/// An `optimize` or `sweep` block is refused with a `walk` block or `model: Lip`; its places
+/// must exist in every step (the robot's upper-body joints, the step's ZMP form), each once;
+/// its bounds and sweep values must keep every step within the step rules above and hold the
+/// start value; its constraints and options must be in their domains; last, its typed
+/// [`Optimization`](crate::optimize::Optimization) and [`Sweep`](crate::optimize::Sweep) are
+/// built.
+///
 /// A walk (a spec with a `walk` block) is checked as well for what only a periodic gait
 /// takes (two steps, `model: Lip`, `phase: Com`, `output_steps`, `solver.symmetry`,
 /// `first_stance`, the template's foot yaws), the numbers of the walk block, the footstep
@@ -51,6 +58,7 @@ pub fn validate(
     let mut check = Check { file, text, map: SourceMap::new(text), warnings: Vec::new() };
     check.name(spec)?;
     check.walk_kind(spec)?;
+    check.optimize_kind(spec)?;
     check.step_count(spec)?;
     check.numbers(spec)?;
     check.walk_numbers(spec)?;
@@ -73,6 +81,8 @@ pub fn validate(
     check.sampling_warnings(spec);
     if spec.is_walk() {
         check.walk_builds(spec, walking)?;
+    } else {
+        check.optimize_blocks(spec, robot, &facts, walking)?;
     }
     Ok(check.warnings)
 }
@@ -87,6 +97,11 @@ pub(super) struct CheckedStep<'a> {
 }
 
 impl CheckedStep<'_> {
+    /// `steps[index]` with the values of `step` (a written step with one number varied).
+    pub(super) fn written(index: usize, step: StepSpec) -> CheckedStep<'static> {
+        CheckedStep { prefix: format!("steps[{index}]"), step: Cow::Owned(step), over: None }
+    }
+
     /// The path of the step's field `field`: the override's when it sets it, else the
     /// template's (where the value comes from).
     pub(super) fn path(&self, field: &str) -> String {
@@ -302,7 +317,7 @@ impl Check<'_> {
         Ok(())
     }
 
-    fn step_numbers(&self, checked: &CheckedStep<'_>) -> Result<(), SpecError> {
+    pub(super) fn step_numbers(&self, checked: &CheckedStep<'_>) -> Result<(), SpecError> {
         use Range::*;
         let step = &*checked.step;
         let p = |f: &str| checked.path(f);
