@@ -2,6 +2,7 @@
 //! steps and output, or a walk's footstep plan and phases.
 
 use crate::exit::CliError;
+use egait_gait::optimize::{Constraints, Objective};
 use egait_gait::problem::{JointTarget, Phase, ReducedModel, SwingShape, WalkProblem};
 use egait_gait::result::PhaseSupport;
 use egait_gait::spec::{
@@ -88,10 +89,111 @@ pub fn check(path: &Path) -> Result<String, CliError> {
         e.csv_columns
     );
     let _ = writeln!(s, "periodicity by {:?}, tolerance {:e}", spec.solver.symmetry, spec.solver.tolerance);
+    optimize_and_sweep(&mut s, &spec, &robot)
+        .map_err(|source| CliError::Problem { spec: name.clone(), source: Box::new(source) })?;
     for w in &warnings {
         let _ = writeln!(s, "{w}");
     }
     Ok(s)
+}
+
+/// The `optimize` block (variables with their start and bounds, objective, constraints,
+/// options) and the `sweep` block (axes with their values, the points), as they will run.
+fn optimize_and_sweep(s: &mut String, spec: &GaitSpec, robot: &UrdfRobot) -> Result<(), BuildError> {
+    if spec.optimize.is_none() && spec.sweep.is_none() {
+        return Ok(());
+    }
+    // The spec passed validation, which built both already: this cannot fail.
+    let problem = spec.to_problem(robot)?;
+    if let Some(o) = spec.optimization(&problem)? {
+        let objective = o.objective();
+        let sense = if objective.maximized() { "maximized" } else { "minimized" };
+        let _ = writeln!(
+            s,
+            "optimize (egait run): {} {sense}, {} variable(s), at most {} evaluations, first steps {} and tolerance {} of each range",
+            objective_text(objective),
+            o.variables().len(),
+            o.options().max_evaluations,
+            o.options().initial_step,
+            o.options().tolerance
+        );
+        let step = &problem.steps()[0];
+        for v in o.variables() {
+            let start = v.place.read(step).unwrap_or(f64::NAN);
+            let unit = v.place.unit();
+            let _ = writeln!(s, "  {}: start {start} {unit}, within [{}, {}] {unit}", v.place, v.min, v.max);
+        }
+        let _ = writeln!(s, "  constraints: {}", constraints_text(o.constraints()));
+    }
+    if let Some(w) = spec.sweep_of(&problem)? {
+        let points: usize = w.axes().iter().map(|a| a.values.len()).product();
+        let axes = if w.axes().len() == 1 { "1 axis" } else { "2 axes" };
+        let _ = writeln!(s, "sweep (egait sweep): {axes}, {points} points");
+        for a in w.axes() {
+            let values: Vec<String> = a.values.iter().map(|&v| short(v)).collect();
+            let shown = if values.len() > 12 {
+                format!("{}, ..., {}", values[..6].join(", "), values[values.len() - 3..].join(", "))
+            } else {
+                values.join(", ")
+            };
+            let _ = writeln!(s, "  {}: {} values [{}]: {shown}", a.place, a.values.len(), a.place.unit());
+        }
+        let _ = writeln!(s, "  constraints: {}", constraints_text(w.constraints()));
+    }
+    Ok(())
+}
+
+/// A grid value to 9 decimals, without trailing zeros (`0.15`, not `0.15000000000000002`).
+fn short(v: f64) -> String {
+    let text = format!("{v:.9}");
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    if text == "-0" { "0".to_owned() } else { text.to_owned() }
+}
+
+/// What an objective measures, in words.
+fn objective_text(objective: Objective) -> String {
+    let what = match objective {
+        Objective::MaxTorqueRatio => "the largest max |tau| / effort over the joints",
+        Objective::RmsTorque => "the RMS joint torque [N m]",
+        Objective::Energy => "the joints' |work| per metre [J/m]",
+        Objective::Speed => "the mean forward speed [m/s]",
+    };
+    format!("{} ({what})", objective.name())
+}
+
+/// The constraints a gait is held to, in words.
+fn constraints_text(c: &Constraints) -> String {
+    let mut parts = Vec::new();
+    if c.joint_limits {
+        parts.push("joint position limits".to_owned());
+    }
+    if c.effort_limits {
+        parts.push("effort limits".to_owned());
+    }
+    if let Some(m) = c.zmp_margin {
+        parts.push(format!("ZMP at least {m} m inside the sole"));
+    }
+    if c.friction {
+        parts.push("friction cone and Fz > 0".to_owned());
+    }
+    if let Some(h) = c.swing_clearance {
+        parts.push(format!("swing sole at least {h} m high"));
+    }
+    for o in &c.joints {
+        let mut limits = Vec::new();
+        if let Some(v) = o.lower {
+            limits.push(format!("lower {v} rad"));
+        }
+        if let Some(v) = o.upper {
+            limits.push(format!("upper {v} rad"));
+        }
+        if let Some(v) = o.effort {
+            limits.push(format!("effort {v} N m"));
+        }
+        let set = if limits.is_empty() { "the URDF's".to_owned() } else { limits.join(", ") };
+        parts.push(format!("{}: {set}", o.joint));
+    }
+    if parts.is_empty() { "none".to_owned() } else { parts.join("; ") }
 }
 
 fn shape(st: &StepSpec) -> &'static str {
@@ -270,6 +372,40 @@ mod tests {
     use egait_test_support::files::specs_dir;
 
     #[test]
+    fn the_optimize_and_sweep_blocks_are_printed() {
+        let dir = egait_test_support::files::scratch_dir("egait-check-unit", "optimize");
+        let spec = dir.join("optimize.ron");
+        std::fs::write(
+            &spec,
+            r#"(
+    steps: [(length: 0.3, width: 0.15, duration: 0.5, com_height: 0.65, swing_height: 0.05)],
+    optimize: (
+        variables: [(place: "com_height", min: 0.6, max: 0.68), (place: "upper_body.RShoulderPitch", min: -0.5, max: 2.0)],
+        objective: Speed,
+        constraints: (zmp_margin: 0.01, swing_clearance: 0.02, joints: [(joint: "RKneePitch", effort: 80.0)]),
+        max_evaluations: 60,
+    ),
+    sweep: (axes: [(place: "length", from: 0.1, to: 0.3, count: 5), (place: "duration", from: 0.4, to: 0.6, count: 3)]),
+)"#,
+        )
+        .unwrap();
+        let text = check(&spec).unwrap();
+        for part in [
+            "optimize (egait run): Speed (the mean forward speed [m/s]) maximized, 2 variable(s), at most 60 evaluations, first steps 0.2 and tolerance 0.001 of each range",
+            "  com_height: start 0.65 m, within [0.6, 0.68] m",
+            "  upper_body.RShoulderPitch: start 0 rad, within [-0.5, 2] rad",
+            "  constraints: joint position limits; effort limits; ZMP at least 0.01 m inside the sole; friction cone and Fz > 0; swing sole at least 0.02 m high; RKneePitch: effort 80 N m",
+            "sweep (egait sweep): 2 axes, 15 points",
+            "  length: 5 values [m]: 0.1, 0.15, 0.2, 0.25, 0.3",
+            "  duration: 3 values [s]: 0.4, 0.5, 0.6",
+            "  constraints: joint position limits; effort limits; ZMP at least 0.02 m inside the sole; friction cone and Fz > 0",
+        ] {
+            assert!(text.contains(part), "{part:?} missing from:\n{text}");
+        }
+        std::fs::remove_dir_all(&dir).ok();
+    }
+
+    #[test]
     fn a_walk_prints_its_footsteps_and_phases() {
         let text = check(&specs_dir().join("romeo_walk.ron")).unwrap();
         for part in [
@@ -288,6 +424,7 @@ mod tests {
             assert!(text.contains(part), "{part:?} missing from:\n{text}");
         }
         assert!(!text.contains("periodicity"), "{text}");
+        assert!(!text.contains("optimize"), "{text}");
         let speeds = check(&specs_dir().join("romeo_walk_speeds.ron")).unwrap();
         assert!(
             speeds.contains(

@@ -1,7 +1,9 @@
 //! Mutated shipped specs and random text never make parsing or validation panic: the
 //! answer is a spec or a [`SpecError`] with a message. Validation builds the robot (the
 //! structural checks, the cost and reach checks), so the robot-level mutations below run
-//! those too. A walk spec that validates also builds its walk problem (`GaitSpec::to_run`).
+//! those too. A walk spec that validates also builds its walk problem (`GaitSpec::to_run`);
+//! a periodic spec with an `optimize` or `sweep` block that validates builds its
+//! `Optimization` and `Sweep`.
 
 use egait_gait::spec::{SpecError, SpecProblem, parse_spec, validate};
 use egait_test_support::romeo;
@@ -98,6 +100,17 @@ const TOKENS: &[&str] = &[
     "double_support: ",
     "end_double_support: ",
     "99999999",
+    "optimize: (",
+    "sweep: (",
+    "variables: [(place: \"",
+    "axes: [(place: \"",
+    "min: ",
+    "max: ",
+    "count: ",
+    "\"zmp.x0\"",
+    "\"upper_body.LKneePitch\"",
+    "constraints: (joints: [(joint: ",
+    "max_evaluations: ",
 ];
 
 /// One edit of a text held as characters (so every cut is on a character boundary).
@@ -223,6 +236,21 @@ fn check(text: &str) {
             Ok(SpecProblem::Walk(_)) => {}
             Ok(SpecProblem::Periodic(_)) => panic!("a walk spec built a periodic gait"),
             Err(e) => panic!("a validated walk does not build: {e}\n{text}"),
+        }
+    }
+    if let Ok(spec) = &result
+        && !spec.is_walk()
+        && (spec.optimize.is_some() || spec.sweep.is_some())
+    {
+        // An optimization or sweep that passes `check` builds in `run` and `sweep`.
+        let problem = spec
+            .to_problem(romeo())
+            .unwrap_or_else(|e| panic!("a validated spec does not build: {e}\n{text}"));
+        if let Err(e) = spec.optimization(&problem) {
+            panic!("a validated optimize block does not build: {e}\n{text}");
+        }
+        if let Err(e) = spec.sweep_of(&problem) {
+            panic!("a validated sweep block does not build: {e}\n{text}");
         }
     }
     if let Err(e) = result {
@@ -445,6 +473,171 @@ proptest! {
         let text = format!(
             "(\n    steps: [(length: 0.3, width: 0.15, duration: 0.5, com_height: 0.65, swing_height: 0.05)],\n    {block}\n)\n"
         );
+        check(&text);
+    }
+}
+
+/// Place names, good and bad: every kind of place, a path ZMP's on a fixed ZMP, a leg joint,
+/// an unknown joint, a misspelling.
+const PLACES: &[&str] = &[
+    "length",
+    "width",
+    "duration",
+    "com_height",
+    "com_bump",
+    "swing_height",
+    "pelvis_end.roll",
+    "pelvis_end.pitch",
+    "zmp.x",
+    "zmp.y",
+    "zmp.x0",
+    "zmp.y2",
+    "upper_body.RShoulderPitch",
+    "upper_body.TrunkYaw",
+    "upper_body.LKneePitch",
+    "upper_body.Nope",
+    "upper_body.",
+    "com_heigth",
+    "",
+];
+
+/// Bounds that hold each [`PLACES`] entry's start value within the step's rules (the bad
+/// names get some too).
+const GOOD_RANGES: &[(f64, f64)] = &[
+    (0.2, 0.4),
+    (0.1, 0.2),
+    (0.4, 0.6),
+    (0.6, 0.68),
+    (-0.02, 0.02),
+    (0.02, 0.08),
+    (-0.1, 0.1),
+    (-0.1, 0.2),
+    (-0.02, 0.05),
+    (-0.01, 0.01),
+    (-0.04, 0.0),
+    (-0.01, 0.01),
+    (-0.5, 2.0),
+    (-0.2, 0.2),
+    (-0.1, 0.1),
+    (-0.1, 0.1),
+    (-0.1, 0.1),
+    (0.6, 0.68),
+    (0.0, 1.0),
+];
+
+/// A number from ordinary to absurd.
+fn any_number() -> impl Strategy<Value = f64> + Clone {
+    prop_oneof![
+        4 => -1.0..2.0f64,
+        1 => prop::sample::select(vec![0.0, -0.0, 1e-9, 0.3, 0.5, 0.65, 1.0, 1e300, f64::NAN, f64::INFINITY, -f64::INFINITY]),
+    ]
+}
+
+/// A place and two numbers: mostly its good range (so that blocks validate and get built),
+/// sometimes anything.
+fn place_range() -> impl Strategy<Value = (usize, f64, f64)> {
+    // The first 14 places are the robot's and the step's (but for the ZMP form and the
+    // cycloid's CoM bump).
+    let place = prop_oneof![3 => 0..14usize, 1 => 0..PLACES.len()];
+    (place, any::<u8>(), any_number(), any_number()).prop_map(|(p, mode, a, b)| {
+        let (lo, hi) = GOOD_RANGES[p];
+        match mode % 4 {
+            0 => (p, a, b),
+            1 => (p, lo, b),
+            _ => (p, lo, hi),
+        }
+    })
+}
+
+/// Optional constraints: none, or a margin, a clearance and one joint override, each
+/// sensible or not.
+fn constraints_block() -> impl Strategy<Value = String> {
+    let joint = prop::option::of((
+        prop::sample::select(vec!["RKneePitch", "LShoulderPitch", "Nope", ""]),
+        prop::option::of(any_number()),
+        prop::option::of(any_number()),
+        prop::option::of(prop_oneof![3 => Just(50.0), 1 => any_number()]),
+    ));
+    let margin = prop_oneof![3 => Just(Some(0.01)), 1 => prop::option::of(any_number())];
+    let clearance = prop_oneof![3 => Just(None), 1 => prop::option::of(any_number())];
+    prop::option::of((margin, clearance, joint)).prop_map(|c| {
+        let Some((margin, clearance, joint)) = c else { return String::new() };
+        let mut fields = Vec::new();
+        if let Some(m) = margin {
+            fields.push(format!("zmp_margin: {m:?}"));
+        }
+        if let Some(h) = clearance {
+            fields.push(format!("swing_clearance: {h:?}"));
+        }
+        if let Some((name, lower, upper, effort)) = joint {
+            let mut j = vec![format!("joint: {name:?}")];
+            for (key, v) in [("lower", lower), ("upper", upper), ("effort", effort)] {
+                if let Some(v) = v {
+                    j.push(format!("{key}: {v:?}"));
+                }
+            }
+            fields.push(format!("joints: [({})]", j.join(", ")));
+        }
+        format!(", constraints: ({})", fields.join(", "))
+    })
+}
+
+/// An `optimize` and/or `sweep` block with places from [`PLACES`] and numbers from good to
+/// absurd, on a step with a fixed or a path ZMP and a cycloid or polynomial swing, sometimes
+/// with `model: Lip` or a `walk` block.
+fn optimize_spec() -> impl Strategy<Value = String> {
+    let variables = prop_oneof![6 => prop::collection::vec(place_range(), 1..3), 1 => prop::collection::vec(place_range(), 0..4)];
+    let count = prop_oneof![4 => 1..6usize, 1 => prop::sample::select(vec![0usize, 101, 10_001])];
+    let axes = prop_oneof![6 => prop::collection::vec((place_range(), count.clone()), 1..3), 1 => prop::collection::vec((place_range(), count), 0..4)];
+    let options = prop::option::of((
+        prop::sample::select(vec![0usize, 1, 150, 10_000, 10_001]),
+        any_number(),
+        any_number(),
+    ));
+    (
+        (any::<(bool, bool)>(), 0..8u8),
+        prop::option::of((variables, options, constraints_block())),
+        prop::option::of((axes, constraints_block())),
+    )
+        .prop_map(|(((path_zmp, polynomial), kind), optimize, sweep)| {
+            let mut blocks = String::new();
+            if let Some((variables, options, constraints)) = optimize {
+                let v: Vec<String> = variables
+                    .iter()
+                    .map(|&(p, min, max)| format!("(place: {:?}, min: {min:?}, max: {max:?})", PLACES[p]))
+                    .collect();
+                let options = options.map_or(String::new(), |(evaluations, step, tolerance)| {
+                    format!(", max_evaluations: {evaluations}, initial_step: {step:?}, tolerance: {tolerance:?}")
+                });
+                blocks += &format!("    optimize: (variables: [{}]{options}{constraints}),\n", v.join(", "));
+            }
+            if let Some((axes, constraints)) = sweep {
+                let a: Vec<String> = axes
+                    .iter()
+                    .map(|&((p, from, to), count)| {
+                        format!("(place: {:?}, from: {from:?}, to: {to:?}, count: {count})", PLACES[p])
+                    })
+                    .collect();
+                blocks += &format!("    sweep: (axes: [{}]{constraints}),\n", a.join(", "));
+            }
+            let zmp = if path_zmp { "Path(x: (-0.02, 0.05), y: (0.0, 0.0, 0.0))" } else { "Fixed(0.0, 0.0)" };
+            let swing = if polynomial { "Polynomial" } else { "Cycloid" };
+            let top = match kind {
+                0 => "    model: Lip,\n",
+                1 => "    walk: (footsteps: Straight(distance: 0.6)),\n",
+                _ => "",
+            };
+            format!(
+                "(\n{top}    steps: [(length: 0.3, width: 0.15, duration: 0.5, com_height: 0.65, swing_height: 0.05, swing: {swing}, zmp: {zmp})],\n{blocks})\n"
+            )
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, failure_persistence: None, ..ProptestConfig::default() })]
+
+    #[test]
+    fn random_optimize_and_sweep_blocks_never_panic(text in optimize_spec()) {
         check(&text);
     }
 }
