@@ -478,7 +478,7 @@ proptest! {
 }
 
 /// Place names, good and bad: every kind of place, a path ZMP's on a fixed ZMP, a leg joint,
-/// an unknown joint, a misspelling.
+/// an unknown joint, a misspelling, a walk's place.
 const PLACES: &[&str] = &[
     "length",
     "width",
@@ -498,6 +498,7 @@ const PLACES: &[&str] = &[
     "upper_body.Nope",
     "upper_body.",
     "com_heigth",
+    "double_support",
     "",
 ];
 
@@ -522,6 +523,7 @@ const GOOD_RANGES: &[(f64, f64)] = &[
     (-0.1, 0.1),
     (-0.1, 0.1),
     (0.6, 0.68),
+    (0.1, 0.3),
     (0.0, 1.0),
 ];
 

@@ -100,7 +100,7 @@ fn every_place_of_a_fixed_zmp_step_reaches_the_optimization_with_its_start() {
     );
     let o = optimization_of(&text);
     assert_eq!(o.variables().len(), places.len());
-    let step = &o.problem().steps()[0];
+    let step = &o.subject().periodic().expect("a periodic gait").steps()[0];
     for (v, &(name, min, max, start)) in o.variables().iter().zip(&places) {
         assert_eq!(v.place, Place::parse(name).unwrap());
         assert_eq!(v.place.to_string(), name);
@@ -124,7 +124,7 @@ fn every_place_of_a_path_zmp_reaches_the_optimization() {
         &format!("    optimize: (variables: [{}]),\n", variables.join(", ")),
     );
     let o = optimization_of(&text);
-    let step = &o.problem().steps()[0];
+    let step = &o.subject().periodic().expect("a periodic gait").steps()[0];
     let starts = [-0.02, 0.05, 0.0, 0.01, 0.0];
     for ((v, &(name, min, max)), start) in o.variables().iter().zip(&places).zip(starts) {
         assert_eq!(v.place.to_string(), name);
@@ -261,6 +261,13 @@ fn bad_places_are_refused_on_the_place() {
     assert_eq!(e.field(), Some("optimize.variables[1].place"));
     assert_eq!(e.position(), Some(position(&t, needle)));
     assert!(e.to_string().contains("given twice (also at optimize.variables[0].place)"), "{e}");
+    let t = optimize_text(&variable("double_support", 0.1, 0.3), "");
+    refused(
+        &t,
+        "optimize.variables[0].place",
+        "place: \"double_support\"",
+        &["a walk's place: a periodic gait has no double support"],
+    );
     // A cycloid ignores the CoM bump.
     let t = optimize_text(&variable("com_bump", -0.01, 0.01), "");
     refused(

@@ -48,8 +48,8 @@ fn place_names_text(movable: &[String]) -> String {
 }
 
 /// `place` set to `value` in a spec step (the place's own rule, [`Place::set`], on the spec's
-/// shapes): what the step number rules then check. A place of the other ZMP form leaves the
-/// step as it is (refused before: [`Check::place`]).
+/// shapes): what the step number rules then check. A place of the other ZMP form, or a
+/// walk's, leaves the step as it is (refused before: [`Check::place`]).
 fn set_place(step: &mut StepSpec, place: &Place, value: f64) {
     match place {
         Place::Length => step.length = value,
@@ -83,6 +83,8 @@ fn set_place(step: &mut StepSpec, place: &Place, value: f64) {
             Some((_, JointTarget::Constant(v) | JointTarget::Ramp(_, v))) => *v = value,
             None => step.upper_body.push((name.clone(), JointTarget::Constant(value))),
         },
+        // A walk's, not a number of a step (refused in a periodic spec: [`Check::place`]).
+        Place::DoubleSupport => {}
     }
 }
 
@@ -212,6 +214,14 @@ impl Check<'_> {
         })?;
         if let Place::Joint(joint) = &place {
             self.place_joint(&path, &value, joint, joints)?;
+        }
+        if !place.in_step() {
+            return Err(self.error(
+                &path,
+                value,
+                format!("`{name}` is a walk's place: a periodic gait has no double support"),
+                place_names_text(&joints.movable),
+            ));
         }
         for (i, step) in spec.steps.iter().enumerate() {
             if let Err(PlaceError::ZmpForm { needs, .. }) = place.read(&super::problem::step(step)) {
