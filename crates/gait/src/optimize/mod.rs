@@ -49,8 +49,10 @@ pub use evaluate::Subject;
 pub use limits::{JointLimitOverride, JointLimitTable};
 pub use measure::Measures;
 pub use place::{Place, PlaceError};
-pub use solve::{EvaluationRecord, OptimizationReport, Optimized, VariableValue, optimize};
-pub use sweep::{Sweep, SweepAxis, SweepPoint, SweepReport, sweep};
+pub use solve::{
+    EvaluationRecord, OptimizationReport, Optimized, VariableValue, optimize, optimize_observed,
+};
+pub use sweep::{Sweep, SweepAxis, SweepPoint, SweepReport, sweep, sweep_observed};
 
 /// A decision variable: a place of the step and its bounds; it starts at the problem's
 /// own value, which must lie within them.

@@ -97,11 +97,20 @@ pub struct Optimized {
 
 /// Optimizes `optimization`'s variables (see the module's documentation).
 pub fn optimize(optimization: &Optimization) -> Result<Optimized, OptimizeError> {
+    optimize_observed(optimization, &mut |_| {})
+}
+
+/// [`optimize`], calling `on_evaluation` with each trial's record as soon as it is made
+/// (the start's first): a command's progress line.
+pub fn optimize_observed(
+    optimization: &Optimization,
+    on_evaluation: &mut dyn FnMut(&EvaluationRecord),
+) -> Result<Optimized, OptimizeError> {
     let started = Instant::now();
     let base = optimization.subject();
     let variables = optimization.variables();
     let start: Vec<f64> = variables.iter().map(|v| start_value(base, &v.place)).collect::<Result<_, _>>()?;
-    let mut search = Search::new(optimization);
+    let mut search = Search::new(optimization, on_evaluation);
     search.first(&start)?;
     let n_constraints = search.constraint_names.len();
     let search = RefCell::new(search);
@@ -145,6 +154,7 @@ struct Search<'a> {
     seed: Option<Vec<f64>>,
     history: Vec<EvaluationRecord>,
     best: Option<Best>,
+    on_evaluation: &'a mut dyn FnMut(&EvaluationRecord),
 }
 
 /// The best trial so far.
@@ -157,7 +167,10 @@ struct Best {
 }
 
 impl<'a> Search<'a> {
-    fn new(optimization: &'a Optimization) -> Search<'a> {
+    fn new(
+        optimization: &'a Optimization,
+        on_evaluation: &'a mut dyn FnMut(&EvaluationRecord),
+    ) -> Search<'a> {
         let robot = optimization.subject().robot();
         Search {
             optimization,
@@ -169,6 +182,7 @@ impl<'a> Search<'a> {
             seed: None,
             history: Vec::new(),
             best: None,
+            on_evaluation,
         }
     }
 
@@ -238,6 +252,7 @@ impl<'a> Search<'a> {
                 (record, self.failure_objective, vec![-1.0; self.constraint_names.len()])
             }
         };
+        (self.on_evaluation)(&record);
         self.history.push(record);
         self.last = Some((x.to_vec(), f, margins));
         f

@@ -165,6 +165,13 @@ pub struct SweepReport {
 /// the map does not depend on the order the points run in.
 #[must_use]
 pub fn sweep(sweep: &Sweep) -> SweepReport {
+    sweep_observed(sweep, &|_| {})
+}
+
+/// [`sweep()`], calling `on_point` with each point as soon as it is solved (from the
+/// threads that solve them, in no particular order): a command's progress line.
+#[must_use]
+pub fn sweep_observed(sweep: &Sweep, on_point: &(dyn Fn(&SweepPoint) + Sync)) -> SweepReport {
     let started = Instant::now();
     let places: Vec<&Place> = sweep.axes.iter().map(|a| &a.place).collect();
     let robot = sweep.subject.robot();
@@ -177,7 +184,7 @@ pub fn sweep(sweep: &Sweep) -> SweepReport {
             let trial = sweep.subject.at(&places, &values, true).and_then(|subject| {
                 subject.run(None, &sweep.limits).map(|(_, t)| t).map_err(|e| e.to_string())
             });
-            match trial {
+            let point = match trial {
                 Ok(trial) => {
                     let m = trial.measures;
                     let margins = constraint::margins(&sweep.constraints, &sweep.limits, &m, weight, mu);
@@ -203,7 +210,9 @@ pub fn sweep(sweep: &Sweep) -> SweepReport {
                     speed: 0.0,
                     measures: None,
                 },
-            }
+            };
+            on_point(&point);
+            point
         })
         .collect();
     SweepReport { axes: sweep.axes.clone(), points, seconds: started.elapsed().as_secs_f64() }
