@@ -28,6 +28,23 @@ pub enum CliError {
         /// Why.
         source: Box<egait_gait::spec::BuildError>,
     },
+    /// The spec lacks the block a command needs (`egait sweep` without `sweep`), or has one
+    /// its gait cannot take (an `optimize` or `sweep` block in a walk spec).
+    #[error("{spec}: {message}")]
+    Unsupported {
+        /// The spec's name.
+        spec: String,
+        /// What is missing or does not fit, and what to do.
+        message: String,
+    },
+    /// The optimization could not run: its start gait or its optimized gait did not solve.
+    #[error("{spec}: {source}")]
+    Optimize {
+        /// The spec's name.
+        spec: String,
+        /// Why.
+        source: Box<egait_gait::optimize::OptimizeError>,
+    },
     /// The gait could not be generated.
     #[error("{spec}: {source}")]
     Gait {
@@ -56,8 +73,8 @@ impl CliError {
             // Refused at the swap: the folder was filled with other files during the solve.
             CliError::Output(OutputError::Refused(_)) => 2,
             // A robot that does not suit the spec (legs, frames) is bad input too.
-            CliError::Problem { .. } => 2,
-            CliError::Gait { .. } | CliError::Output(_) => 1,
+            CliError::Problem { .. } | CliError::Unsupported { .. } => 2,
+            CliError::Gait { .. } | CliError::Optimize { .. } | CliError::Output(_) => 1,
             CliError::Init(e) => e.exit_code(),
         }
     }

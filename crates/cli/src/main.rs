@@ -6,9 +6,12 @@ mod check;
 mod exit;
 mod init;
 mod model_summary;
+mod optimization;
+mod optimized_spec;
 mod output;
 mod progress;
 mod run;
+mod sweep;
 
 use clap::{Parser, Subcommand};
 use std::path::PathBuf;
@@ -33,13 +36,32 @@ enum Command {
     /// animation.
     ///
     /// Without SPEC, runs the shipped default gait (specs/romeo_case1.ron, embedded) on the
-    /// embedded ROMEO. Exit codes: 0 success, 2 bad input (spec, robot), 1 the solve failed
-    /// (no periodic orbit, a pose out of reach, a violated constraint the spec enforces).
+    /// embedded ROMEO. A spec with an `optimize` block is optimized first: the optimized gait
+    /// is written, with the optimization in summary.json, optimization.svg and
+    /// optimized_spec.ron. Exit codes: 0 success, 2 bad input (spec, robot), 1 the solve
+    /// failed (no periodic orbit, a pose out of reach, a violated constraint the spec
+    /// enforces, an optimization whose start gait does not solve).
     Run {
         /// The gait spec (RON). Default: the embedded romeo_case1.ron.
         spec: Option<PathBuf>,
         /// Output folder (default: `out/<spec name>`). Only a folder egait wrote is replaced.
         #[arg(long, short)]
+        out: Option<PathBuf>,
+        /// Print nothing but errors.
+        #[arg(long, short)]
+        quiet: bool,
+    },
+    /// Solve a spec's periodic gait at every point of its `sweep` block's grid (one or two of
+    /// its step's numbers) and write sweep.csv, sweep.svg and summary.json.
+    ///
+    /// Exit codes: 0 success (whatever the points found), 2 bad input (the spec, its robot,
+    /// no `sweep` block), 1 a failure to write.
+    Sweep {
+        /// The gait spec (RON), with a `sweep` block.
+        spec: PathBuf,
+        /// Output folder (default: `out/<spec name>_sweep`). Only a folder egait wrote is
+        /// replaced.
+        #[arg(long, short, visible_alias = "output")]
         out: Option<PathBuf>,
         /// Print nothing but errors.
         #[arg(long, short)]
@@ -80,6 +102,7 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run { spec, out, quiet } => run::run(spec.as_deref(), out.as_deref(), quiet),
+        Command::Sweep { spec, out, quiet } => sweep::sweep(&spec, out.as_deref(), quiet),
         Command::Check { spec } => check::check(&spec),
         Command::Model { urdf } => model_summary::run(urdf.as_deref()),
         Command::Init { urdf, out, force } => init::run(&urdf, out.as_deref(), force).map_err(Into::into),

@@ -3,8 +3,11 @@
 //! (with its `periodic` or `walk` block), the plots and the animation of either.
 
 use crate::exit::CliError;
-use crate::output::{OutputFolder, interrupt, write_into};
+use crate::optimization::optimization_report;
+use crate::optimized_spec::optimized_spec;
+use crate::output::{OptimizationFiles, OutputFolder, interrupt, write_into, write_optimized_into};
 use crate::progress::Progress;
+use egait_gait::optimize::OptimizationReport;
 use egait_gait::spec::{DEFAULT_SPEC, DEFAULT_SPEC_NAME, GaitSpec, SpecProblem, load_spec, load_spec_str};
 use egait_gait::{GaitResult, PhaseSupport};
 use egait_rbd::UrdfRobot;
@@ -15,7 +18,9 @@ use std::path::{Path, PathBuf};
 /// (default: `out/<spec name>`); returns the report to print.
 ///
 /// The output folder is checked, and the run's staging folder created beside it, before the
-/// solve: a folder egait may not replace is refused at once (`output/folder.rs`).
+/// solve: a folder egait may not replace is refused at once (`output/folder.rs`). A spec
+/// with an `optimize` block is optimized first ([`crate::optimization`]); its optimized gait
+/// is written as any gait is, with the optimization's own files.
 pub fn run(spec: Option<&Path>, out: Option<&Path>, quiet: bool) -> Result<String, CliError> {
     interrupt::install();
     let progress = Progress::new(quiet);
@@ -35,37 +40,81 @@ pub fn run(spec: Option<&Path>, out: Option<&Path>, quiet: bool) -> Result<Strin
     let dir = out.map_or_else(|| PathBuf::from("out").join(&name), Path::to_owned);
     let protect: Vec<&Path> = spec_path.into_iter().collect();
     let folder = OutputFolder::prepare(&dir, &name, &protect).inspect_err(|_| progress.finish())?;
-    let result = solve(&spec, &robot, &name, &progress).inspect_err(|_| progress.finish())?;
+    let solved = solve(&spec, &robot, &name, &progress).inspect_err(|_| progress.finish())?;
     progress.stage("writing the outputs");
-    let files = write_into(folder, &result, &spec.draw).inspect_err(|_| progress.finish())?;
+    let files = match &solved.optimized {
+        None => write_into(folder, &solved.result, &spec.draw),
+        Some(report) => {
+            let folder_of_spec = spec_path.map(|p| p.parent().unwrap_or(Path::new("")));
+            let text = match optimized_spec(&spec, report, folder_of_spec) {
+                Ok(text) => Some(text),
+                Err(why) => {
+                    if !quiet {
+                        progress.finish();
+                        eprintln!("egait: warning: optimized_spec.ron is not written: {why}");
+                    }
+                    None
+                }
+            };
+            let files = OptimizationFiles { report, spec: text.as_deref() };
+            write_optimized_into(folder, &solved.result, files, &spec.draw)
+        }
+    }
+    .inspect_err(|_| progress.finish())?;
     progress.finish();
-    Ok(if quiet { String::new() } else { report(&name, &result, &dir, &files) })
+    Ok(if quiet {
+        String::new()
+    } else {
+        let mut text = solved.optimized.as_ref().map(optimization_report).unwrap_or_default();
+        text.push_str(&report(&name, &solved.result, &dir, &files));
+        text
+    })
 }
 
-/// Builds the spec's problem on its robot and solves it.
+/// A solved spec: its gait and, when it was optimized, what the optimization did.
+struct Solved {
+    result: GaitResult,
+    optimized: Option<OptimizationReport>,
+}
+
+/// Builds the spec's problem on its robot and solves it (optimizing it first when the spec
+/// has an `optimize` block).
 ///
 /// The one place that knows which solver a spec asks for: a walk spec (standing to
 /// standing) connects here, its result written by the same [`write_into`].
-fn solve(
-    spec: &GaitSpec,
-    robot: &UrdfRobot,
-    name: &str,
-    progress: &Progress,
-) -> Result<GaitResult, CliError> {
-    let problem = spec
-        .to_run(robot)
-        .map_err(|source| CliError::Problem { spec: name.to_owned(), source: Box::new(source) })?;
+fn solve(spec: &GaitSpec, robot: &UrdfRobot, name: &str, progress: &Progress) -> Result<Solved, CliError> {
+    let problem_error = |source| CliError::Problem { spec: name.to_owned(), source: Box::new(source) };
+    let problem = spec.to_run(robot).map_err(problem_error)?;
     let result = match problem {
-        SpecProblem::Periodic(p) => {
-            progress.stage("finding the periodic gait and sampling it on the complete model");
-            egait_gait::run::generate(&p)
+        SpecProblem::Periodic(p) => match spec.optimization(&p).map_err(problem_error)? {
+            Some(optimization) => {
+                let optimized =
+                    crate::optimization::optimize_with_progress(&optimization, progress).map_err(
+                        |source| CliError::Optimize { spec: name.to_owned(), source: Box::new(source) },
+                    )?;
+                return Ok(Solved { result: optimized.gait, optimized: Some(optimized.report) });
+            }
+            None => {
+                progress.stage("finding the periodic gait and sampling it on the complete model");
+                egait_gait::run::generate(&p)
+            }
+        },
+        SpecProblem::Walk(_) if spec.optimize.is_some() => {
+            return Err(CliError::Unsupported {
+                spec: name.to_owned(),
+                message: "the `optimize` block optimizes a periodic gait, and this spec is a walk (it has a \
+                          `walk` block): remove one of the two"
+                    .to_owned(),
+            });
         }
         SpecProblem::Walk(p) => {
             progress.stage("solving the walk from standing to standing on the complete model");
             egait_gait::run::generate_walk(&p)
         }
     };
-    result.map_err(|source| CliError::Gait { spec: name.to_owned(), source: Box::new(source) })
+    let result =
+        result.map_err(|source| CliError::Gait { spec: name.to_owned(), source: Box::new(source) })?;
+    Ok(Solved { result, optimized: None })
 }
 
 /// What `egait run` prints: the model, the orbit or the walk, the contact figures (each

@@ -1,5 +1,7 @@
 //! The files of `egait run` (DESIGN.md, "Output files"): `trajectory.csv`, `summary.json`,
-//! the SVG plots and `animation.html`, written from a [`GaitResult`].
+//! the SVG plots and `animation.html`, written from a [`GaitResult`] (with, for an optimized
+//! gait, `optimization.svg` and `optimized_spec.ron`); and those of `egait sweep`
+//! (`sweep.csv`, `sweep.svg`, its `summary.json`: [`sweep`]).
 //!
 //! Everything goes to a fresh staging folder beside the output folder, which is swapped
 //! into place only once every file is complete: a failed or interrupted run leaves the
@@ -15,10 +17,15 @@ pub mod feet;
 pub mod folder;
 pub mod interrupt;
 pub mod number;
+pub mod optimization;
+pub mod optimization_plot;
 pub mod plots;
 pub mod summary;
+pub mod sweep;
+pub mod sweep_plot;
 
 use egait_gait::GaitResult;
+use egait_gait::optimize::OptimizationReport;
 use egait_gait::spec::Draw;
 use std::path::{Path, PathBuf};
 
@@ -26,7 +33,6 @@ pub use animation::write_animation;
 pub use csv::write_trajectory_csv;
 pub use folder::{OutputFolder, Refusal};
 pub use plots::{write_com_velocity, write_ground_forces, write_top_view, write_torques};
-pub use summary::write_summary;
 
 /// File names inside the output folder.
 pub mod names {
@@ -44,10 +50,29 @@ pub mod names {
     pub const TORQUES: &str = "torques.svg";
     /// The self-contained animation page.
     pub const ANIMATION: &str = "animation.html";
+    /// An optimized gait's objective and worst constraint margin per evaluation.
+    pub const OPTIMIZATION: &str = "optimization.svg";
+    /// The spec with the optimized values in place and no `optimize` block.
+    pub const OPTIMIZED_SPEC: &str = "optimized_spec.ron";
+    /// A sweep's points.
+    pub const SWEEP_CSV: &str = "sweep.csv";
+    /// A sweep's map (two axes) or curve (one).
+    pub const SWEEP_SVG: &str = "sweep.svg";
     /// Every file egait writes into an output folder, but the marker
     /// ([`folder::MARKER`](super::folder::MARKER)).
-    pub const ALL: [&str; 7] =
-        [TRAJECTORY, SUMMARY, TOP_VIEW, COM_VELOCITY, GROUND_FORCES, TORQUES, ANIMATION];
+    pub const ALL: [&str; 11] = [
+        TRAJECTORY,
+        SUMMARY,
+        TOP_VIEW,
+        COM_VELOCITY,
+        GROUND_FORCES,
+        TORQUES,
+        ANIMATION,
+        OPTIMIZATION,
+        OPTIMIZED_SPEC,
+        SWEEP_CSV,
+        SWEEP_SVG,
+    ];
 }
 
 /// Why the output files could not be written. Every variant names the path concerned.
@@ -140,8 +165,49 @@ pub fn write_into(
     result: &GaitResult,
     draw: &Draw,
 ) -> Result<Vec<PathBuf>, OutputError> {
-    let written = write_all(result, folder.spec_name(), draw, folder.staging())
+    write_run_into(folder, &RunFiles { result, optimization: None }, draw)
+}
+
+/// What an optimized run writes besides its gait.
+#[derive(Clone, Copy)]
+pub struct OptimizationFiles<'a> {
+    /// The optimization's report: `summary.json`'s `optimization` block and
+    /// `optimization.svg`.
+    pub report: &'a OptimizationReport,
+    /// The text of `optimized_spec.ron` (None: not written).
+    pub spec: Option<&'a str>,
+}
+
+/// What one run's files are written from.
+#[derive(Clone, Copy)]
+pub struct RunFiles<'a> {
+    /// The gait.
+    pub result: &'a GaitResult,
+    /// The optimization that found it, if one did.
+    pub optimization: Option<OptimizationFiles<'a>>,
+}
+
+/// [`write_into`] for the gait an optimization found: its files, `summary.json` with the
+/// `optimization` block, `optimization.svg` and (when given) `optimized_spec.ron`.
+pub fn write_optimized_into(
+    folder: OutputFolder,
+    result: &GaitResult,
+    optimization: OptimizationFiles,
+    draw: &Draw,
+) -> Result<Vec<PathBuf>, OutputError> {
+    write_run_into(folder, &RunFiles { result, optimization: Some(optimization) }, draw)
+}
+
+fn write_run_into(folder: OutputFolder, run: &RunFiles, draw: &Draw) -> Result<Vec<PathBuf>, OutputError> {
+    let written = write_all(run, folder.spec_name(), draw, folder.staging())
         .map_err(|e| e.relocated(folder.staging(), folder.path()))?;
+    commit(folder, &written)
+}
+
+/// Puts the staging folder of `folder`, holding the files `written`, in place (warning
+/// when the previous output could not be removed entirely); returns the files' paths
+/// inside the output folder.
+pub(crate) fn commit(folder: OutputFolder, written: &[&str]) -> Result<Vec<PathBuf>, OutputError> {
     let dir = folder.path().to_owned();
     if let Some(left) = folder.commit()? {
         eprintln!(
@@ -159,20 +225,32 @@ pub fn write_into(
 /// the syncs wait on the disk together. An error is the first file's in the order of
 /// [`names::ALL`].
 fn write_all(
-    result: &GaitResult,
+    run: &RunFiles,
     spec_name: &str,
     draw: &Draw,
     dir: &Path,
 ) -> Result<Vec<&'static str>, OutputError> {
-    type Writer = fn(&GaitResult, &str, &Path) -> Result<(), OutputError>;
-    let writers: [(bool, &'static str, Writer); 7] = [
-        (true, names::TRAJECTORY, |r, _, path| write_trajectory_csv(r, path)),
-        (true, names::SUMMARY, write_summary),
-        (draw.top_view, names::TOP_VIEW, write_top_view),
-        (draw.com_velocity, names::COM_VELOCITY, write_com_velocity),
-        (draw.ground_forces, names::GROUND_FORCES, write_ground_forces),
-        (draw.torques, names::TORQUES, write_torques),
-        (draw.animation, names::ANIMATION, write_animation),
+    type Writer = fn(&RunFiles, &str, &Path) -> Result<(), OutputError>;
+    let optimized = run.optimization.is_some();
+    let spec = run.optimization.is_some_and(|o| o.spec.is_some());
+    let writers: [(bool, &'static str, Writer); 9] = [
+        (true, names::TRAJECTORY, |r, _, path| write_trajectory_csv(r.result, path)),
+        (true, names::SUMMARY, |r, name, path| {
+            summary::write_summary_of(r.result, r.optimization.map(|o| o.report), name, path)
+        }),
+        (draw.top_view, names::TOP_VIEW, |r, name, path| write_top_view(r.result, name, path)),
+        (draw.com_velocity, names::COM_VELOCITY, |r, name, path| write_com_velocity(r.result, name, path)),
+        (draw.ground_forces, names::GROUND_FORCES, |r, name, path| write_ground_forces(r.result, name, path)),
+        (draw.torques, names::TORQUES, |r, name, path| write_torques(r.result, name, path)),
+        (draw.animation, names::ANIMATION, |r, name, path| write_animation(r.result, name, path)),
+        (optimized, names::OPTIMIZATION, |r, name, path| match r.optimization {
+            Some(o) => optimization_plot::write_optimization(o.report, name, path),
+            None => Ok(()),
+        }),
+        (spec, names::OPTIMIZED_SPEC, |r, _, path| match r.optimization.and_then(|o| o.spec) {
+            Some(text) => write_text(path, text),
+            None => Ok(()),
+        }),
     ];
     let enabled: Vec<(&'static str, Writer)> =
         writers.into_iter().filter(|(on, ..)| *on).map(|(_, file, write)| (file, write)).collect();
@@ -180,7 +258,7 @@ fn write_all(
         let running: Vec<_> = enabled
             .iter()
             .map(|&(file, write)| {
-                let job = move || write(result, spec_name, &dir.join(file));
+                let job = move || write(run, spec_name, &dir.join(file));
                 std::thread::Builder::new().spawn_scoped(scope, job).map_err(|_| job)
             })
             .collect();

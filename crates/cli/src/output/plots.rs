@@ -37,27 +37,27 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::ops::Range;
 use std::path::Path;
 
-type PlotResult = Result<(), Box<dyn std::error::Error>>;
-type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
+pub(super) type PlotResult = Result<(), Box<dyn std::error::Error>>;
+pub(super) type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
 type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
-const FONT: &str = "sans-serif";
-const WIDTH: u32 = 1200;
-const LEGEND_WIDTH: u32 = 250;
-const MARGIN: u32 = 14;
-const X_LABELS: u32 = 48;
-const Y_LABELS: u32 = 78;
+pub(super) const FONT: &str = "sans-serif";
+pub(super) const WIDTH: u32 = 1200;
+pub(super) const LEGEND_WIDTH: u32 = 250;
+pub(super) const MARGIN: u32 = 14;
+pub(super) const X_LABELS: u32 = 48;
+pub(super) const Y_LABELS: u32 = 78;
 
-const TAB_BLUE: RGBColor = RGBColor(31, 119, 180);
-const TAB_ORANGE: RGBColor = RGBColor(255, 127, 14);
-const TAB_GREEN: RGBColor = RGBColor(44, 160, 44);
-const TAB_RED: RGBColor = RGBColor(214, 39, 40);
+pub(super) const TAB_BLUE: RGBColor = RGBColor(31, 119, 180);
+pub(super) const TAB_ORANGE: RGBColor = RGBColor(255, 127, 14);
+pub(super) const TAB_GREEN: RGBColor = RGBColor(44, 160, 44);
+pub(super) const TAB_RED: RGBColor = RGBColor(214, 39, 40);
 const LEFT: RGBColor = RGBColor(47, 111, 223);
 const RIGHT: RGBColor = RGBColor(224, 80, 58);
 /// The desired-ZMP green, pale, drawn wide under the computed ZMP.
 const GREEN_PALE: RGBColor = RGBColor(139, 203, 139);
 const BROWN: RGBColor = RGBColor(140, 86, 75);
-const GREY: RGBColor = RGBColor(140, 140, 140);
+pub(super) const GREY: RGBColor = RGBColor(140, 140, 140);
 /// The shading of a walk's double supports on the time plots.
 const DOUBLE_SUPPORT: RGBColor = RGBColor(120, 130, 150);
 /// A walk's total normal force, under each foot's.
@@ -65,7 +65,7 @@ const TOTAL_GREY: RGBColor = RGBColor(150, 150, 150);
 /// Each foot's CoP on a walk's top view: darker than its footprint, dashed.
 const LEFT_COP: RGBColor = RGBColor(20, 60, 150);
 const RIGHT_COP: RGBColor = RGBColor(196, 110, 0);
-const INK: RGBColor = RGBColor(30, 30, 30);
+pub(super) const INK: RGBColor = RGBColor(30, 30, 30);
 const PALETTE: [RGBColor; 10] = [
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
@@ -89,20 +89,20 @@ struct Curve {
 }
 
 /// What a legend entry shows.
-enum Key {
+pub(super) enum Key {
     Line { color: RGBColor, dashed: bool, width: u32 },
     Circle(RGBColor),
     Cross(RGBColor),
     Patch(RGBColor),
 }
 
-fn plot_error(path: &Path) -> impl FnOnce(Box<dyn std::error::Error>) -> OutputError + use<> {
+pub(super) fn plot_error(path: &Path) -> impl FnOnce(Box<dyn std::error::Error>) -> OutputError + use<> {
     let path = path.to_owned();
     move |e| OutputError::Plot { path, message: e.to_string() }
 }
 
 /// Draws into an SVG of `size` and writes it to `path`.
-fn write_svg(
+pub(super) fn write_svg(
     path: &Path,
     size: (u32, u32),
     draw: impl FnOnce(Area) -> PlotResult,
@@ -130,7 +130,7 @@ const DASHED: &str = "opacity=\"1\" stroke-dasharray=\"7 4\"";
 /// The tick-label format of an axis spanning `range`: enough decimals for ticks about a
 /// tenth of the span apart, no trailing zeros, "0" for values that are zero up to rounding
 /// (`-2.8e-17`), scientific notation for a tiny span.
-fn ticks_for(range: &Range<f64>) -> impl Fn(&f64) -> String + use<> {
+pub(super) fn ticks_for(range: &Range<f64>) -> impl Fn(&f64) -> String + use<> {
     let span = (range.end - range.start).abs();
     let decimals =
         if span > 0.0 { (1.0 - (span / 10.0).log10().floor()).clamp(0.0, 8.0) as usize } else { 3 };
@@ -148,13 +148,13 @@ fn ticks_for(range: &Range<f64>) -> impl Fn(&f64) -> String + use<> {
 }
 
 /// Font sizes (plotters' sizes: the SVG gets them divided by 1.24).
-const TITLE: u32 = 27;
-const CAPTION: u32 = 20;
-const AXIS: u32 = 18;
-const TICKS: u32 = 16;
-const LEGEND: u32 = 17;
+pub(super) const TITLE: u32 = 27;
+pub(super) const CAPTION: u32 = 20;
+pub(super) const AXIS: u32 = 18;
+pub(super) const TICKS: u32 = 16;
+pub(super) const LEGEND: u32 = 17;
 
-fn font(size: u32) -> TextStyle<'static> {
+pub(super) fn font(size: u32) -> TextStyle<'static> {
     (FONT, size).into_font().color(&INK)
 }
 
@@ -299,7 +299,7 @@ fn shaded_double_supports(result: &GaitResult) -> Vec<(f64, f64)> {
 }
 
 /// A padded range of the finite values in `values`.
-fn padded(values: impl IntoIterator<Item = f64>, include_zero: bool) -> Range<f64> {
+pub(super) fn padded(values: impl IntoIterator<Item = f64>, include_zero: bool) -> Range<f64> {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for v in values.into_iter().filter(|v| v.is_finite()) {
         lo = lo.min(v);
@@ -344,7 +344,7 @@ fn draw_curve(chart: &mut Chart, c: &Curve) -> PlotResult {
 }
 
 /// A legend in its own strip, entries top to bottom.
-fn draw_legend(area: &Area, heading: Option<&str>, entries: &[(Key, String)]) -> PlotResult {
+pub(super) fn draw_legend(area: &Area, heading: Option<&str>, entries: &[(Key, String)]) -> PlotResult {
     let mut y = 24;
     if let Some(h) = heading {
         area.draw(&Text::new(h.to_owned(), (12, y), font(LEGEND).pos(Pos::new(HPos::Left, VPos::Center))))?;
@@ -446,7 +446,7 @@ fn legend_of(curves: &[Curve]) -> Vec<(Key, String)> {
 }
 
 /// Splits `area` into a plot and a legend strip on the right.
-fn with_legend<'a>(area: &Area<'a>) -> (Area<'a>, Area<'a>) {
+pub(super) fn with_legend<'a>(area: &Area<'a>) -> (Area<'a>, Area<'a>) {
     let (w, _) = area.dim_in_pixel();
     area.split_horizontally(w.saturating_sub(LEGEND_WIDTH))
 }

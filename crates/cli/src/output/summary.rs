@@ -18,8 +18,12 @@
 //!   "swing_min_height", "torque_over_limit": {joint: {"max_abs", "limit"}, ...},
 //!   "joint_limit_excursions": {joint: rad, ...},
 //!   "impacts": [{"normal_impulse", "friction_ratio", "takeoff_velocity"}, ...],
-//!   "steps", "samples", "solve_seconds" }
+//!   "steps", "samples", "solve_seconds",
+//!   "optimization": {...} }                                       // null unless optimized
 //! ```
+//!
+//! The `optimization` block (an `optimize` spec: [`super::optimization`] gives its fields)
+//! says what the optimization did; the figures above it are the optimized gait's.
 //!
 //! Objects keyed by joint keep URDF order. `friction` is the coefficient the friction
 //! figures were checked against. The figures are over every sample of the gait (for a walk,
@@ -31,6 +35,8 @@
 
 use super::OutputError;
 use super::feet::{phase_kind_name, phase_stance_name};
+use super::optimization::{OptimizationBlock, optimization_block};
+use egait_gait::optimize::OptimizationReport;
 use egait_gait::{FootFeasibility, GaitResult, GroundPose, ImpactCheck, WalkPhase, WalkReport};
 use serde::Serialize;
 use serde::ser::{SerializeMap, Serializer};
@@ -59,6 +65,7 @@ struct Summary<'a> {
     steps: usize,
     samples: usize,
     solve_seconds: Num,
+    optimization: Option<OptimizationBlock<'a>>,
 }
 
 #[derive(Serialize)]
@@ -134,7 +141,7 @@ struct Impact {
 /// A number that is written `null` when it is not finite (explicitly, whatever the JSON
 /// library's own choice).
 #[derive(Clone, Copy)]
-struct Num(f64);
+pub(super) struct Num(pub(super) f64);
 
 impl Serialize for Num {
     fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
@@ -159,7 +166,11 @@ impl<T: Serialize> Serialize for JointMap<'_, T> {
     }
 }
 
-fn summary<'a>(r: &'a GaitResult, spec_name: &'a str) -> Summary<'a> {
+fn summary<'a>(
+    r: &'a GaitResult,
+    optimization: Option<&'a OptimizationReport>,
+    spec_name: &'a str,
+) -> Summary<'a> {
     let f = &r.feasibility;
     Summary {
         spec: spec_name,
@@ -198,6 +209,7 @@ fn summary<'a>(r: &'a GaitResult, spec_name: &'a str) -> Summary<'a> {
         steps: r.steps,
         samples: r.samples.len(),
         solve_seconds: Num(r.solve_seconds),
+        optimization: optimization.map(optimization_block),
     }
 }
 
@@ -247,8 +259,23 @@ fn impact(i: &ImpactCheck) -> Impact {
 
 /// The summary as JSON text: pretty-printed, arrays of numbers on one line (as in
 /// DESIGN.md's example), with a final newline.
+#[allow(dead_code)] // the form without an optimization, for the writers' tests
 pub fn summary_json(result: &GaitResult, spec_name: &str) -> Result<String, serde_json::Error> {
-    let mut text = inline_number_arrays(&serde_json::to_string_pretty(&summary(result, spec_name))?);
+    summary_json_of(result, None, spec_name)
+}
+
+/// [`summary_json`] with the `optimization` block of `optimization` (null when `None`).
+pub fn summary_json_of(
+    result: &GaitResult,
+    optimization: Option<&OptimizationReport>,
+    spec_name: &str,
+) -> Result<String, serde_json::Error> {
+    json_text(&summary(result, optimization, spec_name))
+}
+
+/// `value` as summary text: pretty-printed, number arrays on one line, a final newline.
+pub(super) fn json_text(value: &impl Serialize) -> Result<String, serde_json::Error> {
+    let mut text = inline_number_arrays(&serde_json::to_string_pretty(value)?);
     text.push('\n');
     Ok(text)
 }
@@ -288,9 +315,15 @@ fn inline_number_arrays(pretty: &str) -> String {
     out
 }
 
-/// Writes `summary.json` at `path`.
-pub fn write_summary(result: &GaitResult, spec_name: &str, path: &Path) -> Result<(), OutputError> {
-    let text = summary_json(result, spec_name)
+/// Writes `summary.json` at `path`, with the `optimization` block of `optimization` (null
+/// when `None`).
+pub fn write_summary_of(
+    result: &GaitResult,
+    optimization: Option<&OptimizationReport>,
+    spec_name: &str,
+    path: &Path,
+) -> Result<(), OutputError> {
+    let text = summary_json_of(result, optimization, spec_name)
         .map_err(|source| OutputError::Json { path: path.to_owned(), source })?;
     super::write_text(path, &text)
 }
