@@ -40,7 +40,7 @@ pub fn write_optimization(
             &legend,
             None,
             &[
-                (Key::Circle(TAB_BLUE), "feasible trial".into()),
+                (Key::Dot(TAB_BLUE), "feasible trial".into()),
                 (Key::Circle(TAB_ORANGE), "infeasible trial".into()),
                 (Key::Cross(TAB_RED), "gait did not solve".into()),
                 (Key::Circle(TAB_GREEN), "kept (ringed)".into()),

@@ -90,8 +90,14 @@ struct Curve {
 
 /// What a legend entry shows.
 pub(super) enum Key {
-    Line { color: RGBColor, dashed: bool, width: u32 },
+    Line {
+        color: RGBColor,
+        dashed: bool,
+        width: u32,
+    },
     Circle(RGBColor),
+    /// A filled circle.
+    Dot(RGBColor),
     Cross(RGBColor),
     Patch(RGBColor),
 }
@@ -364,6 +370,7 @@ pub(super) fn draw_legend(area: &Area, heading: Option<&str>, entries: &[(Key, S
                 }
             }
             Key::Circle(c) => area.draw(&Circle::new(((x0 + x1) / 2, y), 5, c.stroke_width(2)))?,
+            Key::Dot(c) => area.draw(&Circle::new(((x0 + x1) / 2, y), 5, c.filled()))?,
             Key::Cross(c) => area.draw(&Cross::new(((x0 + x1) / 2, y), 5, c.stroke_width(2)))?,
             Key::Patch(c) => {
                 area.draw(&Rectangle::new([(x0 + 4, y - 7), (x1 - 4, y + 7)], c.mix(0.18).filled()))?;

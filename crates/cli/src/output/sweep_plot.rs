@@ -254,7 +254,7 @@ fn curve(area: &Area, legend: &Area, report: &SweepReport) -> PlotResult {
         &[
             (Key::Line { color: TAB_BLUE, dashed: false, width: 2 }, "worst ratio".into()),
             (Key::Line { color: TAB_RED, dashed: true, width: 2 }, "1.0: a limit reached".into()),
-            (Key::Circle(TAB_BLUE), "feasible (filled)".into()),
+            (Key::Dot(TAB_BLUE), "feasible (filled)".into()),
             (Key::Circle(TAB_ORANGE), "infeasible".into()),
             (Key::Cross(TAB_RED), "did not solve".into()),
         ],
