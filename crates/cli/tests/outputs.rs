@@ -278,6 +278,7 @@ mod summary {
             "steps",
             "samples",
             "solve_seconds",
+            "optimization",
         ];
         // Order in the text follows DESIGN.md's example.
         let positions: Vec<usize> =
@@ -298,6 +299,8 @@ mod summary {
         assert_eq!(p["residual_history"].as_array().unwrap().len(), 4);
         assert_eq!(p["start_state"].as_array().unwrap().len(), 4);
         assert_eq!(p["end_state"][2].as_f64().unwrap(), r.periodic.as_mut().unwrap().end_state.velocity[0]);
+        // A gait that was not optimized has no optimization (as a periodic gait has no walk).
+        assert!(v["optimization"].is_null());
         assert_eq!(v["lip_end_state"][0].as_f64().unwrap(), 0.15);
         // A periodic gait has no walk block; both feet's figures are there.
         assert!(v["walk"].is_null());
