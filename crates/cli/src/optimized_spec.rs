@@ -90,3 +90,121 @@ fn set(step: &mut StepSpec, place: &Place, value: f64) -> Result<(), String> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use egait_gait::optimize::{Objective, VariableValue};
+    use egait_gait::spec::{DEFAULT_SPEC, DEFAULT_SPEC_NAME, load_spec_str};
+
+    /// A report that moved `places` to `values`.
+    fn report(places: &[Place], values: &[f64]) -> OptimizationReport {
+        OptimizationReport {
+            objective: Objective::MaxTorqueRatio,
+            variables: places
+                .iter()
+                .zip(values)
+                .map(|(p, &value)| VariableValue {
+                    place: p.clone(),
+                    min: -10.0,
+                    max: 10.0,
+                    start: 0.0,
+                    value,
+                })
+                .collect(),
+            start_objective: 1.5,
+            objective_value: 1.25,
+            constraints: Vec::new(),
+            feasible: true,
+            start_feasible: true,
+            iterations: 3,
+            evaluations: 4,
+            failed_evaluations: 0,
+            status: "MaxEvalReached".into(),
+            history: Vec::new(),
+            seconds: 0.5,
+        }
+    }
+
+    /// Every place set in the spec's step reads back from the problem the spec builds: the
+    /// spec's step and the problem's are the same numbers.
+    #[test]
+    fn a_place_set_in_the_spec_is_the_place_in_its_problem() {
+        let (spec, robot, _) = load_spec_str(DEFAULT_SPEC, DEFAULT_SPEC_NAME).unwrap();
+        let fixed = [
+            (Place::Length, 0.25),
+            (Place::Width, 0.16),
+            (Place::Duration, 0.55),
+            (Place::ComHeight, 0.64),
+            (Place::ComBump, 0.01),
+            (Place::SwingHeight, 0.04),
+            (Place::PelvisRoll, 0.01),
+            (Place::PelvisPitch, 0.02),
+            (Place::ZmpX, 0.01),
+            (Place::ZmpY, -0.005),
+            (Place::Joint("RShoulderPitch".into()), 1.6),
+            (Place::Joint("NeckYaw".into()), 0.1),
+        ];
+        let mut path = spec.clone();
+        path.steps[0].zmp = ZmpSpec::Path { x: (0.0, 0.02), y: (0.0, 0.01, 0.0) };
+        let paths = [
+            (Place::ZmpPathX(0), -0.01),
+            (Place::ZmpPathX(1), 0.03),
+            (Place::ZmpPathY(0), 0.002),
+            (Place::ZmpPathY(1), 0.015),
+            (Place::ZmpPathY(2), -0.002),
+        ];
+        for (base, cases) in [(&spec, &fixed[..]), (&path, &paths[..])] {
+            for (place, value) in cases {
+                let mut s = base.clone();
+                set(&mut s.steps[0], place, *value).unwrap();
+                let problem = s.to_problem(&robot).unwrap();
+                assert_eq!(place.read(&problem.steps()[0]), Ok(*value), "{place}");
+            }
+        }
+        // A path's place in a fixed ZMP (and the other way round) is refused.
+        assert!(set(&mut spec.clone().steps[0], &Place::ZmpPathY(1), 0.0).is_err());
+        assert!(set(&mut path.clone().steps[0], &Place::ZmpX, 0.0).is_err());
+    }
+
+    /// The text reads back as the spec with the optimized values, renamed, without its
+    /// `optimize` block.
+    #[test]
+    fn the_text_reads_back_with_the_values_and_no_optimize_block() {
+        let (spec, _, _) = load_spec_str(DEFAULT_SPEC, DEFAULT_SPEC_NAME).unwrap();
+        let places = [Place::PelvisPitch, Place::Joint("LShoulderPitch".into())];
+        let values = [0.1 + 0.2, 1.0 / 3.0];
+        let text = optimized_spec(&spec, &report(&places, &values), None).unwrap();
+        let back = parse_spec(&text, Path::new("optimized_spec.ron")).unwrap();
+        assert_eq!(back.name.as_deref(), Some("romeo_case1_optimized"));
+        assert!(back.optimize.is_none());
+        // Exactly the optimized numbers (the text keeps every digit).
+        assert_eq!(back.steps[0].pelvis_end.1, 0.1 + 0.2);
+        let shoulder = back.steps[0].upper_body.iter().find(|(n, _)| n == "LShoulderPitch").unwrap();
+        assert_eq!(shoulder.1, JointTarget::Constant(1.0 / 3.0));
+        let mut expected = spec.clone();
+        expected.name = back.name.clone();
+        expected.steps[0].pelvis_end.1 = 0.1 + 0.2;
+        set(&mut expected.steps[0], &places[1], 1.0 / 3.0).unwrap();
+        assert_eq!(back, expected);
+        assert!(
+            text.starts_with(
+                "// romeo_case1 with the values `egait run` optimized (minimizing MaxTorqueRatio"
+            )
+        );
+    }
+
+    /// A URDF named relative to the spec is named absolutely: the file is in another folder.
+    #[test]
+    fn a_relative_urdf_becomes_absolute() {
+        let (mut spec, _, _) = load_spec_str(DEFAULT_SPEC, DEFAULT_SPEC_NAME).unwrap();
+        spec.robot = RobotSource::Urdf("robots/r.urdf".into());
+        let folder = std::env::temp_dir().join("egait-no-such-folder");
+        let text = optimized_spec(&spec, &report(&[Place::Length], &[0.2]), Some(&folder)).unwrap();
+        let back = parse_spec(&text, Path::new("x.ron")).unwrap();
+        assert_eq!(
+            back.robot,
+            RobotSource::Urdf(folder.join("robots/r.urdf").to_string_lossy().into_owned())
+        );
+    }
+}

@@ -15,7 +15,6 @@ use serde_json::Value;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
-use std::sync::OnceLock;
 use svg::parse_svg;
 
 fn egait(args: &[&str], cwd: &Path) -> Output {
@@ -78,16 +77,6 @@ fn run_optimization(tag: &str) -> PathBuf {
     dir.join("result")
 }
 
-/// The first run, shared by the tests.
-fn first_run() -> &'static (PathBuf, Value) {
-    static RUN: OnceLock<(PathBuf, Value)> = OnceLock::new();
-    RUN.get_or_init(|| {
-        let out = run_optimization("first");
-        let summary = read_json(&out.join("summary.json"));
-        (out, summary)
-    })
-}
-
 fn read_json(path: &Path) -> Value {
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
@@ -105,9 +94,8 @@ fn assert_keys(v: &Value, expected: &[&str]) {
     assert_eq!(found, expected, "{v}");
 }
 
-#[test]
-fn the_summary_has_the_optimization_block_and_the_objective_does_not_get_worse() {
-    let (out, s) = first_run();
+/// The run's summary has the block, and the objective did not get worse.
+fn check_the_block(out: &Path, s: &Value) {
     let o = &s["optimization"];
     assert_keys(
         o,
@@ -258,9 +246,9 @@ fn zmp_depth(csv: &Csv) -> f64 {
     depth
 }
 
-#[test]
-fn every_reported_constraint_holds_on_the_written_trajectory_as_reported() {
-    let (out, s) = first_run();
+/// Every constraint the summary reports is what the written trajectory gives, satisfied or
+/// not as reported.
+fn check_the_constraints(out: &Path, s: &Value) {
     let csv = Csv::read(&out.join("trajectory.csv"));
     let mut limits = urdf_limits(egait_rbd::robots::ROMEO_URDF);
     for (joint, effort) in EFFORTS {
@@ -324,16 +312,16 @@ fn without_times(mut s: Value) -> Value {
     s
 }
 
-#[test]
-fn a_second_run_gives_the_same_numbers() {
-    let (_, first) = first_run();
-    let second = read_json(&run_optimization("second").join("summary.json"));
-    assert_eq!(without_times(second), without_times(first.clone()));
+/// A second run gives the same numbers.
+fn check_reproducible(first: &Value) {
+    let second = run_optimization("second");
+    let summary = read_json(&second.join("summary.json"));
+    assert_eq!(without_times(summary), without_times(first.clone()));
+    std::fs::remove_dir_all(second.parent().unwrap()).ok();
 }
 
-#[test]
-fn the_optimized_spec_runs_to_the_optimized_gait_without_optimizing() {
-    let (out, s) = first_run();
+/// `optimized_spec.ron` runs, without optimizing, to the same gait.
+fn check_the_optimized_spec(out: &Path, s: &Value) {
     let spec = std::fs::read_to_string(out.join("optimized_spec.ron")).unwrap();
     assert!(!spec.contains("optimize:"), "{spec}");
     let dir = scratch_dir("egait-cli-optimize", "rerun");
@@ -348,5 +336,32 @@ fn the_optimized_spec_runs_to_the_optimized_gait_without_optimizing() {
         let t = num(&again["torque_max_abs"][joint]);
         assert!((t - num(tau)).abs() <= 1e-6 * num(tau).abs().max(1.0), "{joint}: {t} vs {tau}");
     }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// One optimization, checked; then a second one and the optimized spec's run.
+#[test]
+fn a_small_optimization_end_to_end() {
+    let out = run_optimization("first");
+    let summary = read_json(&out.join("summary.json"));
+    check_the_block(&out, &summary);
+    check_the_constraints(&out, &summary);
+    check_reproducible(&summary);
+    check_the_optimized_spec(&out, &summary);
+    std::fs::remove_dir_all(out.parent().unwrap()).ok();
+}
+
+/// An `optimize` block in a walk spec: bad input (exit 2), nothing solved or written.
+#[test]
+fn a_walk_spec_cannot_be_optimized() {
+    let walk = std::fs::read_to_string(egait_test_support::files::shipped_spec("romeo_walk")).unwrap();
+    let end = walk.rfind(')').unwrap();
+    let block = "    optimize: (variables: [(place: \"com_height\", min: 0.6, max: 0.7)]),\n";
+    let spec = format!("{}{block}{}", &walk[..end], &walk[end..]);
+    let dir = scratch_dir("egait-cli-optimize", "walk");
+    std::fs::write(dir.join("walk_opt.ron"), spec).unwrap();
+    let out = egait(&["run", "walk_opt.ron", "--out", "result"], &dir);
+    assert_eq!(out.status.code(), Some(2), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(!dir.join("result").exists());
     std::fs::remove_dir_all(&dir).ok();
 }

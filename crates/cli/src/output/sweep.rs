@@ -208,3 +208,61 @@ fn write_sweep_summary(
         .map_err(|source| OutputError::Json { path: path.to_owned(), source })?;
     write_text(path, &text)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use egait_gait::optimize::{Place, SweepAxis};
+
+    /// A point that did not solve has empty figures and its error, quoted when it must be;
+    /// a solved one has every figure.
+    #[test]
+    fn a_failed_point_has_empty_figures_and_its_quoted_error() {
+        let solved = SweepPoint {
+            values: vec![0.1],
+            error: None,
+            worst_ratio: Some(0.75),
+            worst_limit: "effort LKneePitch".into(),
+            margins: vec![
+                ConstraintMargin { name: "zmp_margin".into(), value: 0.03, bound: 0.02, margin: 1.0 },
+                ConstraintMargin { name: "effort LKneePitch".into(), value: 0.75, bound: 1.0, margin: 0.25 },
+            ],
+            feasible: true,
+            speed: 0.2,
+            measures: Some(egait_gait::optimize::Measures {
+                effort_ratio: vec![Some(0.5), None, Some(0.75)],
+                position_margin: vec![Some(0.1), None, None],
+                rms_torque: 3.0,
+                energy_per_metre: 40.0,
+                speed: 0.2,
+                zmp_depth: 0.03,
+                friction_ratio: 0.3,
+                fz_min: 390.0,
+                swing_min_height: 0.0,
+            }),
+        };
+        let failed = SweepPoint {
+            values: vec![0.2],
+            error: Some("no orbit, \"diverged\"".into()),
+            worst_ratio: None,
+            worst_limit: String::new(),
+            margins: Vec::new(),
+            feasible: false,
+            speed: 0.0,
+            measures: None,
+        };
+        let report = SweepReport {
+            axes: vec![SweepAxis { place: Place::Length, values: vec![0.1, 0.2] }],
+            points: vec![solved, failed],
+            seconds: 1.0,
+        };
+        assert_eq!(
+            sweep_csv(&report),
+            "length,converged,feasible,worst_ratio,worst_limit,speed,zmp_depth,max_effort_ratio,\
+             worst_constraint,worst_margin,error\n\
+             0.1,true,true,0.75,effort LKneePitch,0.2,0.03,0.75,effort LKneePitch,0.25,\n\
+             0.2,false,false,,,,,,,,\"no orbit, \"\"diverged\"\"\"\n"
+        );
+        assert_eq!(fastest_feasible(&report).map(|p| p.values[0]), Some(0.1));
+    }
+}
