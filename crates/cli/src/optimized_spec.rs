@@ -30,6 +30,12 @@ pub fn optimized_spec(
         optimized.robot = RobotSource::Urdf(absolute.to_string_lossy().into_owned());
     }
     for v in &report.variables {
+        if v.place == Place::DoubleSupport {
+            let walk =
+                optimized.walk.as_mut().ok_or("double_support is a walk's, and this spec is not one")?;
+            walk.double_support = v.value;
+            continue;
+        }
         for step in &mut optimized.steps {
             set(step, &v.place, v.value)?;
         }
@@ -87,6 +93,7 @@ fn set(step: &mut StepSpec, place: &Place, value: f64) -> Result<(), String> {
             Some((_, JointTarget::Constant(v) | JointTarget::Ramp(_, v))) => *v = value,
             None => step.upper_body.push((name.clone(), JointTarget::Constant(value))),
         },
+        Place::DoubleSupport => return Err(format!("{place} is not a number of a step")),
     }
     Ok(())
 }
