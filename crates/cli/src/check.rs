@@ -18,6 +18,9 @@ pub fn check(path: &Path) -> Result<String, CliError> {
     let (spec, robot, warnings) = load_spec(path)?;
     if spec.is_walk() {
         let mut s = check_walk(path, &spec, &robot)?;
+        let name = spec.name.clone().unwrap_or_default();
+        optimize_and_sweep(&mut s, &spec, &robot)
+            .map_err(|source| CliError::Problem { spec: name, source: Box::new(source) })?;
         for w in &warnings {
             let _ = writeln!(s, "{w}");
         }
@@ -104,7 +107,7 @@ fn optimize_and_sweep(s: &mut String, spec: &GaitSpec, robot: &UrdfRobot) -> Res
         return Ok(());
     }
     // The spec passed validation, which built both already: this cannot fail.
-    let problem = spec.to_problem(robot)?;
+    let problem = spec.to_run(robot)?;
     if let Some(o) = spec.optimization(&problem)? {
         let objective = o.objective();
         let sense = if objective.maximized() { "maximized" } else { "minimized" };
@@ -117,9 +120,8 @@ fn optimize_and_sweep(s: &mut String, spec: &GaitSpec, robot: &UrdfRobot) -> Res
             o.options().initial_step,
             o.options().tolerance
         );
-        let step = &problem.steps()[0];
         for v in o.variables() {
-            let start = v.place.read(step).unwrap_or(f64::NAN);
+            let start = o.subject().read(&v.place).unwrap_or(f64::NAN);
             let unit = v.place.unit();
             let _ = writeln!(s, "  {}: start {start} {unit}, within [{}, {}] {unit}", v.place, v.min, v.max);
         }

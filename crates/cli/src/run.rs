@@ -85,27 +85,15 @@ struct Solved {
 fn solve(spec: &GaitSpec, robot: &UrdfRobot, name: &str, progress: &Progress) -> Result<Solved, CliError> {
     let problem_error = |source| CliError::Problem { spec: name.to_owned(), source: Box::new(source) };
     let problem = spec.to_run(robot).map_err(problem_error)?;
+    if let Some(optimization) = spec.optimization(&problem).map_err(problem_error)? {
+        let optimized = crate::optimization::optimize_with_progress(&optimization, progress)
+            .map_err(|source| CliError::Optimize { spec: name.to_owned(), source: Box::new(source) })?;
+        return Ok(Solved { result: optimized.gait, optimized: Some(optimized.report) });
+    }
     let result = match problem {
-        SpecProblem::Periodic(p) => match spec.optimization(&p).map_err(problem_error)? {
-            Some(optimization) => {
-                let optimized =
-                    crate::optimization::optimize_with_progress(&optimization, progress).map_err(
-                        |source| CliError::Optimize { spec: name.to_owned(), source: Box::new(source) },
-                    )?;
-                return Ok(Solved { result: optimized.gait, optimized: Some(optimized.report) });
-            }
-            None => {
-                progress.stage("finding the periodic gait and sampling it on the complete model");
-                egait_gait::run::generate(&p)
-            }
-        },
-        SpecProblem::Walk(_) if spec.optimize.is_some() => {
-            return Err(CliError::Unsupported {
-                spec: name.to_owned(),
-                message: "the `optimize` block optimizes a periodic gait, and this spec is a walk (it has a \
-                          `walk` block): remove one of the two"
-                    .to_owned(),
-            });
+        SpecProblem::Periodic(p) => {
+            progress.stage("finding the periodic gait and sampling it on the complete model");
+            egait_gait::run::generate(&p)
         }
         SpecProblem::Walk(p) => {
             progress.stage("solving the walk from standing to standing on the complete model");

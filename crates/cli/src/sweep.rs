@@ -7,7 +7,7 @@ use crate::output::sweep::{SweepRobot, fastest_feasible, write_sweep_into};
 use crate::output::{OutputFolder, interrupt};
 use crate::progress::Progress;
 use egait_gait::optimize::{SweepPoint, SweepReport, sweep_observed};
-use egait_gait::spec::{SpecProblem, load_spec};
+use egait_gait::spec::load_spec;
 use std::fmt::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -42,15 +42,7 @@ pub fn sweep(spec_path: &Path, out: Option<&Path>, quiet: bool) -> Result<String
         progress.finish();
         CliError::Problem { spec: name.clone(), source: Box::new(source) }
     };
-    let problem = match spec.to_run(&robot).map_err(problem_error)? {
-        SpecProblem::Periodic(p) => p,
-        SpecProblem::Walk(_) => {
-            return Err(unsupported(
-                "the `sweep` block maps a periodic gait, and this spec is a walk (it has a `walk` block): \
-                 remove one of the two",
-            ));
-        }
-    };
+    let problem = spec.to_run(&robot).map_err(problem_error)?;
     let Some(sweep) = spec.sweep_of(&problem).map_err(problem_error)? else {
         unreachable!("the spec has a sweep block")
     };
@@ -67,7 +59,7 @@ pub fn sweep(spec_path: &Path, out: Option<&Path>, quiet: bool) -> Result<String
     };
     let report = sweep_observed(&sweep, &on_point);
     progress.stage("writing the outputs");
-    let robot = problem.robot();
+    let robot = sweep.subject().robot();
     let model = robot.left.task.model();
     let who = SweepRobot { name: &robot.name, dof: model.joint_names().count(), mass: model.total_mass() };
     let files = write_sweep_into(folder, &report, who).inspect_err(|_| progress.finish())?;

@@ -351,17 +351,35 @@ fn a_small_optimization_end_to_end() {
     std::fs::remove_dir_all(out.parent().unwrap()).ok();
 }
 
-/// An `optimize` block in a walk spec: bad input (exit 2), nothing solved or written.
+/// A walk spec is optimized too (two trials of a short walk): the walk written as usual,
+/// with its optimization block; a place a walk does not have (its plan's step length) is
+/// bad input (exit 2), nothing solved or written.
 #[test]
-fn a_walk_spec_cannot_be_optimized() {
+fn a_walk_spec_is_optimized_and_refuses_a_length() {
     let walk = std::fs::read_to_string(egait_test_support::files::shipped_spec("romeo_walk")).unwrap();
+    let walk = walk.replace("Straight(distance: 2.7)", "Straight(distance: 0.6)");
     let end = walk.rfind(')').unwrap();
-    let block = "    optimize: (variables: [(place: \"com_height\", min: 0.6, max: 0.7)]),\n";
+    let block =
+        "    optimize: (variables: [(place: \"com_height\", min: 0.62, max: 0.66)], max_evaluations: 2),\n";
     let spec = format!("{}{block}{}", &walk[..end], &walk[end..]);
     let dir = scratch_dir("egait-cli-optimize", "walk");
-    std::fs::write(dir.join("walk_opt.ron"), spec).unwrap();
-    let out = egait(&["run", "walk_opt.ron", "--out", "result"], &dir);
+    std::fs::write(dir.join("walk_opt.ron"), &spec).unwrap();
+    let out = egait(&["run", "walk_opt.ron", "--out", "result", "--quiet"], &dir);
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let summary = read_json(&dir.join("result").join("summary.json"));
+    assert!(summary["walk"].is_object(), "a walk's summary");
+    let o = &summary["optimization"];
+    assert_eq!(o["iterations"], 2);
+    assert_eq!(o["variables"][0]["place"], "com_height");
+    assert!(dir.join("result").join("optimized_spec.ron").exists());
+    std::fs::write(
+        dir.join("walk_length.ron"),
+        spec.replace("\"com_height\", min: 0.62, max: 0.66", "\"length\", min: 0.2, max: 0.4"),
+    )
+    .unwrap();
+    let out = egait(&["run", "walk_length.ron", "--out", "refused"], &dir);
     assert_eq!(out.status.code(), Some(2), "{}", String::from_utf8_lossy(&out.stderr));
-    assert!(!dir.join("result").exists());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("footstep plan"));
+    assert!(!dir.join("refused").exists());
     std::fs::remove_dir_all(&dir).ok();
 }

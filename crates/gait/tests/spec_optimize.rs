@@ -445,22 +445,38 @@ fn bad_sweeps_are_refused_on_their_field() {
 }
 
 #[test]
-fn optimize_and_sweep_are_refused_with_a_walk_and_with_the_lip() {
+fn a_walk_takes_its_own_places_and_the_lip_is_refused() {
+    // A walk's step length and width are its plan's: refused as places, with the walk's
+    // places as what is accepted (double_support among them, length not).
     let walk = spec_text(
         "",
         "    walk: (footsteps: Straight(distance: 1.0)),\n    optimize: (variables: [(place: \"length\", min: 0.2, max: 0.4)]),\n",
     );
-    refused(
+    let message = refused(
         &walk,
-        "optimize",
-        "optimize:",
-        &["with a `walk` block is not supported yet", "a periodic gait (no `walk` block)"],
+        "optimize.variables[0].place",
+        "place: \"length\"",
+        &["is its footstep plan's", "double_support"],
     );
+    assert!(!message.contains("step: length,"), "{message}");
     let walk = spec_text(
         "",
-        "    walk: (footsteps: Straight(distance: 1.0)),\n    sweep: (axes: [(place: \"length\", from: 0.1, to: 0.3, count: 3)]),\n",
+        "    walk: (footsteps: Straight(distance: 1.0)),\n    sweep: (axes: [(place: \"width\", from: 0.1, to: 0.3, count: 3)]),\n",
     );
-    refused(&walk, "sweep", "sweep:", &["not supported yet"]);
+    refused(&walk, "sweep.axes[0].place", "place: \"width\"", &["is its footstep plan's"]);
+    // A walk's double support is a place; a negative bound is refused; the walk's own
+    // `double_support` is the start.
+    let walk = spec_text(
+        "",
+        "    walk: (footsteps: Straight(distance: 1.0), double_support: 0.15),\n    optimize: (variables: [(place: \"double_support\", min: -0.1, max: 0.3)]),\n",
+    );
+    refused(&walk, "optimize.variables[0].min", "min: -0.1", &["0 s or more"]);
+    let ok = walk.replace("min: -0.1", "min: 0.1");
+    let (spec, urdf, _) = load_spec_str(&ok, FILE).unwrap_or_else(|e| panic!("{e}"));
+    let problem = spec.to_run(&urdf).unwrap();
+    let o = spec.optimization(&problem).unwrap().expect("an optimize block");
+    assert_eq!(o.subject().read(&o.variables()[0].place), Ok(0.15));
+    assert!(o.subject().walk().is_some());
     let lip = spec_text(
         "",
         "    model: Lip,\n    sweep: (axes: [(place: \"length\", from: 0.1, to: 0.3, count: 3)]),\n",

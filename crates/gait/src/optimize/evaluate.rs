@@ -34,6 +34,27 @@ impl From<WalkProblem> for Subject {
     }
 }
 
+impl From<&Subject> for Subject {
+    /// A clone (cheap: the robot is shared).
+    fn from(s: &Subject) -> Subject {
+        s.clone()
+    }
+}
+
+impl From<&GaitProblem> for Subject {
+    /// A clone of the problem (cheap: the robot is shared).
+    fn from(p: &GaitProblem) -> Subject {
+        Subject::Periodic(p.clone())
+    }
+}
+
+impl From<&WalkProblem> for Subject {
+    /// A clone of the walk (cheap: the robot is shared).
+    fn from(p: &WalkProblem) -> Subject {
+        Subject::Walk(p.clone())
+    }
+}
+
 /// A trial's gait.
 pub(super) struct Trial {
     /// Its orbit's or walk's unknowns: the next trial's seed.

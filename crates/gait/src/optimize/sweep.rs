@@ -23,21 +23,26 @@ pub struct SweepAxis {
 
 impl SweepAxis {
     /// `count` values evenly spaced from `from` to `to` (both included; `from` alone when
-    /// `count` is 1).
+    /// `count` is 1), rounded to 12 decimals.
     ///
     /// ```
     /// use egait_gait::optimize::{Place, SweepAxis};
     /// let axis = SweepAxis::linspace(Place::Length, 0.05, 0.30, 6);
     /// assert_eq!(axis.values.len(), 6);
-    /// assert!((axis.values[1] - 0.10).abs() < 1e-15 && axis.values[5] == 0.30);
+    /// assert_eq!(axis.values, [0.05, 0.1, 0.15, 0.2, 0.25, 0.3]);
     /// ```
     #[must_use]
     pub fn linspace(place: Place, from: f64, to: f64, count: usize) -> SweepAxis {
         let values = match count {
             0 => Vec::new(),
             1 => vec![from],
+            // Rounded to 12 decimals: 0.4 to 0.9 in 6 gives 0.6, not 0.6000000000000001 (the
+            // values a user reads in the CSV and the map are the ones that run).
             _ => (0..count)
-                .map(|i| if i + 1 == count { to } else { from + (to - from) * i as f64 / (count - 1) as f64 })
+                .map(|i| {
+                    let v = from + (to - from) * i as f64 / (count - 1) as f64;
+                    if i + 1 == count { to } else { (v * 1e12).round() / 1e12 }
+                })
                 .collect(),
         };
         SweepAxis { place, values }

@@ -2,19 +2,23 @@
 
 use super::problem::BuildError;
 use super::types::{GaitSpec, OptimizeSpec, SweepSpec};
-use crate::optimize::{Optimization, OptimizeError, OptimizerOptions, Place, Sweep, SweepAxis, Variable};
-use crate::problem::GaitProblem;
+use crate::optimize::{
+    Optimization, OptimizeError, OptimizerOptions, Place, Subject, Sweep, SweepAxis, Variable,
+};
 
 impl GaitSpec {
-    /// The spec's optimization of `problem` (its periodic gait, from
-    /// [`GaitSpec::to_problem`]), or `None` without an `optimize` block.
-    pub fn optimization(&self, problem: &GaitProblem) -> Result<Option<Optimization>, BuildError> {
-        self.optimize.as_ref().map(|o| optimization(o, problem)).transpose()
+    /// The spec's optimization of `subject` (its periodic gait or walk, from
+    /// [`GaitSpec::to_run`]: a [`crate::problem::GaitProblem`], a
+    /// [`crate::problem::WalkProblem`] or a [`Subject`]), or `None` without an `optimize` block.
+    pub fn optimization(&self, subject: impl Into<Subject>) -> Result<Option<Optimization>, BuildError> {
+        let subject = subject.into();
+        self.optimize.as_ref().map(|o| optimization(o, &subject)).transpose()
     }
 
-    /// The spec's sweep of `problem`, or `None` without a `sweep` block.
-    pub fn sweep_of(&self, problem: &GaitProblem) -> Result<Option<Sweep>, BuildError> {
-        self.sweep.as_ref().map(|s| sweep(s, problem)).transpose()
+    /// The spec's sweep of `subject`, or `None` without a `sweep` block.
+    pub fn sweep_of(&self, subject: impl Into<Subject>) -> Result<Option<Sweep>, BuildError> {
+        let subject = subject.into();
+        self.sweep.as_ref().map(|s| sweep(s, &subject)).transpose()
     }
 }
 
@@ -25,7 +29,7 @@ fn place(field: String, name: &str) -> Result<Place, BuildError> {
     })
 }
 
-fn optimization(o: &OptimizeSpec, problem: &GaitProblem) -> Result<Optimization, BuildError> {
+fn optimization(o: &OptimizeSpec, subject: &Subject) -> Result<Optimization, BuildError> {
     let variables = o
         .variables
         .iter()
@@ -39,11 +43,11 @@ fn optimization(o: &OptimizeSpec, problem: &GaitProblem) -> Result<Optimization,
         initial_step: o.initial_step,
         tolerance: o.tolerance,
     };
-    Optimization::new(problem.clone(), variables, o.objective, o.constraints.clone(), options)
+    Optimization::new(subject.clone(), variables, o.objective, o.constraints.clone(), options)
         .map_err(|source| BuildError::Optimize { field: "optimize".into(), source })
 }
 
-fn sweep(s: &SweepSpec, problem: &GaitProblem) -> Result<Sweep, BuildError> {
+fn sweep(s: &SweepSpec, subject: &Subject) -> Result<Sweep, BuildError> {
     let axes = s
         .axes
         .iter()
@@ -52,6 +56,6 @@ fn sweep(s: &SweepSpec, problem: &GaitProblem) -> Result<Sweep, BuildError> {
             Ok(SweepAxis::linspace(place(format!("sweep.axes[{i}].place"), &a.place)?, a.from, a.to, a.count))
         })
         .collect::<Result<Vec<_>, BuildError>>()?;
-    Sweep::new(problem.clone(), axes, s.constraints.clone())
+    Sweep::new(subject.clone(), axes, s.constraints.clone())
         .map_err(|source| BuildError::Optimize { field: "sweep".into(), source })
 }

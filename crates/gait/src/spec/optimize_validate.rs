@@ -11,7 +11,7 @@ use super::error::{NameKind, SpecError, closest};
 use super::structure::RobotFacts;
 use super::types::{GaitSpec, OptimizeSpec, StepSpec, SweepSpec, ZmpSpec};
 use super::validate::{Check, CheckedStep, num};
-use crate::optimize::{Constraints, MAX_SWEEP_POINTS, Place, PlaceError};
+use crate::optimize::{Constraints, MAX_SWEEP_POINTS, Place, PlaceError, Subject};
 use crate::problem::{JointTarget, ReducedModel, SwingShape};
 use crate::robot::WalkingRobot;
 use egait_rbd::urdf::{JointType, UrdfRobot};
@@ -39,10 +39,21 @@ const PLACE_NAMES: [&str; 15] = [
 const MAX_EVALUATIONS: usize = 10_000;
 
 /// The accepted place names, in words.
-fn place_names_text(movable: &[String]) -> String {
+fn place_names_text(spec: &GaitSpec, movable: &[String]) -> String {
+    let names: Vec<&str> = if spec.is_walk() {
+        // A walk's lengths and widths are its plan's; its double support is a place.
+        PLACE_NAMES
+            .iter()
+            .copied()
+            .filter(|n| !matches!(*n, "length" | "width"))
+            .chain(["double_support"])
+            .collect()
+    } else {
+        PLACE_NAMES.to_vec()
+    };
     format!(
         "a place of the step: {}, or upper_body.<joint> with a moving joint off the legs ({})",
-        PLACE_NAMES.join(", "),
+        names.join(", "),
         movable.join(", ")
     )
 }
@@ -130,8 +141,7 @@ impl Joints {
 }
 
 impl Check<'_> {
-    /// `optimize` and `sweep` vary a periodic gait on the essential model: refused with a
-    /// `walk` block and with `model: Lip`.
+    /// `optimize` and `sweep` vary a gait of the essential model: refused with `model: Lip`.
     pub(super) fn optimize_kind(&self, spec: &GaitSpec) -> Result<(), SpecError> {
         for (block, given) in
             [(Block::Optimize, spec.optimize.is_some()), (Block::Sweep, spec.sweep.is_some())]
@@ -140,16 +150,6 @@ impl Check<'_> {
                 continue;
             }
             let name = block.name();
-            if spec.is_walk() {
-                return Err(self.error(
-                    name,
-                    "(...)".into(),
-                    format!(
-                        "`{name}` with a `walk` block is not supported yet: it varies the step of a periodic gait"
-                    ),
-                    format!("a periodic gait (no `walk` block) with `{name}`, or the walk without `{name}`"),
-                ));
-            }
             if spec.model == ReducedModel::Lip {
                 return Err(self.error(
                     name,
@@ -209,18 +209,28 @@ impl Check<'_> {
                 &path,
                 value.clone(),
                 format!("not a place of the step{suggestion}"),
-                place_names_text(&joints.movable),
+                place_names_text(spec, &joints.movable),
             )
         })?;
         if let Place::Joint(joint) = &place {
             self.place_joint(&path, &value, joint, joints)?;
         }
-        if !place.in_step() {
+        if !place.in_step() && !spec.is_walk() {
             return Err(self.error(
                 &path,
                 value,
                 format!("`{name}` is a walk's place: a periodic gait has no double support"),
-                place_names_text(&joints.movable),
+                place_names_text(spec, &joints.movable),
+            ));
+        }
+        if spec.is_walk() && matches!(place, Place::Length | Place::Width) {
+            return Err(self.error(
+                &path,
+                value,
+                format!(
+                    "a walk's step `{name}` is its footstep plan's (walk.footsteps), not a number of its step"
+                ),
+                place_names_text(spec, &joints.movable),
             ));
         }
         for (i, step) in spec.steps.iter().enumerate() {
@@ -282,6 +292,14 @@ impl Check<'_> {
         if !value.is_finite() {
             return Err(self.bad(path, num(value), "not a finite number"));
         }
+        if *place == Place::DoubleSupport {
+            // A walk's double support between two footsteps: 0 (the instantaneous exchange)
+            // or longer, as `walk.double_support`.
+            if value < 0.0 {
+                return Err(self.bad(path, num(value), "a double support lasts 0 s or more"));
+            }
+            return Ok(());
+        }
         for (i, step) in spec.steps.iter().enumerate() {
             let mut varied = step.clone();
             set_place(&mut varied, place, value);
@@ -324,7 +342,10 @@ impl Check<'_> {
             if v.min >= v.max {
                 return Err(self.bad(&at("max"), num(v.max), format!("must be > min ({})", num(v.min))));
             }
-            let start = place.read(&super::problem::step(&spec.steps[0])).unwrap_or(f64::NAN);
+            let start = match (&spec.walk, place == Place::DoubleSupport) {
+                (Some(walk), true) => walk.double_support,
+                _ => place.read(&super::problem::step(&spec.steps[0])).unwrap_or(f64::NAN),
+            };
             let outside = |bound: &str, value: f64, side: &str| {
                 self.error(
                     &at(bound),
@@ -487,9 +508,13 @@ impl Check<'_> {
                 "see specs/README.md, Optimization and sweeps",
             )
         };
-        let problem = spec.problem_on(robot).map_err(|e| refused(field, &e))?;
-        spec.optimization(&problem).map_err(|e| refused("optimize", &e))?;
-        spec.sweep_of(&problem).map_err(|e| refused("sweep", &e))?;
+        let subject: Subject = if spec.is_walk() {
+            spec.walk_on(robot).map_err(|e| refused(field, &e))?.into()
+        } else {
+            spec.problem_on(robot).map_err(|e| refused(field, &e))?.into()
+        };
+        spec.optimization(&subject).map_err(|e| refused("optimize", &e))?;
+        spec.sweep_of(&subject).map_err(|e| refused("sweep", &e))?;
         Ok(())
     }
 }

@@ -79,10 +79,15 @@ pub fn validate(
     check.reach(spec, &facts)?;
     check.limit_warnings(spec, robot);
     check.sampling_warnings(spec);
-    if spec.is_walk() {
-        check.walk_builds(spec, walking)?;
-    } else {
-        check.optimize_blocks(spec, robot, &facts, walking)?;
+    let varied = spec.optimize.is_some() || spec.sweep.is_some();
+    match (spec.is_walk(), varied) {
+        (true, false) => check.walk_builds(spec, walking)?,
+        (true, true) => {
+            // The walk must build as written before its optimization or sweep is built on it.
+            check.walk_builds(spec, walking.clone())?;
+            check.optimize_blocks(spec, robot, &facts, walking)?;
+        }
+        (false, _) => check.optimize_blocks(spec, robot, &facts, walking)?,
     }
     Ok(check.warnings)
 }

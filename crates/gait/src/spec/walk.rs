@@ -389,3 +389,13 @@ pub(super) fn phase_durations(
     }
     phases
 }
+
+impl From<&SpecProblem> for crate::optimize::Subject {
+    /// The gait an optimization or a sweep of the spec varies (a clone: the robot is shared).
+    fn from(p: &SpecProblem) -> crate::optimize::Subject {
+        match p {
+            SpecProblem::Periodic(p) => p.into(),
+            SpecProblem::Walk(w) => w.into(),
+        }
+    }
+}
