@@ -10,8 +10,8 @@
 //!   passes and one acceleration pass, no backward recursion.
 
 use egait_rbd::{
-    Data, Force, Model, Vec3, forward_kinematics_acceleration, forward_kinematics_velocity, momentum_rate,
-    rnea, spatial_momentum, subtree_moments,
+    Data, Force, Model, Vec3, body_twists, forward_kinematics_drift, momentum_rate, rnea, spatial_momentum,
+    subtree_moments,
 };
 
 /// Rows 1-6 of eq. (27): the ground wrench on the stance foot, in Sigma0 about its origin,
@@ -81,20 +81,42 @@ pub fn by_parts_newton_euler(
 /// (eqs. 10-11), about the Sigma0 origin. The model must be rooted (fixed, identity
 /// placement) at the stance sole so that world = Sigma0.
 pub fn by_parts_momentum(model: &Model, data: &mut Data, motion: &JointMotion<'_>, out: &mut AffineWrench) {
+    forward_kinematics_drift(model, data, motion.q, motion.qd);
+    by_parts_momentum_at_drift(model, data, motion, out);
+}
+
+/// [`by_parts_momentum`] on a workspace that already holds the poses at `motion.q`, the
+/// twists at `motion.qd` and the drift accelerations there
+/// ([`egait_rbd::forward_kinematics_drift`], or what `egait_kinematics::joint_accelerations`
+/// leaves in the task's workspace): no pose pass.
+///
+/// The momentum rate is affine in the joint accelerations, `hdot = A_h(q) qdd + hdot(q, qd, 0)`,
+/// and `A_h(q) v` is the momentum of the robot moving with joint velocity `v`: the drift
+/// part is read from the drift accelerations, and every acceleration-linear part (each
+/// needed column of `J_theta`, and `Jdot_theta thetadot`) is one twist pass at the same poses.
+pub fn by_parts_momentum_at_drift(
+    model: &Model,
+    data: &mut Data,
+    motion: &JointMotion<'_>,
+    out: &mut AffineWrench,
+) {
+    let hdot_drift = momentum_rate(model, data);
+    let com = subtree_moments(model, data);
     for (column, j) in out.columns.iter_mut().zip(motion.j_theta) {
         *column = match j {
-            // The acceleration-linear part of the momentum rate is A_h(q) qdd = h(q, v = qdd).
-            Some(j) => {
-                forward_kinematics_velocity(model, data, motion.q, j);
-                spatial_momentum(model, data)
-            }
+            Some(j) => momentum_at_rates(model, data, j),
             None => Force::ZERO,
         };
     }
-    forward_kinematics_acceleration(model, data, motion.q, motion.qd, motion.j_theta_dot_theta_dot);
-    let hdot = momentum_rate(model, data);
-    let com = subtree_moments(model, data);
+    let hdot = hdot_drift + momentum_at_rates(model, data, motion.j_theta_dot_theta_dot);
     out.constant = hdot - gravity_wrench(model, com);
+}
+
+/// `A_h(q) v`: the spatial momentum of the robot moving with joint velocity `v` at the poses
+/// in `data` (its twists overwrite `data.v`).
+fn momentum_at_rates(model: &Model, data: &mut Data, v: &[f64]) -> Force {
+    body_twists(model, data, v);
+    spatial_momentum(model, data)
 }
 
 /// The wrench of gravity on the whole robot about the world origin: `[c x m g; m g]`.

@@ -8,7 +8,7 @@
 
 use crate::desired::{DesiredMotion, DesiredSample};
 use crate::error::EssentialError;
-use crate::ground_wrench::{AffineWrench, JointMotion, by_parts_momentum, by_parts_newton_euler};
+use crate::ground_wrench::{AffineWrench, JointMotion, by_parts_momentum_at_drift, by_parts_newton_euler};
 use crate::zmp_path::ZmpPath;
 use egait_kinematics::{
     IkOptions, TaskData, TaskModel, inverse_kinematics, joint_accelerations, joint_velocities,
@@ -46,7 +46,8 @@ pub struct EssentialModel {
 pub struct EssentialData {
     /// IK and task-Jacobian workspace.
     pub task: TaskData,
-    /// Dynamics workspace (ground wrench).
+    /// Dynamics workspace of the Newton-Euler ground wrench (the momentum form works in the
+    /// task's workspace, on the poses the IK left there).
     pub rbd: Data,
     /// `xi_d`, `J_d` and their rates at the last state.
     pub desired: DesiredSample,
@@ -178,8 +179,10 @@ impl EssentialModel {
         }
         let motion = JointMotion { j_theta: &columns[..nt], ..motion };
         match self.method {
+            // `joint_accelerations` has just left the poses, twists and drift accelerations
+            // at (q, qd) in the task's workspace: the momentum form starts from them.
             WrenchMethod::Momentum => {
-                by_parts_momentum(self.model(), &mut data.rbd, &motion, &mut data.wrench)
+                by_parts_momentum_at_drift(self.model(), data.task.rbd_mut(), &motion, &mut data.wrench)
             }
             WrenchMethod::NewtonEulerByParts => by_parts_newton_euler(
                 self.model(),
@@ -215,7 +218,9 @@ impl EssentialModel {
         phi_ddot: &[f64],
     ) -> Result<(), EssentialError> {
         self.desired.evaluate(theta, theta_dot, &mut data.desired);
-        let report = inverse_kinematics(&self.task, &mut data.task, &data.desired.xi, &mut data.q, &self.ik)
+        // The condition number of J_xi is not reported here: not worth its dozen solves.
+        let ik = IkOptions { estimate_condition: false, ..self.ik };
+        let report = inverse_kinematics(&self.task, &mut data.task, &data.desired.xi, &mut data.q, &ik)
             .map_err(|source| EssentialError::InverseKinematics {
                 theta: theta.to_vec(),
                 source: Box::new(source),

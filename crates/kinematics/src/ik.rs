@@ -361,7 +361,10 @@ fn start_residual(
         data.residual.fill(f64::NAN);
         return Err(ik_error(task, data, IkFailure::NonFinite { what: "the initial q" }, 0, f64::NAN, 0));
     }
-    evaluate(task, data, q, with_jacobian);
+    // A warm start from the last solution finds xi(q) already evaluated there.
+    if with_jacobian || data.xi_at != q {
+        evaluate(task, data, q, with_jacobian);
+    }
     let (worst, norm) = residual(xi_d, &data.xi, &mut data.residual);
     if !norm.is_finite() {
         data.jac.state = JacobianState::Stale;

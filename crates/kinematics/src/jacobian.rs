@@ -6,7 +6,9 @@ use crate::coordinates::{COM_X, FIRST_JOINT, N_TASK, PELVIS_ROLL, SWING_ROLL, SW
 use crate::error::KinematicsError;
 use crate::workspace::{JacobianState, TaskData};
 use egait_rbd::spatial::rotation::to_rpy;
-use egait_rbd::{JointKind, Mat3, Vec3, center_of_mass, com_drift, com_jacobian};
+use egait_rbd::{
+    JointKind, Mat3, Vec3, body_drift, center_of_mass, com_acceleration, com_jacobian, forward_kinematics,
+};
 use faer::MatRef;
 
 /// The inverse of the rpy rate map: `d/dt [roll, pitch, yaw] = E(rpy)^-1 omega` for
@@ -44,6 +46,8 @@ pub(crate) fn evaluate(task: &TaskModel, data: &mut TaskData, q: &[f64], jacobia
     } else {
         center_of_mass(model, &mut data.rbd, q)
     };
+    data.xi_at.copy_from_slice(q);
+    data.poses_at.copy_from_slice(q);
     let rbd = &data.rbd;
     let swing = rbd.o_m_i[task.swing_body] * task.swing_placement;
     let pelvis_rot = rbd.o_m_i[task.pelvis_body].rot * task.pelvis_rot;
@@ -169,7 +173,15 @@ pub fn task_jacobian_matrix<'d>(
 /// `rpy_dot = E^-1 omega`; the remaining joints' rows are zero.
 pub fn task_drift<'d>(task: &TaskModel, data: &'d mut TaskData, q: &[f64], qd: &[f64]) -> &'d [f64] {
     assert_eq!(qd.len(), task.n(), "qd has {} entries; the model has {} joints", qd.len(), task.n());
-    let com_dd = com_drift(&task.model, &mut data.rbd, q, qd);
+    forward_kinematics(&task.model, &mut data.rbd, q);
+    data.poses_at.copy_from_slice(q);
+    drift_at_poses(task, data, qd)
+}
+
+/// [`task_drift`] at the configuration of the poses already in `data.rbd`.
+pub(crate) fn drift_at_poses<'d>(task: &TaskModel, data: &'d mut TaskData, qd: &[f64]) -> &'d [f64] {
+    body_drift(&task.model, &mut data.rbd, qd);
+    let com_dd = com_acceleration(&task.model, &data.rbd);
     let rbd = &data.rbd;
     // Swing sole: classical acceleration of the sole origin, world axes.
     let (body, p) = (task.swing_body, task.swing_placement.trans);

@@ -325,9 +325,15 @@ pub fn joint_accelerations(
     check_len(task, "xi_ddot", xi_ddot);
     check_len(task, "qdd", qdd);
     check_regular(task, data)?;
-    let q = std::mem::take(&mut data.jac.q);
-    crate::jacobian::task_drift(task, data, &q, qd);
-    data.jac.q = q;
+    // Just after a solve or `task_jacobian`, the poses at the Jacobian's configuration are
+    // still in the workspace: the drift takes them rather than a new pose pass.
+    if data.poses_at == data.jac.q {
+        crate::jacobian::drift_at_poses(task, data, qd);
+    } else {
+        let q = std::mem::take(&mut data.jac.q);
+        crate::jacobian::task_drift(task, data, &q, qd);
+        data.jac.q = q;
+    }
     let TaskData { jac, drift, work_xi, .. } = data;
     for ((w, a), d) in work_xi.iter_mut().zip(xi_ddot).zip(drift.iter()) {
         *w = a - d;

@@ -105,6 +105,12 @@ pub struct TaskData {
     /// The rbd workspace (poses, twists, accelerations of the last evaluation).
     pub(crate) rbd: Data,
     pub(crate) xi: Vec<f64>,
+    /// The configuration `xi` was evaluated at (NaN before the first evaluation: it
+    /// matches no configuration). A solve starting there reads xi instead of evaluating it.
+    pub(crate) xi_at: Vec<f64>,
+    /// The configuration of the body poses in `rbd` (NaN when unknown, e.g. after
+    /// [`TaskData::rbd_mut`]): the drift at that configuration reuses them.
+    pub(crate) poses_at: Vec<f64>,
     pub(crate) drift: Vec<f64>,
     pub(crate) jac: Jacobian,
     /// Two n-vectors for the condition estimate and the maps.
@@ -133,6 +139,8 @@ impl TaskData {
         TaskData {
             rbd: Data::new(task.model()),
             xi: zeros.clone(),
+            xi_at: vec![f64::NAN; n],
+            poses_at: vec![f64::NAN; n],
             drift: zeros.clone(),
             jac: Jacobian {
                 q: zeros.clone(),
@@ -165,6 +173,14 @@ impl TaskData {
     #[must_use]
     pub fn rbd(&self) -> &Data {
         &self.rbd
+    }
+    /// The rbd workspace, to run further passes on what the last evaluation left there
+    /// (e.g. [`egait_rbd::body_twists`] for other rates at the poses of the solution of
+    /// [`crate::inverse_kinematics`]). The task algorithms then no longer count on the poses
+    /// being theirs: the next one that needs them recomputes them.
+    pub fn rbd_mut(&mut self) -> &mut Data {
+        self.poses_at.fill(f64::NAN);
+        &mut self.rbd
     }
     /// xi from the last evaluation.
     #[must_use]

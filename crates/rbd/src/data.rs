@@ -124,6 +124,16 @@ impl Data {
         let _ = (q, qd);
     }
 
+    /// A pass of rates `qd` starts at the poses already in the buffers (debug builds: the
+    /// twists and accelerations of other rates are forgotten, the poses kept).
+    #[inline]
+    pub(crate) fn start_rate_pass(&mut self, qd: &[f64]) {
+        #[cfg(debug_assertions)]
+        self.passes.start_rates(qd);
+        #[cfg(not(debug_assertions))]
+        let _ = qd;
+    }
+
     /// The pass that started last has left `computed` in the buffers (debug builds).
     #[inline]
     pub(crate) fn finish_pass(&mut self, computed: Passes) {

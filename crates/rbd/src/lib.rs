@@ -49,7 +49,7 @@ pub use algorithms::com::{
 pub use algorithms::crba::crba;
 pub use algorithms::frames::{frame_acceleration, frame_jacobian, frame_pose, frame_velocity};
 pub use algorithms::kinematics::{
-    forward_kinematics, forward_kinematics_acceleration, forward_kinematics_drift,
+    body_drift, body_twists, forward_kinematics, forward_kinematics_acceleration, forward_kinematics_drift,
     forward_kinematics_velocity,
 };
 pub use algorithms::momentum::{kinetic_energy, momentum_rate, potential_energy, spatial_momentum};

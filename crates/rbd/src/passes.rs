@@ -64,11 +64,17 @@ impl PassTracker {
             self.q.copy_from_slice(q);
             self.done = Passes::default();
         }
-        if let Some(qd) = qd
-            && !same_bits(&self.qd, qd)
-        {
-            self.qd.copy_from_slice(qd);
+        if let Some(qd) = qd {
             // Twists and accelerations depend on qd; the poses do not.
+            self.start_rates(qd);
+        }
+    }
+
+    /// A pass of rates `qd` starts at the current poses: twists and accelerations for other
+    /// rates are dropped.
+    pub fn start_rates(&mut self, qd: &[f64]) {
+        if !same_bits(&self.qd, qd) {
+            self.qd.copy_from_slice(qd);
             self.done = Passes(self.done.0 & Passes::POSES.0);
         }
     }

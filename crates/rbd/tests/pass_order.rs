@@ -5,10 +5,10 @@
 //! order, not the numbers, is under test.)
 
 use egait_rbd::{
-    Data, Model, Rooting, center_of_mass, com_acceleration, com_velocity, crba, forward_kinematics,
-    forward_kinematics_acceleration, forward_kinematics_drift, forward_kinematics_velocity,
-    frame_acceleration, frame_pose, frame_velocity, kinetic_energy, momentum_rate, potential_energy, rnea,
-    robots::ROMEO_URDF, spatial_momentum, subtree_moments,
+    Data, Model, Rooting, body_drift, body_twists, center_of_mass, com_acceleration, com_velocity, crba,
+    forward_kinematics, forward_kinematics_acceleration, forward_kinematics_drift,
+    forward_kinematics_velocity, frame_acceleration, frame_pose, frame_velocity, kinetic_energy,
+    momentum_rate, potential_energy, rnea, robots::ROMEO_URDF, spatial_momentum, subtree_moments,
 };
 
 fn romeo() -> (Model, Data, usize) {
@@ -53,6 +53,11 @@ fn passes_in_order_are_accepted() {
     let _ = frame_acceleration(&model, &data, sole);
     center_of_mass(&model, &mut data, &qdd);
     let _ = frame_pose(&model, &data, sole);
+    // Twists and drifts at the poses already there, for other rates.
+    body_twists(&model, &mut data, &q);
+    let _ = spatial_momentum(&model, &data);
+    body_drift(&model, &mut data, &qd);
+    let _ = momentum_rate(&model, &data);
 }
 
 #[cfg(debug_assertions)]
@@ -119,6 +124,27 @@ mod out_of_order {
         // New rates: the accelerations in data are for the old ones.
         forward_kinematics_velocity(&model, &mut data, &q, &state(n, 4.0));
         let _ = frame_acceleration(&model, &data, sole);
+    }
+
+    #[test]
+    #[should_panic(expected = "body_twists needs forward_kinematics first")]
+    fn twists_before_any_pose() {
+        let (model, mut data, _) = romeo();
+        body_twists(&model, &mut data, &state(model.nq(), 1.0));
+    }
+
+    #[test]
+    #[should_panic(
+        expected = "momentum_rate needs forward_kinematics_acceleration (or forward_kinematics_drift) first"
+    )]
+    fn a_momentum_rate_after_twists_for_other_rates() {
+        let (model, mut data, _) = romeo();
+        let n = model.nq();
+        forward_kinematics(&model, &mut data, &state(n, 0.0));
+        body_drift(&model, &mut data, &state(n, 1.0));
+        // Twists for new rates at the same poses: the drift accelerations are for the old ones.
+        body_twists(&model, &mut data, &state(n, 2.0));
+        let _ = momentum_rate(&model, &data);
     }
 
     #[test]

@@ -27,7 +27,17 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) {
 pub fn forward_kinematics_velocity(model: &Model, data: &mut Data, q: &[f64], qd: &[f64]) {
     check_len(model, "qd", qd);
     forward_kinematics(model, data, q);
-    data.start_pass(q, Some(qd));
+    body_twists(model, data, qd);
+}
+
+/// The body twists (`data.v`, body frames) for joint rates `qd` at the poses already in
+/// `data`: the part of [`forward_kinematics_velocity`] after the poses. Needs
+/// [`forward_kinematics`] first. Several rate vectors at one configuration (the columns of a
+/// Jacobian taken as rates, say) then pay for the poses once.
+pub fn body_twists(model: &Model, data: &mut Data, qd: &[f64]) {
+    check_len(model, "qd", qd);
+    data.require_passes(Passes::POSES, "body_twists");
+    data.start_rate_pass(qd);
     data.v[0] = root_velocity(model, data);
     for i in 1..model.n_bodies() {
         let vj = model.joint[i].twist(qd[model.q_index[i]]);
@@ -39,33 +49,51 @@ pub fn forward_kinematics_velocity(model: &Model, data: &mut Data, q: &[f64], qd
 /// Poses, twists and spatial accelerations (`data.a`, body frames, without gravity).
 pub fn forward_kinematics_acceleration(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], qdd: &[f64]) {
     check_len(model, "qdd", qdd);
+    check_len(model, "qd", qd);
     let a_root = match model.root {
         RootJoint::Fixed { .. } => Motion::ZERO,
         RootJoint::FreeFlyer => data.root.acceleration,
     };
-    acceleration_pass(model, data, q, qd, qdd, a_root);
+    forward_kinematics(model, data, q);
+    rates_pass(model, data, qd, qdd, a_root);
 }
 
 /// Forward kinematics with zero joint and root accelerations: `data.a` then holds the
 /// velocity-product terms only, from which every Jacobian drift `Jdot qd` is read.
 pub fn forward_kinematics_drift(model: &Model, data: &mut Data, q: &[f64], qd: &[f64]) {
+    check_len(model, "qd", qd);
+    forward_kinematics(model, data, q);
+    body_drift(model, data, qd);
+}
+
+/// The twists and drift accelerations of [`forward_kinematics_drift`] at the poses already in
+/// `data` (zero joint and root accelerations). Needs [`forward_kinematics`] first: a caller
+/// that has just evaluated the poses at `q` (an inverse-kinematics solve, say) does not pay
+/// for them again.
+pub fn body_drift(model: &Model, data: &mut Data, qd: &[f64]) {
+    check_len(model, "qd", qd);
+    data.require_passes(Passes::POSES, "body_drift");
     let zeros = std::mem::take(&mut data.zeros);
-    acceleration_pass(model, data, q, qd, &zeros, Motion::ZERO);
+    rates_pass(model, data, qd, &zeros, Motion::ZERO);
     data.zeros = zeros;
 }
 
-fn acceleration_pass(model: &Model, data: &mut Data, q: &[f64], qd: &[f64], qdd: &[f64], a_root: Motion) {
-    forward_kinematics_velocity(model, data, q, qd);
+/// Twists and accelerations at the poses in `data`, in one sweep: each body's twist is
+/// used by its acceleration while it is at hand, rather than stored and read back by a
+/// second pass.
+fn rates_pass(model: &Model, data: &mut Data, qd: &[f64], qdd: &[f64], a_root: Motion) {
+    data.start_rate_pass(qd);
+    data.v[0] = root_velocity(model, data);
     data.a[0] = a_root;
     for i in 1..model.n_bodies() {
-        let k = model.q_index[i];
+        let (k, parent, x) = (model.q_index[i], model.parent[i], &data.li_m_i[i]);
         let jm = &model.joint[i];
         let vj = jm.twist(qd[k]);
-        data.a[i] = data.li_m_i[i].act_inv_motion(&data.a[model.parent[i]])
-            + jm.twist(qdd[k])
-            + data.v[i].cross_motion(&vj);
+        let v = x.act_inv_motion(&data.v[parent]) + vj;
+        data.a[i] = x.act_inv_motion(&data.a[parent]) + jm.twist(qdd[k]) + v.cross_motion(&vj);
+        data.v[i] = v;
     }
-    data.finish_pass(Passes::ACCELERATIONS);
+    data.finish_pass(Passes::TWISTS.union(Passes::ACCELERATIONS));
 }
 
 pub(crate) fn root_velocity(model: &Model, data: &Data) -> Motion {
