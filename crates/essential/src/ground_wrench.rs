@@ -6,13 +6,12 @@
 //!   acceleration "by parts" (eqs. A.1-A.3), skipping the columns whose `phiddot` is zero;
 //! - [`by_parts_momentum`]: only rows 1-6 are needed, and they are the rate of the total
 //!   momentum minus gravity (eqs. 10-11), so the acceleration-linear part of column `i` is
-//!   the momentum of the robot moving with joint velocity `J_theta(:, i)`: two velocity
-//!   passes and one acceleration pass, no backward recursion.
+//!   the momentum of the robot moving with joint velocity `J_theta(:, i)`, `A_h J_theta(:, i)`
+//!   with `A_h` the momentum matrix: one drift pass, one composite-inertia pass for `A_h`,
+//!   no backward force recursion.
 
-use egait_rbd::{
-    Data, Force, Model, Vec3, body_twists, forward_kinematics_drift, momentum_rate, rnea, spatial_momentum,
-    subtree_moments,
-};
+use egait_rbd::{Data, Force, Model, Vec3, forward_kinematics_drift, momentum_matrix, momentum_rate, rnea};
+use faer::Mat;
 
 /// Rows 1-6 of eq. (27): the ground wrench on the stance foot, in Sigma0 about its origin,
 /// as `sum_i columns[i] * thetaddot[i] + constant`.
@@ -91,9 +90,9 @@ pub fn by_parts_momentum(model: &Model, data: &mut Data, motion: &JointMotion<'_
 /// leaves in the task's workspace): no pose pass.
 ///
 /// The momentum rate is affine in the joint accelerations, `hdot = A_h(q) qdd + hdot(q, qd, 0)`,
-/// and `A_h(q) v` is the momentum of the robot moving with joint velocity `v`: the drift
-/// part is read from the drift accelerations, and every acceleration-linear part (each
-/// needed column of `J_theta`, and `Jdot_theta thetadot`) is one twist pass at the same poses.
+/// with `A_h` the momentum matrix (`h = A_h qd`): the drift part is read from the drift
+/// accelerations, and every acceleration-linear part (each needed column of `J_theta`, and
+/// `Jdot_theta thetadot`) is one product with `A_h`, built once at these poses.
 pub fn by_parts_momentum_at_drift(
     model: &Model,
     data: &mut Data,
@@ -101,22 +100,27 @@ pub fn by_parts_momentum_at_drift(
     out: &mut AffineWrench,
 ) {
     let hdot_drift = momentum_rate(model, data);
-    let com = subtree_moments(model, data);
+    let a_h = momentum_matrix(model, data);
     for (column, j) in out.columns.iter_mut().zip(motion.j_theta) {
         *column = match j {
-            Some(j) => momentum_at_rates(model, data, j),
+            Some(j) => momentum_at_rates(a_h, j),
             None => Force::ZERO,
         };
     }
-    let hdot = hdot_drift + momentum_at_rates(model, data, motion.j_theta_dot_theta_dot);
-    out.constant = hdot - gravity_wrench(model, com);
+    let hdot = hdot_drift + momentum_at_rates(a_h, motion.j_theta_dot_theta_dot);
+    // The momentum matrix's composite pass has left the CoM too.
+    out.constant = hdot - gravity_wrench(model, data.com);
 }
 
-/// `A_h(q) v`: the spatial momentum of the robot moving with joint velocity `v` at the poses
-/// in `data` (its twists overwrite `data.v`).
-fn momentum_at_rates(model: &Model, data: &mut Data, v: &[f64]) -> Force {
-    body_twists(model, data, v);
-    spatial_momentum(model, data)
+/// `A_h v`: the spatial momentum `[angular; linear]` of the robot moving with joint velocity `v`.
+fn momentum_at_rates(a_h: &Mat<f64>, v: &[f64]) -> Force {
+    let mut h = [0.0; 6];
+    for (c, &rate) in v.iter().enumerate() {
+        for (r, h) in h.iter_mut().enumerate() {
+            *h += a_h[(r, c)] * rate;
+        }
+    }
+    Force::new(Vec3::new(h[0], h[1], h[2]), Vec3::new(h[3], h[4], h[5]))
 }
 
 /// The wrench of gravity on the whole robot about the world origin: `[c x m g; m g]`.

@@ -79,12 +79,17 @@ impl Lu12 {
             for i in k + 1..N {
                 let f = u[i][k] * inv;
                 l[i][k] = f;
-                let row = &mut u[i];
-                for (e, r) in row.iter_mut().zip(&row_k) {
+                for (e, r) in u[i].iter_mut().zip(&row_k) {
                     *e -= f * r;
                 }
-                row[k] = 0.0;
             }
+        }
+        // Below the diagonal the full-length updates leave rounding residues that no later
+        // step reads (every later update only reads the entries right of its column); zeroing
+        // them here rather than one by one inside the elimination keeps a scalar store off
+        // the vector rows the next step reads (a store-forwarding stall per row).
+        for (i, row) in u.iter_mut().enumerate() {
+            row[..i].fill(0.0);
         }
         let ratio = min_pivot / max_entry;
         self.relative_pivot = if ratio.is_finite() { ratio } else { 0.0 };

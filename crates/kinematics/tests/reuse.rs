@@ -60,7 +60,8 @@ fn a_warm_start_reads_xi_only_where_it_was_evaluated() {
         let mut q = q0.clone();
         let mut xi_d = task_coordinates(&task, &mut data, &q0).to_vec();
         xi_d[COM_X] += 0.01;
-        inverse_kinematics(&task, &mut data, &xi_d, &mut q, &options).unwrap();
+        let first = inverse_kinematics(&task, &mut data, &xi_d, &mut q, &options).unwrap();
+        assert!(first.residual <= options.tolerance);
         meddle(&mut data);
         xi_d[SWING_Z] += 0.005;
         let report = inverse_kinematics(&task, &mut data, &xi_d, &mut q, &options).unwrap();

@@ -68,6 +68,8 @@ pub struct Data {
     pub subtree_mass: Vec<f64>,
     /// First moment of each body's subtree, in the world.
     pub subtree_first_moment: Vec<Vec3>,
+    /// Momentum matrix `A_h` (6 x nv), filled by [`crate::momentum_matrix`].
+    pub momentum_matrix: Mat<f64>,
     /// A zero joint vector (accelerations for bias forces and drifts).
     pub(crate) zeros: Vec<f64>,
     /// Pose of each body in the root body's frame (CRBA's working frame).
@@ -75,6 +77,9 @@ pub struct Data {
     /// CRBA's force columns `F_i = Ic_i S_i`, the wrench a unit acceleration of the joint of
     /// body `i` needs, in the root body's frame.
     pub(crate) ic_s_root: Vec<Force>,
+    /// Composite inertia of each body's subtree in the world frame, about the world origin
+    /// ([`crate::momentum_matrix`]'s working variable).
+    pub(crate) world_composite: Vec<Inertia>,
     /// Which passes filled the buffers, for which joint state (debug builds only).
     #[cfg(debug_assertions)]
     passes: PassTracker,
@@ -106,9 +111,11 @@ impl Data {
             com_jacobian: Mat::zeros(3, nv),
             subtree_mass: vec![0.0; nb],
             subtree_first_moment: vec![Vec3::ZERO; nb],
+            momentum_matrix: Mat::zeros(6, nv),
             zeros: vec![0.0; nq],
             root_m_i: vec![Se3::IDENTITY; nb],
             ic_s_root: vec![Force::ZERO; nb],
+            world_composite: vec![Inertia::ZERO; nb],
             #[cfg(debug_assertions)]
             passes: PassTracker::new(nq),
         }

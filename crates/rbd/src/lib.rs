@@ -52,7 +52,9 @@ pub use algorithms::kinematics::{
     body_drift, body_twists, forward_kinematics, forward_kinematics_acceleration, forward_kinematics_drift,
     forward_kinematics_velocity,
 };
-pub use algorithms::momentum::{kinetic_energy, momentum_rate, potential_energy, spatial_momentum};
+pub use algorithms::momentum::{
+    kinetic_energy, momentum_matrix, momentum_rate, potential_energy, spatial_momentum,
+};
 pub use algorithms::rnea::{bias_forces, rnea, rnea_with_external_forces};
 pub use algorithms::zmp::{ZmpError, wrench_at_point, zmp};
 pub use data::{Data, RootState};

@@ -13,8 +13,8 @@ mod common;
 use common::*;
 use egait_rbd::{
     Data, Force, Model, Motion, RootJoint, Rooting, Se3, Vec3, bias_forces, center_of_mass, crba,
-    forward_kinematics_acceleration, forward_kinematics_velocity, kinetic_energy, momentum_rate,
-    potential_energy, rnea, spatial_momentum,
+    forward_kinematics_acceleration, forward_kinematics_velocity, kinetic_energy, momentum_matrix,
+    momentum_rate, potential_energy, rnea, spatial_momentum,
 };
 use faer::Side;
 use proptest::test_runner::TestCaseError;
@@ -114,6 +114,46 @@ fn rnea_is_affine_in_qdd_with_the_crba_matrix_random_trees() {
     });
     run_property("P1 RNEA = M qdd + b, M SPD, random free-flyer", 64, random_case(), |s, w| {
         rnea_vs_crba(s, w, true)
+    });
+}
+
+/// Property 1b: the momentum matrix maps the velocity to the total spatial momentum,
+/// `A_h v = h` with `h` summed body by body from the twists of forward kinematics (an
+/// independent path), the free-flyer root twist first; its composite pass leaves the CoM.
+fn momentum_matrix_maps_velocities(
+    spec: CaseSpec,
+    worst: &Worst,
+    free_flyer: bool,
+) -> Result<(), TestCaseError> {
+    let case = Case::build(&spec)?;
+    let model = case.model(&case.root, free_flyer)?;
+    let mut data = Data::new(&model);
+    let ctx = &case.label;
+    let root_vel = if free_flyer {
+        data.root = case.root_state;
+        case.root_state.velocity
+    } else {
+        Motion::ZERO
+    };
+    forward_kinematics_velocity(&model, &mut data, &case.q, &case.qd);
+    let h = spatial_momentum(&model, &data);
+    let a_h_v = mat_vec(momentum_matrix(&model, &mut data), &velocity_vector(&model, &root_vel, &case.qd));
+    worst.check("A_h v = spatial momentum", rel_err(&a_h_v, &h.to_array()), EXACT, ctx)?;
+    let com = data.com;
+    let expected = center_of_mass(&model, &mut data, &case.q);
+    worst.check("momentum_matrix's CoM = center_of_mass", rel_err(&v3(com), &v3(expected)), EXACT, ctx)
+}
+
+#[test]
+fn the_momentum_matrix_gives_the_momentum() {
+    run_property("P1b A_h v = h, ROMEO fixed", 32, romeo_case(), |s, w| {
+        momentum_matrix_maps_velocities(s, w, false)
+    });
+    run_property("P1b A_h v = h, ROMEO free-flyer", 32, romeo_case(), |s, w| {
+        momentum_matrix_maps_velocities(s, w, true)
+    });
+    run_property("P1b A_h v = h, random free-flyer", 48, random_case(), |s, w| {
+        momentum_matrix_maps_velocities(s, w, true)
     });
 }
 
