@@ -57,6 +57,31 @@ impl JointModel {
         }
     }
 
+    /// The body's pose in its parent and in the world, `(li_m_i, o_m_parent * li_m_i)`, for
+    /// joint value `q`. `aligned` says the joint frame is aligned with the parent body
+    /// (`x_tree.rot` is the identity, as for most URDF joints): then `li_m_i.rot` is the joint
+    /// rotation alone, and the world rotation is the parent's turned about the axis, 12
+    /// products instead of a 3 x 3 product's 27. The same numbers: the terms the product adds
+    /// are exact zeros times entries, and ones times entries.
+    #[inline(always)]
+    pub(crate) fn poses(&self, x_tree: &Se3, aligned: bool, q: f64, o_m_parent: &Se3) -> (Se3, Se3) {
+        match self.kind {
+            JointKind::Revolute if aligned => {
+                let (s, c) = q.sin_cos();
+                let local = Se3 { rot: rotate_about(&Mat3::IDENTITY, self.axis, s, c), trans: x_tree.trans };
+                let world = Se3 {
+                    rot: rotate_about(&o_m_parent.rot, self.axis, s, c),
+                    trans: o_m_parent.rot * x_tree.trans + o_m_parent.trans,
+                };
+                (local, world)
+            }
+            _ => {
+                let local = self.placement(x_tree, q);
+                (local, *o_m_parent * local)
+            }
+        }
+    }
+
     /// `a_m_b.act_motion(&self.motion_subspace())`: the motion subspace of a body whose pose
     /// in frame A is `a_m_b`, expressed in A, without the products by its zero half.
     #[inline]
@@ -94,7 +119,7 @@ impl JointModel {
 /// `axis`. For a (signed) coordinate axis, the axis most URDF joints use, the joint rotation
 /// only mixes the two columns of `r` spanning the plane it turns: 12 products instead of a
 /// 3x3 matrix product's 27, on the path of every FK, RNEA and CRBA.
-#[inline]
+#[inline(always)]
 fn rotate_about(r: &Mat3, axis: Vec3, s: f64, c: f64) -> Mat3 {
     let [x, y, z] = axis.0;
     if y == 0.0 && z == 0.0 {

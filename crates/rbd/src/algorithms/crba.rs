@@ -26,9 +26,11 @@ pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> &'d Mat<f64> {
     let root_m_i = &mut data.root_m_i;
     root_m_i[0] = Se3::IDENTITY;
     for i in 1..nb {
-        let li_m_i = model.joint[i].placement(&model.x_tree[i], q[model.q_index[i]]);
+        let (aligned, root_m_parent) = (model.aligned_joint_frame[i], &root_m_i[model.parent[i]]);
+        let (li_m_i, root_m) =
+            model.joint[i].poses(&model.x_tree[i], aligned, q[model.q_index[i]], root_m_parent);
         data.li_m_i[i] = li_m_i;
-        root_m_i[i] = root_m_i[model.parent[i]] * li_m_i;
+        root_m_i[i] = root_m;
     }
     // Backward, children before parents: when body i is reached its composite inertia is
     // complete, and so is the column F_k of every body k in its subtree, hence row i of A.
