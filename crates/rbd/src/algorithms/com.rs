@@ -17,6 +17,7 @@ pub fn center_of_mass(model: &Model, data: &mut Data, q: &[f64]) -> Vec3 {
 
 /// The first moment of mass `m c` of body `i` about the world origin, world axes, given its
 /// pose in `data.o_m_i`: the CoM and the potential energy both sum it.
+#[inline]
 pub(crate) fn body_first_moment(model: &Model, data: &Data, i: usize) -> Vec3 {
     let inertia = &model.inertia[i];
     data.o_m_i[i].rot * inertia.first_moment + data.o_m_i[i].trans * inertia.mass

@@ -41,7 +41,9 @@ pub fn frame_acceleration(model: &Model, data: &Data, frame: FrameId) -> Motion 
     point_acceleration(data, f.body, p)
 }
 
-/// Classical acceleration of body point `p` (body coordinates), world axes.
+/// Classical acceleration of body point `p` (body coordinates), world axes. Inlined, so that
+/// a caller summing the linear part only (the CoM acceleration) does not rotate the angular one.
+#[inline]
 pub(crate) fn point_acceleration(data: &Data, body: usize, p: Vec3) -> Motion {
     let (v, a, rot) = (&data.v[body], &data.a[body], &data.o_m_i[body].rot);
     let v_p = v.linear + v.angular.cross(p);
