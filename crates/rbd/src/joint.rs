@@ -68,7 +68,7 @@ impl JointModel {
         match self.kind {
             JointKind::Revolute if aligned => {
                 let (s, c) = q.sin_cos();
-                let local = Se3 { rot: rotate_about(&Mat3::IDENTITY, self.axis, s, c), trans: x_tree.trans };
+                let local = Se3 { rot: axis_rotation(self.axis, s, c), trans: x_tree.trans };
                 let world = Se3 {
                     rot: rotate_about(&o_m_parent.rot, self.axis, s, c),
                     trans: o_m_parent.rot * x_tree.trans + o_m_parent.trans,
@@ -79,6 +79,27 @@ impl JointModel {
                 let local = self.placement(x_tree, q);
                 (local, *o_m_parent * local)
             }
+        }
+    }
+
+    /// `inertia.transformed(li_m_i)`, the inertia of the body (its subtree's, in CRBA) in its
+    /// parent, with `li_m_i` from [`JointModel::poses`]: for a revolute joint whose frame is
+    /// aligned with its parent about a coordinate axis the rotation is read back from
+    /// `li_m_i` and applied in its plane only.
+    #[inline]
+    pub(crate) fn inertia_in_parent(&self, inertia: &Inertia, li_m_i: &Se3, aligned: bool) -> Inertia {
+        match (self.kind, coordinate_axis(self.axis)) {
+            (JointKind::Revolute, Some(e)) if aligned => {
+                // `axis_rotation`: R_aa = c and R_ba = s (the sign of the axis included).
+                let (a, b) = ((e + 1) % 3, (e + 2) % 3);
+                let (c, s, t) = (li_m_i.rot.0[a][a], li_m_i.rot.0[b][a], li_m_i.trans);
+                match e {
+                    0 => inertia.transformed_about_axis::<0>(s, c, t),
+                    1 => inertia.transformed_about_axis::<1>(s, c, t),
+                    _ => inertia.transformed_about_axis::<2>(s, c, t),
+                }
+            }
+            _ => inertia.transformed(li_m_i),
         }
     }
 
@@ -133,6 +154,41 @@ fn rotate_about(r: &Mat3, axis: Vec3, s: f64, c: f64) -> Mat3 {
     }
 }
 
+/// `rotate_about(&Mat3::IDENTITY, axis, s, c)`, the joint rotation alone, written out: for a
+/// coordinate axis its entries are `c`, `+-s`, ones and zeros, exactly those the turned
+/// identity has, without the products that make them.
+#[inline(always)]
+fn axis_rotation(axis: Vec3, s: f64, c: f64) -> Mat3 {
+    let [x, y, z] = axis.0;
+    if y == 0.0 && z == 0.0 {
+        let s = s * x;
+        Mat3([[1.0, 0.0, 0.0], [0.0, c, -s], [0.0, s, c]])
+    } else if x == 0.0 && z == 0.0 {
+        let s = s * y;
+        Mat3([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
+    } else if x == 0.0 && y == 0.0 {
+        let s = s * z;
+        Mat3([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+    } else {
+        rotation::axis_angle_sin_cos(axis, s, c)
+    }
+}
+
+/// The index (0, 1, 2) of the coordinate axis along which `axis` points, either way.
+#[inline]
+fn coordinate_axis(axis: Vec3) -> Option<usize> {
+    let [x, y, z] = axis.0;
+    if y == 0.0 && z == 0.0 {
+        Some(0)
+    } else if x == 0.0 && z == 0.0 {
+        Some(1)
+    } else if x == 0.0 && y == 0.0 {
+        Some(2)
+    } else {
+        None
+    }
+}
+
 /// `m * axis`, read off a column of `m` for a (signed) coordinate axis.
 #[inline]
 fn times_axis(m: &Mat3, axis: Vec3) -> Vec3 {
@@ -173,6 +229,37 @@ mod tests {
             let fast = rotate_about(&r, axis, s, c);
             let product = r * rotation::axis_angle_sin_cos(axis, s, c);
             assert!((fast - product).max_abs() < 1e-15, "axis {axis:?}");
+        }
+    }
+
+    #[test]
+    fn the_written_out_joint_rotation_is_the_turned_identity() {
+        let tilted = Vec3::new(0.48, -0.6, 0.64);
+        for axis in [Vec3::X, -Vec3::X, Vec3::Y, -Vec3::Y, Vec3::Z, -Vec3::Z, tilted] {
+            for angle in [-2.5_f64, -0.9, 0.0, 0.3, 3.0] {
+                let (s, c) = angle.sin_cos();
+                assert_eq!(
+                    axis_rotation(axis, s, c),
+                    rotate_about(&Mat3::IDENTITY, axis, s, c),
+                    "axis {axis:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn aligned_poses_equal_the_general_product() {
+        // The shortcut for a joint frame without rotation in its parent gives the numbers of
+        // the placement times the parent's pose.
+        let parent = Se3::new(rotation::from_rpy(0.3, -1.1, 2.4), Vec3::new(0.2, -0.4, 0.9));
+        let x_tree = Se3::new(Mat3::IDENTITY, Vec3::new(0.05, -0.02, 0.3));
+        let tilted = Vec3::new(0.48, -0.6, 0.64);
+        for axis in [Vec3::X, -Vec3::Y, Vec3::Z, tilted] {
+            let joint = JointModel { kind: JointKind::Revolute, axis };
+            let (local, world) = joint.poses(&x_tree, true, 0.7, &parent);
+            let expected = joint.placement(&x_tree, 0.7);
+            assert_eq!(local, expected, "axis {axis:?}");
+            assert_eq!(world, parent * expected, "axis {axis:?}");
         }
     }
 

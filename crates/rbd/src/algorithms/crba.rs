@@ -50,7 +50,7 @@ pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> &'d Mat<f64> {
             a[(vi, vk)] = a_ik;
             a[(vk, vi)] = a_ik;
         }
-        let to_parent = data.ic[i].transformed(&data.li_m_i[i]);
+        let to_parent = joint.inertia_in_parent(&data.ic[i], &data.li_m_i[i], model.aligned_joint_frame[i]);
         data.ic[model.parent[i]] += to_parent;
     }
     if matches!(model.root, RootJoint::FreeFlyer) {

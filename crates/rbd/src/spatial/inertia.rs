@@ -62,9 +62,47 @@ impl Inertia {
     #[inline]
     #[must_use]
     pub fn transformed(&self, a_m_b: &Se3) -> Inertia {
-        let (r, t, m) = (&a_m_b.rot, a_m_b.trans, self.mass);
-        let rh = *r * self.first_moment;
-        let rot = Mat3::congruence_symmetric(r, &self.rot_at_origin);
+        let r = &a_m_b.rot;
+        self.moved(*r * self.first_moment, Mat3::congruence_symmetric(r, &self.rot_at_origin), a_m_b.trans)
+    }
+
+    /// [`Inertia::transformed`] for a pose whose rotation turns about the coordinate axis
+    /// `axis` (0, 1, 2 for x, y, z) by the angle of sine `s` and cosine `c`, as a joint frame
+    /// aligned with its parent does: `R I R^T` then only mixes the rows and columns of the
+    /// plane turned, and `R h` two components, about half the products of the general case
+    /// (CRBA's composite inertias go through here for most joints). The same inertia to
+    /// rounding.
+    #[inline]
+    #[must_use]
+    pub(crate) fn transformed_about_axis<const AXIS: usize>(&self, s: f64, c: f64, t: Vec3) -> Inertia {
+        // The plane turned: a towards b (x: y -> z, y: z -> x, z: x -> y), R_ab = -s, R_ba = s.
+        // The axis is a constant, so that every index below is one.
+        let (a, b, e) = ((AXIS + 1) % 3, (AXIS + 2) % 3, AXIS);
+        let upper = |i: usize, j: usize| self.rot_at_origin.0[i.min(j)][i.max(j)];
+        let (saa, sbb, sab) = (upper(a, a), upper(b, b), upper(a, b));
+        let (sae, sbe) = (upper(a, e), upper(b, e));
+        let (cc, ss, cs) = (c * c, s * s, c * s);
+        let mut rot = [[0.0; 3]; 3];
+        rot[a][a] = cc * saa - 2.0 * cs * sab + ss * sbb;
+        rot[b][b] = ss * saa + 2.0 * cs * sab + cc * sbb;
+        rot[e][e] = upper(e, e);
+        let ab = cs * (saa - sbb) + (cc - ss) * sab;
+        let (ae, be) = (c * sae - s * sbe, s * sae + c * sbe);
+        (rot[a][b], rot[b][a]) = (ab, ab);
+        (rot[a][e], rot[e][a]) = (ae, ae);
+        (rot[b][e], rot[e][b]) = (be, be);
+        let h = self.first_moment;
+        let mut rh = h;
+        rh.0[a] = c * h[a] - s * h[b];
+        rh.0[b] = s * h[a] + c * h[b];
+        self.moved(rh, Mat3(rot), t)
+    }
+
+    /// The parallel-axis part of [`Inertia::transformed`]: from the rotated first moment `rh`
+    /// and rotational inertia `rot`, the inertia moved by `t`.
+    #[inline]
+    fn moved(&self, rh: Vec3, rot: Mat3, t: Vec3) -> Inertia {
+        let m = self.mass;
         let u = rh + t * (0.5 * m);
         // On the diagonal, 2 (u . t) - 2 u_i t_i: twice the two other products u_j t_j.
         let ut = [u[0] * t[0], u[1] * t[1], u[2] * t[2]];
@@ -150,5 +188,31 @@ mod tests {
         assert!((ia.com() - a_m_b.act_point(ib.com())).max_abs() < 1e-15);
         let rot_com = Mat3::congruence(&a_m_b.rot, &ib.rot_at_com());
         assert!((ia.rot_at_com() - rot_com).max_abs() < 1e-15);
+    }
+
+    #[test]
+    fn an_axis_rotation_moves_an_inertia_as_its_matrix_does() {
+        // The written-out plane rotation against the general congruence: the same inertia
+        // to rounding (entries up to ~1, so 1e-15 is a few ulps).
+        let ib = sample();
+        let t = Vec3::new(0.5, 0.1, -0.3);
+        let (s, c) = 0.83_f64.sin_cos();
+        for (axis, unit) in [Vec3::X, Vec3::Y, Vec3::Z].into_iter().enumerate() {
+            for sign in [1.0, -1.0] {
+                let r = crate::spatial::rotation::axis_angle_sin_cos(unit * sign, s, c);
+                let general = ib.transformed(&Se3::new(r, t));
+                let fast = match axis {
+                    0 => ib.transformed_about_axis::<0>(s * sign, c, t),
+                    1 => ib.transformed_about_axis::<1>(s * sign, c, t),
+                    _ => ib.transformed_about_axis::<2>(s * sign, c, t),
+                };
+                assert_eq!(fast.mass, general.mass);
+                let (dh, di) = (
+                    (fast.first_moment - general.first_moment).max_abs(),
+                    (fast.rot_at_origin - general.rot_at_origin).max_abs(),
+                );
+                assert!(dh < 1e-15 && di < 1e-15, "axis {axis}: {dh:e} {di:e}");
+            }
+        }
     }
 }
