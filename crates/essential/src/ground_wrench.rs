@@ -128,3 +128,37 @@ pub fn gravity_wrench(model: &Model, com: Vec3) -> Force {
     let weight = model.gravity() * model.total_mass();
     Force::new(com.cross(weight), weight)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use egait_rbd::{Rooting, robots::ROMEO_URDF};
+
+    fn wave(n: usize, phase: f64, scale: f64) -> Vec<f64> {
+        (0..n).map(|i| scale * (0.7 * i as f64 + phase).sin()).collect()
+    }
+
+    /// The self-contained momentum form (its own drift pass on a fresh workspace) gives the
+    /// appendix's Newton-Euler wrench, column by column and constant.
+    #[test]
+    fn the_momentum_form_from_scratch_equals_newton_euler_by_parts() {
+        let model = Model::from_urdf_str(ROMEO_URDF, &Rooting::fixed("l_sole")).unwrap();
+        let n = model.nq();
+        let (q, qd, jdd) = (wave(n, 0.0, 0.4), wave(n, 1.0, 1.5), wave(n, 2.0, 3.0));
+        let (jx, jy) = (wave(n, 3.0, 1.0), wave(n, 4.0, 1.0));
+        let columns: [Option<&[f64]>; 3] = [Some(&jx), Some(&jy), None];
+        let motion = JointMotion { q: &q, qd: &qd, j_theta: &columns, j_theta_dot_theta_dot: &jdd };
+        let (mut momentum, mut newton_euler) = (AffineWrench::new(3), AffineWrench::new(3));
+        by_parts_momentum(&model, &mut Data::new(&model), &motion, &mut momentum);
+        let mut scratch = vec![0.0; n];
+        by_parts_newton_euler(&model, &mut Data::new(&model), &motion, &mut scratch, &mut newton_euler);
+        let pairs = momentum.columns.iter().zip(&newton_euler.columns);
+        for (a, b) in pairs.chain([(&momentum.constant, &newton_euler.constant)]) {
+            let (a, b) = (a.to_array(), b.to_array());
+            let scale = b.iter().fold(1.0_f64, |m, v| m.max(v.abs()));
+            for (x, y) in a.iter().zip(&b) {
+                assert!((x - y).abs() <= 1e-12 * scale, "momentum {a:?} vs Newton-Euler {b:?}");
+            }
+        }
+    }
+}

@@ -37,7 +37,8 @@ pub struct EssentialModel {
     pub zmp: ZmpPath,
     /// How the ground wrench is assembled.
     pub method: WrenchMethod,
-    /// Options of the IK solve at each evaluation.
+    /// Options of the IK solve at each evaluation (but for `estimate_condition`: the
+    /// essential model reports no condition number, so it never estimates one).
     pub ik: IkOptions,
 }
 
