@@ -61,8 +61,8 @@ impl JointModel {
     /// joint value `q`. `aligned` says the joint frame is aligned with the parent body
     /// (`x_tree.rot` is the identity, as for most URDF joints): then `li_m_i.rot` is the joint
     /// rotation alone, and the world rotation is the parent's turned about the axis, 12
-    /// products instead of a 3 x 3 product's 27. The same numbers: the terms the product adds
-    /// are exact zeros times entries, and ones times entries.
+    /// products instead of a 3 x 3 product's 27. The same numbers (to the sign of a zero): the
+    /// terms the product adds are exact zeros times entries, and ones times entries.
     #[inline(always)]
     pub(crate) fn poses(&self, x_tree: &Se3, aligned: bool, q: f64, o_m_parent: &Se3) -> (Se3, Se3) {
         match self.kind {
