@@ -49,10 +49,12 @@ pub use algorithms::com::{
 pub use algorithms::crba::crba;
 pub use algorithms::frames::{frame_acceleration, frame_jacobian, frame_pose, frame_velocity};
 pub use algorithms::kinematics::{
-    forward_kinematics, forward_kinematics_acceleration, forward_kinematics_drift,
+    body_drift, body_twists, forward_kinematics, forward_kinematics_acceleration, forward_kinematics_drift,
     forward_kinematics_velocity,
 };
-pub use algorithms::momentum::{kinetic_energy, momentum_rate, potential_energy, spatial_momentum};
+pub use algorithms::momentum::{
+    kinetic_energy, momentum_matrix, momentum_rate, potential_energy, spatial_momentum,
+};
 pub use algorithms::rnea::{bias_forces, rnea, rnea_with_external_forces};
 pub use algorithms::zmp::{ZmpError, wrench_at_point, zmp};
 pub use data::{Data, RootState};
