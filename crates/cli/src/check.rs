@@ -113,12 +113,13 @@ fn optimize_and_sweep(s: &mut String, spec: &GaitSpec, robot: &UrdfRobot) -> Res
         let sense = if objective.maximized() { "maximized" } else { "minimized" };
         let _ = writeln!(
             s,
-            "optimize (egait run): {} {sense}, {} variable(s), at most {} evaluations, first steps {} and tolerance {} of each range",
+            "optimize (egait run): {} {sense}, {} variable(s), at most {} evaluations, first steps {} and tolerance {} of each range, at most {} restarts",
             objective_text(objective),
             o.variables().len(),
             o.options().max_evaluations,
             o.options().initial_step,
-            o.options().tolerance
+            o.options().tolerance,
+            o.options().restarts
         );
         for v in o.variables() {
             let start = o.subject().read(&v.place).unwrap_or(f64::NAN);
@@ -393,7 +394,7 @@ mod tests {
         .unwrap();
         let text = check(&spec).unwrap();
         for part in [
-            "optimize (egait run): Speed (the mean forward speed [m/s]) maximized, 2 variable(s), at most 60 evaluations, first steps 0.2 and tolerance 0.001 of each range",
+            "optimize (egait run): Speed (the mean forward speed [m/s]) maximized, 2 variable(s), at most 60 evaluations, first steps 0.2 and tolerance 0.001 of each range, at most 3 restarts",
             "  com_height: start 0.65 m, within [0.6, 0.68] m",
             "  upper_body.RShoulderPitch: start 0 rad, within [-0.5, 2] rad",
             "  constraints: joint position limits; effort limits; ZMP at least 0.01 m inside the sole; friction cone and Fz > 0; swing sole at least 0.02 m high; RKneePitch: effort 80 N m",

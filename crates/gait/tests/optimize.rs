@@ -285,6 +285,38 @@ fn refusals() {
     }
 }
 
+/// Restarts continue from the best trial: the first round is the optimization without
+/// restarts, trial for trial, and later rounds can only improve on it.
+#[test]
+fn restarts_continue_from_the_best_trial() {
+    let run = |restarts| {
+        let o = small_optimization();
+        let options = OptimizerOptions { max_evaluations: 40, tolerance: 0.02, restarts, ..o.options() };
+        let o = Optimization::new(
+            o.subject().clone(),
+            o.variables().to_vec(),
+            o.objective(),
+            o.constraints().clone(),
+            options,
+        )
+        .unwrap();
+        optimize(&o).expect("the optimization runs").report
+    };
+    let (once, again) = (run(0), run(3));
+    assert!(once.iterations < 40, "the first round stops by its tolerance: {}", once.status);
+    assert_eq!(again.history[..once.history.len()], once.history[..], "the first round is the same");
+    assert!(again.objective_value <= once.objective_value);
+    assert!(again.iterations > once.iterations && again.iterations <= 40, "{}", again.status);
+    // A restart begins at the best trial: it is not evaluated twice.
+    let best = &again.history[..once.history.len()]
+        .iter()
+        .filter(|h| h.feasible())
+        .min_by(|a, b| a.objective.unwrap().total_cmp(&b.objective.unwrap()))
+        .unwrap()
+        .values;
+    assert_eq!(again.history.iter().filter(|h| &h.values == best).count(), 1);
+}
+
 /// A search seeded with an orbit's own unknowns finds that orbit again (the warm start of
 /// every trial after the first).
 #[test]

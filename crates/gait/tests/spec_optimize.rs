@@ -146,7 +146,7 @@ fn an_optimize_block_defaults_to_the_library_defaults() {
 fn an_optimize_block_takes_every_field() {
     let o = optimization_of(&optimize_text(
         &variable("pelvis_end.pitch", -0.1, 0.2),
-        "        objective: Energy,\n        constraints: (joint_limits: false, effort_limits: true, zmp_margin: Some(0.01), friction: false, swing_clearance: 0.02,\n            joints: [(joint: \"RKneePitch\", effort: 80.0), (joint: \"LKneePitch\", lower: 0.0, upper: 2.0)]),\n        max_evaluations: 40,\n        initial_step: 0.5,\n        tolerance: 0.01,\n",
+        "        objective: Energy,\n        constraints: (joint_limits: false, effort_limits: true, zmp_margin: Some(0.01), friction: false, swing_clearance: 0.02,\n            joints: [(joint: \"RKneePitch\", effort: 80.0), (joint: \"LKneePitch\", lower: 0.0, upper: 2.0)]),\n        max_evaluations: 40,\n        initial_step: 0.5,\n        tolerance: 0.01,\n        restarts: 1,\n",
     ));
     assert_eq!(o.objective(), Objective::Energy);
     let c = o.constraints();
@@ -164,7 +164,10 @@ fn an_optimize_block_takes_every_field() {
             },
         ]
     );
-    assert_eq!(o.options(), OptimizerOptions { max_evaluations: 40, initial_step: 0.5, tolerance: 0.01 });
+    assert_eq!(
+        o.options(),
+        OptimizerOptions { max_evaluations: 40, initial_step: 0.5, tolerance: 0.01, restarts: 1 }
+    );
     let knee = o.limits().names.iter().position(|n| n == "LKneePitch").unwrap();
     assert_eq!(o.limits().position[knee], Some((0.0, 2.0)));
     for (name, objective) in [

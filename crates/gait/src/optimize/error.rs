@@ -101,6 +101,9 @@ pub(super) fn check_options(options: &OptimizerOptions) -> Result<(), OptimizeEr
     if !(options.tolerance > 0.0 && options.tolerance < options.initial_step) {
         return number("tolerance", options.tolerance, "in (0, initial_step)");
     }
+    if options.restarts > 100 {
+        return number("restarts", options.restarts as f64, "an integer in [0, 100]");
+    }
     Ok(())
 }
 

@@ -160,19 +160,23 @@ impl Default for Constraints {
 #[cfg_attr(feature = "spec", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "spec", serde(deny_unknown_fields, default))]
 pub struct OptimizerOptions {
-    /// At most this many evaluations (periodic searches) \[1, 10000\].
+    /// At most this many evaluations (periodic searches or walks) in all rounds \[1, 10000\].
     pub max_evaluations: usize,
     /// The first trial steps, as a fraction of each variable's range (COBYLA's rhobeg)
     /// (0, 1\].
     pub initial_step: f64,
     /// Stops when the trial steps are this fraction of each range (rhoend) (0, initial_step).
     pub tolerance: f64,
+    /// COBYLA started again from the best trial, with its first steps, at most this many
+    /// times, while each round improves on the best and evaluations remain \[0, 100\].
+    pub restarts: usize,
 }
 
 impl Default for OptimizerOptions {
-    /// 150 evaluations, first steps a fifth of each range, stop at a thousandth.
+    /// 150 evaluations in all, first steps a fifth of each range, stop at a thousandth,
+    /// up to 3 restarts.
     fn default() -> Self {
-        OptimizerOptions { max_evaluations: 150, initial_step: 0.2, tolerance: 1e-3 }
+        OptimizerOptions { max_evaluations: 150, initial_step: 0.2, tolerance: 1e-3, restarts: 3 }
     }
 }
 

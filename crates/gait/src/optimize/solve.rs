@@ -121,21 +121,42 @@ pub fn optimize_observed(
     let bounds: Vec<(f64, f64)> = variables.iter().map(|v| (v.min, v.max)).collect();
     let options = optimization.options();
     let range = |f: f64| variables.iter().map(|v| f * (v.max - v.min)).collect::<Vec<_>>();
-    let stop = StopTols { xtol_abs: range(options.tolerance), ..StopTols::default() };
-    let outcome = minimize(
-        objective,
-        &start,
-        &bounds,
-        &constraints,
-        &search,
-        options.max_evaluations,
-        RhoBeg::Set(range(options.initial_step)),
-        Some(stop),
-    );
-    let status = match outcome {
-        Ok((status, ..)) => format!("{status:?}"),
-        Err((status, ..)) => format!("{status:?}"),
-    };
+    // COBYLA shrinks its trust region as it goes and stops once it is small; started again
+    // from the best trial with its first steps, it often climbs further along a ridge of
+    // active constraints. Rounds go on while they improve the best trial and evaluations
+    // remain.
+    let mut status = String::new();
+    let mut from = start.clone();
+    for round in 0..=options.restarts {
+        let used = search.borrow().history.len();
+        let remaining = options.max_evaluations.saturating_sub(used.saturating_sub(1));
+        // A restart needs at least its first simplex (n + 1 trials) and one step.
+        if remaining == 0 || (round > 0 && remaining < variables.len() + 2) {
+            break;
+        }
+        let before = search.borrow().best_rank();
+        let stop = StopTols { xtol_abs: range(options.tolerance), ..StopTols::default() };
+        let outcome = minimize(
+            objective,
+            &from,
+            &bounds,
+            &constraints,
+            &search,
+            remaining,
+            RhoBeg::Set(range(options.initial_step)),
+            Some(stop),
+        );
+        let round_status = match outcome {
+            Ok((status, ..)) => format!("{status:?}"),
+            Err((status, ..)) => format!("{status:?}"),
+        };
+        status = if round == 0 { round_status } else { format!("{round_status} (round {})", round + 1) };
+        let after = search.borrow().best_rank();
+        if !improves(after, before) {
+            break;
+        }
+        from = search.borrow().best.as_ref().expect("the start is a trial").values.clone();
+    }
     let search = search.into_inner();
     search.finish(optimization, start, status, started)
 }
@@ -164,6 +185,8 @@ struct Best {
     /// Feasible trials rank first, then by objective (minimized); infeasible ones by their
     /// worst margin.
     rank: (bool, f64),
+    /// What COBYLA saw of it (a restart begins there).
+    seen: (f64, Vec<f64>),
 }
 
 impl<'a> Search<'a> {
@@ -204,9 +227,14 @@ impl<'a> Search<'a> {
     /// COBYLA's objective (minimized) and constraint margins at `x`.
     fn at(&mut self, x: &[f64]) -> (f64, Vec<f64>) {
         if let Some((last_x, f, c)) = &self.last
-            && last_x.as_slice() == x
+            && same_point(last_x, x)
         {
             return (*f, c.clone());
+        }
+        if let Some(best) = &self.best
+            && same_point(&best.values, x)
+        {
+            return best.seen.clone();
         }
         let trial = self.optimization.subject().at(&self.places, x, true).and_then(|subject| {
             let run = subject.run(self.seed.as_deref(), self.optimization.limits());
@@ -235,11 +263,13 @@ impl<'a> Search<'a> {
                     error: None,
                 };
                 let rank = (record.feasible(), if record.feasible() { f } else { -worst_margin });
+                let seen: Vec<f64> = margins.iter().map(|m| m.margin).collect();
                 if self.best.as_ref().is_none_or(|b| better(rank, b.rank)) {
-                    self.best = Some(Best { values: x.to_vec(), unknowns: trial.unknowns.clone(), rank });
+                    let unknowns = trial.unknowns.clone();
+                    self.best = Some(Best { values: x.to_vec(), unknowns, rank, seen: (f, seen.clone()) });
                 }
                 self.seed = Some(trial.unknowns);
-                (record, f, margins.iter().map(|m| m.margin).collect())
+                (record, f, seen)
             }
             Err(error) => {
                 let record = EvaluationRecord {
@@ -322,6 +352,29 @@ impl<'a> Search<'a> {
             problem,
         })
     }
+}
+
+impl Search<'_> {
+    /// The best trial's rank (None before any trial solved).
+    fn best_rank(&self) -> Option<(bool, f64)> {
+        self.best.as_ref().map(|b| b.rank)
+    }
+}
+
+/// Whether a round took the best rank from `before` to a better `after` by more than
+/// rounding (a restart from the same point finds the same point).
+fn improves(after: Option<(bool, f64)>, before: Option<(bool, f64)>) -> bool {
+    match (after, before) {
+        (Some(a), Some(b)) => better(a, b) && (a.0 != b.0 || (a.1 - b.1).abs() > 1e-9 * (1.0 + b.1.abs())),
+        (Some(_), None) => true,
+        _ => false,
+    }
+}
+
+/// Whether COBYLA asks again for the point `a` (it scales the variables and back, which can
+/// move the last bits; two distinct trials are at least its final step apart, far more).
+fn same_point(a: &[f64], b: &[f64]) -> bool {
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= 1e-12 * (1.0 + y.abs()))
 }
 
 /// Whether a trial ranked `a` beats one ranked `b`: feasible first, then the smaller value.

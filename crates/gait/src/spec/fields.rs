@@ -149,7 +149,7 @@ const FIELDS: &[(&str, &str)] = &[
     ("walk.overrides[].upper_body[].1", "`Constant(q)` or `Ramp(q0, q1)` with finite angles [rad]"),
     (
         "optimize",
-        "`(variables: [(place: \"name\", min: .., max: ..), ...], objective: .., constraints: (...), max_evaluations: n, initial_step: f, tolerance: f)`, every field but `variables` optional; not with `walk` or `model: Lip`",
+        "`(variables: [(place: \"name\", min: .., max: ..), ...], objective: .., constraints: (...), max_evaluations: n, initial_step: f, tolerance: f, restarts: n)`, every field but `variables` optional; not with `model: Lip`",
     ),
     (
         "optimize.variables",
@@ -172,6 +172,7 @@ const FIELDS: &[(&str, &str)] = &[
     ("optimize.max_evaluations", "a whole number from 1 to 10000 (default 150)"),
     ("optimize.initial_step", "a fraction of each variable's range in (0, 1] (default 0.2)"),
     ("optimize.tolerance", "a fraction of each variable's range in (0, initial_step) (default 0.001)"),
+    ("optimize.restarts", "a whole number from 0 to 100 (default 3)"),
     (
         "sweep",
         "`(axes: [(place: \"name\", from: .., to: .., count: n), ...], constraints: (...))` with one or two axes; not with `walk` or `model: Lip`",

@@ -42,6 +42,7 @@ fn optimization(o: &OptimizeSpec, subject: &Subject) -> Result<Optimization, Bui
         max_evaluations: o.max_evaluations,
         initial_step: o.initial_step,
         tolerance: o.tolerance,
+        restarts: o.restarts,
     };
     Optimization::new(subject.clone(), variables, o.objective, o.constraints.clone(), options)
         .map_err(|source| BuildError::Optimize { field: "optimize".into(), source })

@@ -384,6 +384,9 @@ impl Check<'_> {
                 super::fields::accepted("optimize.tolerance"),
             ));
         }
+        if o.restarts > 100 {
+            return Err(self.bad("optimize.restarts", o.restarts.to_string(), "out of range"));
+        }
         Ok(())
     }
 

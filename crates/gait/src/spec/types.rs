@@ -111,6 +111,10 @@ pub struct OptimizeSpec {
     /// COBYLA stops when its steps are this fraction of each range.
     #[serde(default = "defaults::tolerance")]
     pub tolerance: f64,
+    /// COBYLA started again from the best trial at most this many times, while each round
+    /// improves on it.
+    #[serde(default = "defaults::restarts")]
+    pub restarts: usize,
 }
 
 /// One decision variable.
@@ -542,6 +546,10 @@ pub mod defaults {
     /// The optimizer's default stopping steps.
     pub fn tolerance() -> f64 {
         crate::optimize::OptimizerOptions::default().tolerance
+    }
+    /// The optimizer's default restarts.
+    pub fn restarts() -> usize {
+        crate::optimize::OptimizerOptions::default().restarts
     }
     /// `true`.
     pub fn yes() -> bool {
