@@ -1,18 +1,19 @@
-//! Gaits the robot can execute: the free numbers of a periodic gait's step (the
-//! [`Place`]s: CoM height and bump, pelvis pitch and roll, the desired ZMP, the swing
-//! height, the step's length and duration, the upper body's targets) chosen within bounds
-//! to minimize an [`Objective`] (the worst torque against its effort limit, the RMS torque,
-//! the energy per metre, or the speed, maximized) under [`Constraints`] (the URDF's joint
-//! position and effort limits, overridable per joint, the ZMP's margin in the sole,
-//! friction, the swing foot's clearance): [`optimize`]. [`sweep`] maps a grid of one or
-//! two places instead, in parallel.
+//! Gaits the robot can execute: the free numbers of a gait's step (the [`Place`]s: CoM
+//! height and bump, pelvis pitch and roll, the desired ZMP, the swing height, the step's
+//! length and duration, the upper body's targets; a walk's double support) chosen within
+//! bounds to minimize an [`Objective`] (the worst torque against its effort limit, the RMS
+//! torque, the energy per metre, or the speed, maximized) under [`Constraints`] (the URDF's
+//! joint position and effort limits, overridable per joint, the ZMP's margin in the sole,
+//! friction, the swing foot's clearance): [`optimize`], of a periodic gait or a walk
+//! ([`Subject`]). [`sweep`] maps a grid of one or two places instead, in parallel.
 //!
 //! The optimizer is COBYLA (the `cobyla` crate, a port of NLopt's): derivative-free,
 //! with inequality constraints treated one by one and bounds, which is what this problem
 //! is: a handful of variables, each evaluation a periodic search and a sampled gait (about
 //! 0.1 s on ROMEO), the objective and the constraints maxima over time that have no useful
 //! derivatives where they switch joint or instant. Each evaluation's search starts from
-//! the previous evaluation's orbit.
+//! the previous evaluation's orbit (or walk); the best trial is kept, feasible first, and
+//! COBYLA restarts from it while a round improves it ([`OptimizerOptions::restarts`]).
 //!
 //! ```no_run
 //! use egait_gait::optimize::{Constraints, Objective, Optimization, OptimizerOptions, Place, Variable, optimize};
