@@ -6,7 +6,7 @@
 
 use egait_gait::optimize::{OptimizationReport, Place};
 use egait_gait::problem::JointTarget;
-use egait_gait::spec::{GaitSpec, RobotSource, StepSpec, ZmpSpec, parse_spec};
+use egait_gait::spec::{GaitSpec, OverrideSpec, RobotSource, StepSpec, ZmpSpec, parse_spec};
 use std::path::Path;
 
 /// The text of `optimized_spec.ron` for `spec` (whose file is in `spec_folder`; `None`: the
@@ -30,6 +30,13 @@ pub fn optimized_spec(
         optimized.robot = RobotSource::Urdf(absolute.to_string_lossy().into_owned());
     }
     for v in &report.variables {
+        // A walk's footstep overrides that set the place carry the optimized value too: the
+        // optimization set it in every footstep.
+        if let Some(walk) = optimized.walk.as_mut() {
+            for over in &mut walk.overrides {
+                set_override(over, &v.place, v.value);
+            }
+        }
         if v.place == Place::DoubleSupport {
             let walk =
                 optimized.walk.as_mut().ok_or("double_support is a walk's, and this spec is not one")?;
@@ -61,10 +68,69 @@ pub fn optimized_spec(
     Ok(text)
 }
 
+/// Sets `place` to `value` in a walk's footstep override where the override sets that
+/// field (a field it leaves out takes the template's, set by [`set`]).
+fn set_override(over: &mut OverrideSpec, place: &Place, value: f64) {
+    let field = match place {
+        Place::Duration => &mut over.duration,
+        Place::DoubleSupport => &mut over.double_support,
+        Place::ComHeight => &mut over.com_height,
+        Place::ComBump => &mut over.com_bump,
+        Place::SwingHeight => &mut over.swing_height,
+        Place::PelvisRoll | Place::PelvisPitch => {
+            if let Some(pelvis) = &mut over.pelvis_end {
+                *(if *place == Place::PelvisRoll { &mut pelvis.0 } else { &mut pelvis.1 }) = value;
+            }
+            return;
+        }
+        Place::ZmpX | Place::ZmpY | Place::ZmpPathX(_) | Place::ZmpPathY(_) => {
+            if let Some(zmp) = &mut over.zmp {
+                // The form was checked on the problem's steps, overrides included.
+                let _ = set_zmp(zmp, place, value);
+            }
+            return;
+        }
+        Place::Joint(name) => {
+            if let Some(list) = &mut over.upper_body {
+                set_joint(list, name, value);
+            }
+            return;
+        }
+        Place::Length | Place::Width => return,
+    };
+    if let Some(v) = field {
+        *v = value;
+    }
+}
+
+/// Sets a ZMP place in a spec's desired ZMP.
+fn set_zmp(zmp: &mut ZmpSpec, place: &Place, value: f64) -> Result<(), String> {
+    let form = |needs: &str| Err(format!("{place} needs a {needs} desired ZMP in every step"));
+    match (zmp, place) {
+        (ZmpSpec::Fixed(x, _), Place::ZmpX) => *x = value,
+        (ZmpSpec::Fixed(_, y), Place::ZmpY) => *y = value,
+        (ZmpSpec::Path { x, .. }, Place::ZmpPathX(0)) => x.0 = value,
+        (ZmpSpec::Path { x, .. }, Place::ZmpPathX(1)) => x.1 = value,
+        (ZmpSpec::Path { y, .. }, Place::ZmpPathY(0)) => y.0 = value,
+        (ZmpSpec::Path { y, .. }, Place::ZmpPathY(1)) => y.1 = value,
+        (ZmpSpec::Path { y, .. }, Place::ZmpPathY(2)) => y.2 = value,
+        (ZmpSpec::Fixed(..), _) => return form("path"),
+        (ZmpSpec::Path { .. }, _) => return form("fixed"),
+    }
+    Ok(())
+}
+
+/// Sets an upper-body joint's end value in a spec's target list.
+fn set_joint(list: &mut Vec<(String, JointTarget)>, name: &str, value: f64) {
+    match list.iter_mut().find(|(n, _)| n == name) {
+        Some((_, JointTarget::Constant(v) | JointTarget::Ramp(_, v))) => *v = value,
+        None => list.push((name.to_owned(), JointTarget::Constant(value))),
+    }
+}
+
 /// Sets `place` to `value` in a spec step, as [`Place::set`] does in the problem's step
 /// (the spec's step is the problem's, field for field).
 fn set(step: &mut StepSpec, place: &Place, value: f64) -> Result<(), String> {
-    let form = |needs: &str| Err(format!("{place} needs a {needs} desired ZMP in every step"));
     match place {
         Place::Length => step.length = value,
         Place::Width => step.width = value,
@@ -74,25 +140,10 @@ fn set(step: &mut StepSpec, place: &Place, value: f64) -> Result<(), String> {
         Place::SwingHeight => step.swing_height = value,
         Place::PelvisRoll => step.pelvis_end.0 = value,
         Place::PelvisPitch => step.pelvis_end.1 = value,
-        Place::ZmpX | Place::ZmpY => match &mut step.zmp {
-            ZmpSpec::Fixed(x, y) => *(if *place == Place::ZmpX { x } else { y }) = value,
-            ZmpSpec::Path { .. } => return form("fixed"),
-        },
-        Place::ZmpPathX(i) => match (&mut step.zmp, i) {
-            (ZmpSpec::Path { x, .. }, 0) => x.0 = value,
-            (ZmpSpec::Path { x, .. }, 1) => x.1 = value,
-            _ => return form("path"),
-        },
-        Place::ZmpPathY(i) => match (&mut step.zmp, i) {
-            (ZmpSpec::Path { y, .. }, 0) => y.0 = value,
-            (ZmpSpec::Path { y, .. }, 1) => y.1 = value,
-            (ZmpSpec::Path { y, .. }, 2) => y.2 = value,
-            _ => return form("path"),
-        },
-        Place::Joint(name) => match step.upper_body.iter_mut().find(|(n, _)| n == name) {
-            Some((_, JointTarget::Constant(v) | JointTarget::Ramp(_, v))) => *v = value,
-            None => step.upper_body.push((name.clone(), JointTarget::Constant(value))),
-        },
+        Place::ZmpX | Place::ZmpY | Place::ZmpPathX(_) | Place::ZmpPathY(_) => {
+            set_zmp(&mut step.zmp, place, value)?
+        }
+        Place::Joint(name) => set_joint(&mut step.upper_body, name, value),
         Place::DoubleSupport => return Err(format!("{place} is not a number of a step")),
     }
     Ok(())
@@ -172,6 +223,34 @@ mod tests {
         // A path's place in a fixed ZMP (and the other way round) is refused.
         assert!(set(&mut spec.clone().steps[0], &Place::ZmpPathY(1), 0.0).is_err());
         assert!(set(&mut path.clone().steps[0], &Place::ZmpX, 0.0).is_err());
+    }
+
+    /// A walk's footstep overrides that set an optimized place carry its value (the
+    /// optimization set it in every footstep); those that leave it out keep leaving it out.
+    #[test]
+    fn a_walk_override_takes_the_optimized_value() {
+        let text = std::fs::read_to_string(egait_test_support::files::shipped_spec("romeo_walk")).unwrap();
+        let (mut spec, _, _) = load_spec_str(&text, "romeo_walk.ron").unwrap();
+        let walk = spec.walk.as_mut().unwrap();
+        walk.overrides = vec![
+            OverrideSpec {
+                footstep: 0,
+                com_height: Some(0.65),
+                double_support: Some(0.1),
+                ..OverrideSpec::default()
+            },
+            OverrideSpec { footstep: 1, duration: Some(0.5), ..OverrideSpec::default() },
+        ];
+        let places = [Place::ComHeight, Place::DoubleSupport];
+        let text = optimized_spec(&spec, &report(&places, &[0.64, 0.12]), None).unwrap();
+        let back = parse_spec(&text, Path::new("optimized_spec.ron")).unwrap();
+        let walk = back.walk.unwrap();
+        assert_eq!(
+            (walk.overrides[0].com_height, walk.overrides[0].double_support),
+            (Some(0.64), Some(0.12))
+        );
+        assert_eq!((walk.overrides[1].com_height, walk.overrides[1].duration), (None, Some(0.5)));
+        assert_eq!((back.steps[0].com_height, walk.double_support), (0.64, 0.12));
     }
 
     /// The text reads back as the spec with the optimized values, renamed, without its

@@ -379,6 +379,45 @@ fn a_walk_is_optimized_in_every_footstep() {
     assert!(matches!(e, OptimizeError::Place { .. }), "{e}");
 }
 
+/// One variable sets every step alike, so steps that hold different values have no single
+/// start: refused (two steps of different CoM heights; a walk whose first footstep lasts
+/// longer), not silently flattened.
+#[test]
+fn a_place_that_differs_between_steps_is_refused() {
+    let mut second = case1().steps()[0].clone();
+    second.com_height = 0.64;
+    let two = GaitProblem::builder(case1_robot().clone())
+        .steps(case1().steps()[0].clone(), second)
+        .build()
+        .unwrap();
+    let variables = || vec![Variable::new(Place::ComHeight, 0.6, 0.68)];
+    let e = Optimization::new(
+        two.clone(),
+        variables(),
+        Objective::Speed,
+        Constraints::default(),
+        OptimizerOptions::default(),
+    )
+    .unwrap_err();
+    assert!(e.to_string().contains("0.65 in the first step and 0.64"), "{e}");
+    // Another place, the same in both steps, is fine.
+    let ok = vec![Variable::new(Place::SwingHeight, 0.03, 0.06)];
+    assert!(
+        Optimization::new(two, ok, Objective::Speed, Constraints::default(), OptimizerOptions::default())
+            .is_ok()
+    );
+    let limits = StepLimits { max_length: 0.15, width: 0.15, max_turn: 0.3, first_foot: Stance::Left };
+    let plan = FootstepPlan::straight(GroundPose::default(), 0.3, &limits).unwrap();
+    let template = case1().steps()[0].clone();
+    let mut longer = template.clone();
+    longer.duration = 0.6;
+    let walk =
+        WalkProblem::builder(case1_robot().clone(), plan, template).footstep(0, longer, 0.2).build().unwrap();
+    let e = Sweep::new(walk, vec![SweepAxis::linspace(Place::Duration, 0.5, 0.6, 2)], Constraints::default())
+        .unwrap_err();
+    assert!(matches!(e, OptimizeError::Place { .. }), "{e}");
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
 

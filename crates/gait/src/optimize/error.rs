@@ -134,8 +134,15 @@ pub(super) fn check_constraints(c: &Constraints, limits: &JointLimitTable) -> Re
             return number("joints.effort", e, "a positive effort");
         }
     }
-    if let Some(&(lo, _)) = limits.position.iter().flatten().find(|(lo, hi)| lo >= hi) {
-        return number("joints.lower", lo, "below the joint's upper limit");
+    // Only an overridden range can be inverted by the user (a URDF may lock a joint with
+    // lower = upper: its margin is then 0, met).
+    for o in &c.joints {
+        if let Some(j) = limits.names.iter().position(|n| *n == o.joint)
+            && let Some((lo, hi)) = limits.position[j]
+            && lo >= hi
+        {
+            return number("joints.lower", lo, "below the joint's upper limit");
+        }
     }
     Ok(())
 }

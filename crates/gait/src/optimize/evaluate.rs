@@ -55,6 +55,25 @@ impl From<&WalkProblem> for Subject {
     }
 }
 
+/// The one value `values` (a place read in every step) all hold, or why not.
+fn same_everywhere(
+    place: &Place,
+    values: impl Iterator<Item = Result<f64, PlaceError>>,
+) -> Result<f64, PlaceError> {
+    let mut first = None;
+    for v in values {
+        let v = v?;
+        match first {
+            None => first = Some(v),
+            Some(f) if f != v => {
+                return Err(PlaceError::Differs { place: place.to_string(), first: f, other: v });
+            }
+            Some(_) => {}
+        }
+    }
+    first.ok_or_else(|| PlaceError::Unknown(place.to_string()))
+}
+
 /// A trial's gait.
 pub(super) struct Trial {
     /// Its orbit's or walk's unknowns: the next trial's seed.
@@ -110,10 +129,7 @@ impl Subject {
                         reason: "a periodic gait has no double support (a walk's place)",
                     });
                 }
-                for step in &p.steps()[1..] {
-                    place.read(step)?;
-                }
-                place.read(&p.steps()[0])
+                same_everywhere(place, p.steps().iter().map(|s| place.read(s)))
             }
             Subject::Walk(w) => {
                 if matches!(place, Place::Length | Place::Width) {
@@ -129,13 +145,11 @@ impl Subject {
                             place: place.to_string(),
                             reason: "a walk of one footstep has no double support between steps",
                         }),
-                        _ => Ok(steps[0].double_support),
+                        // The last footstep's is the walk's final double support.
+                        n => same_everywhere(place, steps[..n - 1].iter().map(|s| Ok(s.double_support))),
                     };
                 }
-                for s in &steps[1..] {
-                    place.read(&s.step)?;
-                }
-                place.read(&steps[0].step)
+                same_everywhere(place, steps.iter().map(|s| place.read(&s.step)))
             }
         }
     }
@@ -156,7 +170,8 @@ impl Subject {
             Subject::Periodic(p) => {
                 let mut cycle = p.steps().to_vec();
                 cycle.iter_mut().try_for_each(set)?;
-                let steps = if trial { CYCLE_STEPS } else { p.sampling().steps };
+                // The output is measured as the trials were: over a whole cycle at least.
+                let steps = if trial { CYCLE_STEPS } else { p.sampling().steps.max(CYCLE_STEPS) };
                 let sampling = Sampling { steps, ..p.sampling() };
                 let enforce = if trial { Enforce::default() } else { p.enforce() };
                 p.with_steps(cycle, sampling, enforce).map(Subject::Periodic).map_err(|e| e.to_string())
@@ -179,16 +194,21 @@ impl Subject {
     }
 
     /// The distance the gait's samples walk \[m\]: the sampled steps' lengths of a periodic
-    /// gait, from the rest point to the rest point for a walk.
+    /// gait; for a walk, the path of the midpoint between the soles from phase to phase.
     fn distance(&self) -> f64 {
         match self {
             Subject::Periodic(p) => {
                 let steps = p.steps();
                 (0..p.sampling().steps).map(|i| steps[i % steps.len()].length).sum()
             }
+            // Along the path of the midpoint between the soles, phase by phase (a turn walks
+            // further than the chord from rest to rest).
             Subject::Walk(w) => {
-                let (a, b) = (w.rest_point(false), w.rest_point(true));
-                (b[0] - a[0]).hypot(b[1] - a[1])
+                let mid =
+                    |s: &[crate::result::GroundPose; 2]| [0.5 * (s[0].x + s[1].x), 0.5 * (s[0].y + s[1].y)];
+                let points: Vec<[f64; 2]> =
+                    w.phases().iter().map(|p| mid(&p.soles)).chain([w.rest_point(true)]).collect();
+                points.windows(2).map(|p| (p[1][0] - p[0][0]).hypot(p[1][1] - p[0][1])).sum()
             }
         }
     }

@@ -61,6 +61,19 @@ pub enum PlaceError {
         /// Why.
         reason: &'static str,
     },
+    /// The steps (or footsteps) hold different values: one variable sets them all alike,
+    /// so it has no single start value.
+    #[error(
+        "{place} is {first} in the first step and {other} in another: one variable sets every step alike"
+    )]
+    Differs {
+        /// The place.
+        place: String,
+        /// The first step's value.
+        first: f64,
+        /// Another step's.
+        other: f64,
+    },
     /// The step's ZMP has the other form (a fixed point for `zmp.x0`, a path for `zmp.x`).
     #[error("{place} needs a {needs} desired ZMP; the step has a {has} one")]
     ZmpForm {
@@ -131,11 +144,15 @@ impl Place {
                 DesiredZmp::Path { .. } => return Err(self.zmp_form("fixed", "path")),
             },
             Place::ZmpPathX(i) => match step.zmp {
-                DesiredZmp::Path { x, .. } => x[*i],
+                DesiredZmp::Path { x, .. } => {
+                    *x.get(*i).ok_or_else(|| PlaceError::Unknown(self.to_string()))?
+                }
                 DesiredZmp::Fixed { .. } => return Err(self.zmp_form("path", "fixed")),
             },
             Place::ZmpPathY(i) => match step.zmp {
-                DesiredZmp::Path { y, .. } => y[*i],
+                DesiredZmp::Path { y, .. } => {
+                    *y.get(*i).ok_or_else(|| PlaceError::Unknown(self.to_string()))?
+                }
                 DesiredZmp::Fixed { .. } => return Err(self.zmp_form("path", "fixed")),
             },
             Place::Joint(name) => {
@@ -161,11 +178,15 @@ impl Place {
                 DesiredZmp::Path { .. } => return Err(self.zmp_form("fixed", "path")),
             },
             Place::ZmpPathX(i) => match &mut step.zmp {
-                DesiredZmp::Path { x, .. } => x[*i] = value,
+                DesiredZmp::Path { x, .. } => {
+                    *x.get_mut(*i).ok_or_else(|| PlaceError::Unknown(self.to_string()))? = value;
+                }
                 DesiredZmp::Fixed { .. } => return Err(self.zmp_form("path", "fixed")),
             },
             Place::ZmpPathY(i) => match &mut step.zmp {
-                DesiredZmp::Path { y, .. } => y[*i] = value,
+                DesiredZmp::Path { y, .. } => {
+                    *y.get_mut(*i).ok_or_else(|| PlaceError::Unknown(self.to_string()))? = value;
+                }
                 DesiredZmp::Fixed { .. } => return Err(self.zmp_form("path", "fixed")),
             },
             Place::Joint(name) => match step.upper_body.iter_mut().find(|(n, _)| n == name) {

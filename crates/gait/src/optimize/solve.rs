@@ -172,6 +172,8 @@ struct Search<'a> {
     /// What COBYLA sees of a trial that did not solve: worse than the start.
     failure_objective: f64,
     last: Option<(Vec<f64>, f64, Vec<f64>)>,
+    /// The most negative margin COBYLA has seen (0 before any).
+    worst_seen: f64,
     seed: Option<Vec<f64>>,
     history: Vec<EvaluationRecord>,
     best: Option<Best>,
@@ -202,6 +204,7 @@ impl<'a> Search<'a> {
             weight: robot.left.task.model().total_mass() * robot.gravity(),
             failure_objective: f64::INFINITY,
             last: None,
+            worst_seen: 0.0,
             seed: None,
             history: Vec::new(),
             best: None,
@@ -220,7 +223,7 @@ impl<'a> Search<'a> {
         let (_, trial) =
             subject.run(None, self.optimization.limits()).map_err(|e| OptimizeError::Start(Box::new(e)))?;
         let f = self.record(start, Ok(trial));
-        self.failure_objective = f + f.abs() + 1.0;
+        self.failure_objective = finite_objective(f + f.abs() + 1.0);
         Ok(())
     }
 
@@ -263,7 +266,9 @@ impl<'a> Search<'a> {
                     error: None,
                 };
                 let rank = (record.feasible(), if record.feasible() { f } else { -worst_margin });
-                let seen: Vec<f64> = margins.iter().map(|m| m.margin).collect();
+                let seen: Vec<f64> = margins.iter().map(|m| finite_margin(m.margin)).collect();
+                self.worst_seen = seen.iter().copied().fold(self.worst_seen, f64::min);
+                let f = finite_objective(f);
                 if self.best.as_ref().is_none_or(|b| better(rank, b.rank)) {
                     let unknowns = trial.unknowns.clone();
                     self.best = Some(Best { values: x.to_vec(), unknowns, rank, seen: (f, seen.clone()) });
@@ -279,7 +284,10 @@ impl<'a> Search<'a> {
                     worst_constraint: String::new(),
                     error: Some(error),
                 };
-                (record, self.failure_objective, vec![-1.0; self.constraint_names.len()])
+                // COBYLA weighs the worst violation: a trial that did not solve must look worse
+                // than every infeasible one seen, or its merit would draw the search there.
+                let margin = (2.0 * self.worst_seen).min(-1.0);
+                (record, self.failure_objective, vec![margin; self.constraint_names.len()])
             }
         };
         (self.on_evaluation)(&record);
@@ -369,6 +377,23 @@ fn improves(after: Option<(bool, f64)>, before: Option<(bool, f64)>) -> bool {
         (Some(_), None) => true,
         _ => false,
     }
+}
+
+/// The largest magnitude COBYLA is given: its linear models have no room for infinities (an
+/// energy per metre of a gait that walks 0 m, a friction ratio where a foot unloads), and a
+/// NaN would send its next trial to NaN.
+const LARGEST_SEEN: f64 = 1e6;
+/// A constraint margin as COBYLA sees it: at most this far below 0.
+const LOWEST_MARGIN: f64 = -1e3;
+
+/// The minimized objective, finite for COBYLA.
+fn finite_objective(f: f64) -> f64 {
+    if f.is_nan() { LARGEST_SEEN } else { f.clamp(-LARGEST_SEEN, LARGEST_SEEN) }
+}
+
+/// A margin, finite for COBYLA.
+fn finite_margin(m: f64) -> f64 {
+    if m.is_nan() { LOWEST_MARGIN } else { m.clamp(LOWEST_MARGIN, LARGEST_SEEN) }
 }
 
 /// Whether COBYLA asks again for the point `a` (it scales the variables and back, which can

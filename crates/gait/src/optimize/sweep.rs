@@ -233,6 +233,11 @@ fn worst_ratio(m: &Measures, limits: &JointLimitTable) -> (f64, String) {
     let position = m.position_margin.iter().enumerate().filter_map(|(j, d)| {
         let (lo, hi) = limits.position[j]?;
         let half = 0.5 * (hi - lo);
+        // A range open on one side (an override of one bound on a continuous joint) has no
+        // middle: its distance to the limit is in the constraints, not in the ratio.
+        if !(half.is_finite() && half > 0.0) {
+            return None;
+        }
         d.map(|d| (1.0 - d / half, format!("position {}", limits.names[j])))
     });
     effort.chain(position).max_by(|a, b| a.0.total_cmp(&b.0)).unwrap_or((0.0, String::new()))
