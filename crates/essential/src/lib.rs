@@ -98,6 +98,7 @@ pub mod model;
 pub mod ode;
 pub mod step;
 pub mod trajectory;
+mod warm_start;
 pub mod zmp_path;
 
 pub use com_state::CoMState;

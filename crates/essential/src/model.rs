@@ -9,6 +9,7 @@
 use crate::desired::{DesiredMotion, DesiredSample};
 use crate::error::EssentialError;
 use crate::ground_wrench::{AffineWrench, JointMotion, by_parts_momentum_at_drift, by_parts_newton_euler};
+use crate::warm_start::WarmStart;
 use crate::zmp_path::ZmpPath;
 use egait_kinematics::{
     IkOptions, TaskData, TaskModel, inverse_kinematics, joint_accelerations, joint_velocities,
@@ -52,7 +53,8 @@ pub struct EssentialData {
     pub rbd: Data,
     /// `xi_d`, `J_d` and their rates at the last state.
     pub desired: DesiredSample,
-    /// Joint positions at the last state (also the IK warm start).
+    /// Joint positions at the last state (the next IK solve starts from them, moved along
+    /// the motion to second order: `warm_start`).
     pub q: Vec<f64>,
     /// Joint velocities (eq. 48).
     pub qd: Vec<f64>,
@@ -74,6 +76,7 @@ pub struct EssentialData {
     pub ik_residual: f64,
     scratch: Vec<f64>,
     needed: Vec<bool>,
+    warm_start: WarmStart,
 }
 
 impl EssentialModel {
@@ -145,6 +148,7 @@ impl EssentialModel {
             ik_residual: 0.0,
             scratch: vec![0.0; n],
             needed: vec![true; nt],
+            warm_start: WarmStart::new(n),
         }
     }
 
@@ -221,6 +225,15 @@ impl EssentialModel {
         self.desired.evaluate(theta, theta_dot, &mut data.desired);
         // The condition number of J_xi is not reported here: not worth its dozen solves.
         let ik = IkOptions { estimate_condition: false, ..self.ik };
+        // data.qd is still the previous evaluation's, at the previous solution data.q.
+        data.warm_start.predict(
+            &self.task,
+            &mut data.task,
+            &data.desired.xi,
+            &mut data.q,
+            &data.qd,
+            ik.max_step,
+        );
         let report = inverse_kinematics(&self.task, &mut data.task, &data.desired.xi, &mut data.q, &ik)
             .map_err(|source| EssentialError::InverseKinematics {
                 theta: theta.to_vec(),
@@ -247,6 +260,7 @@ impl EssentialModel {
             &mut data.j_theta_dot_theta_dot,
         )
         .map_err(kin_err)?;
+        data.warm_start.motion_complete();
         Ok(())
     }
 }

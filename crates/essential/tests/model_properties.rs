@@ -126,7 +126,8 @@ fn com_based_step_ends_at_x_end_with_the_zmp_in_place() {
     assert!((step.end_state()[0] - x1).abs() < 1e-10, "the event is located: {:?}", step.end_state());
     let external = External::none();
     for k in 0..=20 {
-        let t = step.t_end() * k as f64 / 20.0;
+        // k / 20 first: at k = 20 the product is t_end exactly, not one ulp past the span.
+        let t = step.t_end() * (k as f64 / 20.0);
         let s = step.solution.state_at(t).unwrap();
         egait_essential::essential_rhs(&model, &mut data, &external, t, &s).unwrap();
         let e = zmp_error(&model, &data);

@@ -187,6 +187,13 @@ impl TaskData {
     pub fn xi(&self) -> &[f64] {
         &self.xi
     }
+    /// The drift `Jdot_xi qd` (eq. 41) of the last [`crate::task_drift`] or
+    /// [`crate::joint_accelerations`]: `d^2 xi(q) [qd, qd]`, the curvature of xi along the
+    /// joint motion (a warm start of the next solve corrects for it).
+    #[must_use]
+    pub fn drift(&self) -> &[f64] {
+        &self.drift
+    }
     /// The configuration at which `J_xi` was last evaluated and factored (by
     /// [`crate::task_jacobian`] or a successful [`crate::inverse_kinematics`]), if any.
     #[must_use]
