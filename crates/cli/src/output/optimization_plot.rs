@@ -6,8 +6,9 @@
 
 use super::OutputError;
 use super::plots::{
-    AXIS, Area, CAPTION, GREY, INK, Key, MARGIN, PlotResult, TAB_BLUE, TAB_GREEN, TAB_ORANGE, TAB_RED, TICKS,
-    TITLE, WIDTH, X_LABELS, Y_LABELS, draw_legend, font, padded, ticks_for, with_legend, write_svg,
+    Area, CAPTION, GREY, GRID, INK, Key, MARGIN, PlotResult, TAB_BLUE, TAB_GREEN, TAB_ORANGE, TAB_RED, TITLE,
+    WIDTH, X_LABELS, Y_LABELS, draw_feasibility_markers, draw_legend, draw_mesh, font, padded, ticks_for,
+    with_legend, write_svg,
 };
 use egait_gait::optimize::{EvaluationRecord, OptimizationReport};
 use plotters::prelude::*;
@@ -97,19 +98,9 @@ fn trial_panel(
         .x_label_area_size(X_LABELS)
         .y_label_area_size(Y_LABELS)
         .build_cartesian_2d(x.clone(), y.clone())?;
-    chart
-        .configure_mesh()
-        .x_desc("trial")
-        .y_desc(y_desc)
-        .label_style(font(TICKS))
-        .axis_desc_style(font(AXIS))
-        .light_line_style(RGBColor(246, 246, 246))
-        .bold_line_style(RGBColor(215, 215, 215))
-        .x_labels(history.len().clamp(2, 12))
-        .y_labels(8)
-        .x_label_formatter(&|v: &f64| format!("{}", v.round()))
-        .y_label_formatter(&ticks_for(&y))
-        .draw()?;
+    let trial_ticks = |v: &f64| format!("{}", v.round());
+    let labels = (history.len().clamp(2, 12), 8);
+    draw_mesh(&mut chart, ("trial", y_desc), labels, (&trial_ticks, &ticks_for(&y)), GRID)?;
     if zero_line && y.start < 0.0 && y.end > 0.0 {
         chart.draw_series(LineSeries::new([(x.start, 0.0), (x.end, 0.0)], GREY.stroke_width(2)))?;
     }
@@ -119,21 +110,9 @@ fn trial_panel(
         .filter_map(|(i, e)| value(e).map(|v| ((i + 1) as f64, v, e.feasible())))
         .collect();
     chart.draw_series(LineSeries::new(points.iter().map(|p| (p.0, p.1)), INK.mix(0.25).stroke_width(1)))?;
-    chart.draw_series(points.iter().map(|&(i, v, feasible)| {
-        if feasible {
-            Circle::new((i, v), 4, TAB_BLUE.filled())
-        } else {
-            Circle::new((i, v), 4, TAB_ORANGE.stroke_width(2))
-        }
-    }))?;
-    let foot = y.start + 0.04 * (y.end - y.start);
-    chart.draw_series(
-        history
-            .iter()
-            .enumerate()
-            .filter(|(_, e)| e.objective.is_none())
-            .map(|(i, _)| Cross::new(((i + 1) as f64, foot), 6, TAB_RED.stroke_width(2))),
-    )?;
+    let failed =
+        history.iter().enumerate().filter(|(_, e)| e.objective.is_none()).map(|(i, _)| (i + 1) as f64);
+    draw_feasibility_markers(&mut chart, &points, 4, failed, &y)?;
     if let Some(b) = best
         && let Some(v) = value(&history[b])
     {

@@ -39,7 +39,7 @@ use std::path::Path;
 
 pub(super) type PlotResult = Result<(), Box<dyn std::error::Error>>;
 pub(super) type Area<'a> = DrawingArea<SVGBackend<'a>, Shift>;
-type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+pub(super) type Chart<'a, 'b> = ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
 pub(super) const FONT: &str = "sans-serif";
 pub(super) const WIDTH: u32 = 1200;
@@ -159,6 +159,61 @@ pub(super) const CAPTION: u32 = 20;
 pub(super) const AXIS: u32 = 18;
 pub(super) const TICKS: u32 = 16;
 pub(super) const LEGEND: u32 = 17;
+
+/// A tick label's text.
+pub(super) type Ticks<'a> = &'a dyn Fn(&f64) -> String;
+
+/// The bold grid lines of time and trial plots.
+pub(super) const GRID: RGBColor = RGBColor(215, 215, 215);
+/// The bold grid lines of top views (a shade lighter under the footprints).
+const TOP_VIEW_GRID: RGBColor = RGBColor(218, 218, 218);
+
+/// A chart's grid and axes in the house style (light grid lines, `bold` ones, the tick and
+/// axis fonts): the axes' descriptions, how many labels on each, and their texts.
+pub(super) fn draw_mesh(
+    chart: &mut Chart,
+    (x_desc, y_desc): (&str, &str),
+    (x_labels, y_labels): (usize, usize),
+    (x_ticks, y_ticks): (Ticks, Ticks),
+    bold: RGBColor,
+) -> PlotResult {
+    chart
+        .configure_mesh()
+        .x_desc(x_desc)
+        .y_desc(y_desc)
+        .label_style(font(TICKS))
+        .axis_desc_style(font(AXIS))
+        .light_line_style(RGBColor(246, 246, 246))
+        .bold_line_style(bold)
+        .x_labels(x_labels)
+        .y_labels(y_labels)
+        .x_label_formatter(x_ticks)
+        .y_label_formatter(y_ticks)
+        .draw()?;
+    Ok(())
+}
+
+/// Trials or sweep points as markers: `(x, y, feasible)` filled when feasible, hollow when
+/// not, of `radius`; a cross at the foot of the `y` range at each x of `failed` (no value to
+/// place it at).
+pub(super) fn draw_feasibility_markers(
+    chart: &mut Chart,
+    points: &[(f64, f64, bool)],
+    radius: i32,
+    failed: impl Iterator<Item = f64>,
+    y: &Range<f64>,
+) -> PlotResult {
+    chart.draw_series(points.iter().map(|&(x, v, feasible)| {
+        if feasible {
+            Circle::new((x, v), radius, TAB_BLUE.filled())
+        } else {
+            Circle::new((x, v), radius, TAB_ORANGE.stroke_width(2))
+        }
+    }))?;
+    let foot = y.start + 0.04 * (y.end - y.start);
+    chart.draw_series(failed.map(|x| Cross::new((x, foot), 6, TAB_RED.stroke_width(2))))?;
+    Ok(())
+}
 
 pub(super) fn font(size: u32) -> TextStyle<'static> {
     (FONT, size).into_font().color(&INK)
@@ -405,19 +460,7 @@ fn time_panel(
         .x_label_area_size(X_LABELS)
         .y_label_area_size(Y_LABELS)
         .build_cartesian_2d(t.clone(), y.clone())?;
-    chart
-        .configure_mesh()
-        .x_desc("t [s]")
-        .y_desc(y_desc)
-        .label_style(font(TICKS))
-        .axis_desc_style(font(AXIS))
-        .light_line_style(RGBColor(246, 246, 246))
-        .bold_line_style(RGBColor(215, 215, 215))
-        .x_labels(12)
-        .y_labels(8)
-        .x_label_formatter(&ticks_for(&t))
-        .y_label_formatter(&ticks_for(&y))
-        .draw()?;
+    draw_mesh(&mut chart, ("t [s]", y_desc), (12, 8), (&ticks_for(&t), &ticks_for(&y)), GRID)?;
     for (t0, t1) in shaded_double_supports(result) {
         chart.draw_series(std::iter::once(Rectangle::new(
             [(t0, y.start), (t1, y.end)],
@@ -765,19 +808,13 @@ fn top_panel(
         .x_label_area_size(X_LABELS)
         .y_label_area_size(Y_LABELS)
         .build_cartesian_2d(x.clone(), y.clone())?;
-    chart
-        .configure_mesh()
-        .x_desc("x [m] (world)")
-        .y_desc("y [m]")
-        .label_style(font(TICKS))
-        .axis_desc_style(font(AXIS))
-        .light_line_style(RGBColor(246, 246, 246))
-        .bold_line_style(RGBColor(218, 218, 218))
-        .x_labels(14)
-        .y_labels(10)
-        .x_label_formatter(&ticks_for(&x))
-        .y_label_formatter(&ticks_for(&y))
-        .draw()?;
+    draw_mesh(
+        &mut chart,
+        ("x [m] (world)", "y [m]"),
+        (14, 10),
+        (&ticks_for(&x), &ticks_for(&y)),
+        TOP_VIEW_GRID,
+    )?;
     let inside = |p: &[f64; 2]| x.contains(&p[0]) && y.contains(&p[1]);
     // `steps` ends before `steps.end`: the footprint of step `steps.end` is the one after the
     // last drawn step (where that step lands), and no further one.
@@ -1018,19 +1055,13 @@ fn walk_top_panel(
         .x_label_area_size(X_LABELS)
         .y_label_area_size(Y_LABELS)
         .build_cartesian_2d(x.clone(), y.clone())?;
-    chart
-        .configure_mesh()
-        .x_desc("x [m] (world)")
-        .y_desc("y [m]")
-        .label_style(font(TICKS))
-        .axis_desc_style(font(AXIS))
-        .light_line_style(RGBColor(246, 246, 246))
-        .bold_line_style(RGBColor(218, 218, 218))
-        .x_labels(14)
-        .y_labels(10)
-        .x_label_formatter(&ticks_for(&x))
-        .y_label_formatter(&ticks_for(&y))
-        .draw()?;
+    draw_mesh(
+        &mut chart,
+        ("x [m] (world)", "y [m]"),
+        (14, 10),
+        (&ticks_for(&x), &ticks_for(&y)),
+        TOP_VIEW_GRID,
+    )?;
     let finite = |f: &WalkFootprint| {
         f.polygon.len() >= 3
             && f.polygon.iter().flatten().chain([&f.sole.x, &f.sole.y]).all(|v| v.is_finite())

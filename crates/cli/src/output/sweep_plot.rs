@@ -10,8 +10,9 @@
 
 use super::OutputError;
 use super::plots::{
-    AXIS, Area, CAPTION, INK, Key, LEGEND, MARGIN, PlotResult, TAB_BLUE, TAB_ORANGE, TAB_RED, TICKS, TITLE,
-    WIDTH, X_LABELS, Y_LABELS, draw_legend, font, padded, ticks_for, with_legend, write_svg,
+    AXIS, Area, CAPTION, GRID, INK, Key, LEGEND, MARGIN, PlotResult, TAB_BLUE, TAB_ORANGE, TAB_RED, TICKS,
+    TITLE, WIDTH, X_LABELS, Y_LABELS, draw_feasibility_markers, draw_legend, draw_mesh, font, padded,
+    ticks_for, with_legend, write_svg,
 };
 use egait_gait::optimize::{SweepAxis, SweepReport};
 use plotters::prelude::*;
@@ -208,19 +209,8 @@ fn curve(area: &Area, legend: &Area, report: &SweepReport) -> PlotResult {
         .x_label_area_size(X_LABELS)
         .y_label_area_size(Y_LABELS)
         .build_cartesian_2d(x.clone(), y.clone())?;
-    chart
-        .configure_mesh()
-        .x_desc(axis_desc(axis))
-        .y_desc("worst ratio")
-        .label_style(font(TICKS))
-        .axis_desc_style(font(AXIS))
-        .light_line_style(RGBColor(246, 246, 246))
-        .bold_line_style(RGBColor(215, 215, 215))
-        .x_labels(12)
-        .y_labels(8)
-        .x_label_formatter(&ticks_for(&x))
-        .y_label_formatter(&ticks_for(&y))
-        .draw()?;
+    let desc = axis_desc(axis);
+    draw_mesh(&mut chart, (&desc, "worst ratio"), (12, 8), (&ticks_for(&x), &ticks_for(&y)), GRID)?;
     chart.draw_series(DashedLineSeries::new(
         [(x.start, 1.0), (x.end, 1.0)],
         8,
@@ -233,21 +223,8 @@ fn curve(area: &Area, legend: &Area, report: &SweepReport) -> PlotResult {
         .filter_map(|p| p.worst_ratio.filter(|r| r.is_finite()).map(|r| (p.values[0], r, p.feasible)))
         .collect();
     chart.draw_series(LineSeries::new(solved.iter().map(|p| (p.0, p.1)), TAB_BLUE.stroke_width(2)))?;
-    chart.draw_series(solved.iter().map(|&(v, r, feasible)| {
-        if feasible {
-            Circle::new((v, r), 5, TAB_BLUE.filled())
-        } else {
-            Circle::new((v, r), 5, TAB_ORANGE.stroke_width(2))
-        }
-    }))?;
-    let foot = y.start + 0.04 * (y.end - y.start);
-    chart.draw_series(
-        report
-            .points
-            .iter()
-            .filter(|p| p.error.is_some())
-            .map(|p| Cross::new((p.values[0], foot), 6, TAB_RED.stroke_width(2))),
-    )?;
+    let failed = report.points.iter().filter(|p| p.error.is_some()).map(|p| p.values[0]);
+    draw_feasibility_markers(&mut chart, &solved, 5, failed, &y)?;
     draw_legend(
         legend,
         None,
