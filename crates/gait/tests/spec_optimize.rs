@@ -3,6 +3,9 @@
 //! defaults are the library's, and every refusal names its field, where it is written and
 //! what is accepted. Nothing here runs an optimization or a sweep (building them is instant).
 
+mod common;
+
+use common::{position, refused_in};
 use egait_gait::optimize::{
     Constraints, JointLimitOverride, Objective, Optimization, OptimizerOptions, Place, Sweep,
 };
@@ -45,30 +48,9 @@ fn sweep_of(text: &str) -> Sweep {
     spec.sweep_of(&problem).unwrap_or_else(|e| panic!("{e}")).expect("a sweep block")
 }
 
-/// 1-based (line, column) of the first `needle` in `text`.
-fn position(text: &str, needle: &str) -> (usize, usize) {
-    let at = text.find(needle).unwrap_or_else(|| panic!("{needle:?} not in\n{text}"));
-    let before = &text[..at];
-    (before.matches('\n').count() + 1, before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1)
-}
-
 /// The error of `text`, which must name `field` at the first `needle` and contain `parts`.
 fn refused(text: &str, field: &str, needle: &str, parts: &[&str]) -> String {
-    let e = match load_spec_str(text, FILE) {
-        Ok(_) => panic!("expected `{field}` refused in\n{text}"),
-        Err(e) => e,
-    };
-    let message = e.to_string();
-    assert_eq!(e.exit_code(), 2);
-    assert_eq!(e.field(), Some(field), "{message}");
-    let (line, column) = position(text, needle);
-    assert_eq!(e.position(), Some((line, column)), "{message}");
-    assert!(message.starts_with(&format!("{FILE}:{line}:{column}: `{field}`")), "{message}");
-    assert!(message.contains("; accepted: "), "{message}");
-    for p in parts {
-        assert!(message.contains(p), "{p:?} missing from:\n{message}");
-    }
-    message
+    refused_in(FILE, text, field, needle, parts)
 }
 
 /// (place, min, max) as written in a variable.

@@ -3,19 +3,15 @@
 //! the file, line and column of the field that causes it, the field, its value and the
 //! threshold or what is accepted.
 
+mod common;
+
+use common::position;
 use egait_gait::spec::*;
 use egait_test_support::files::{scratch_dir, specs_dir};
 use std::path::{Path, PathBuf};
 
 fn shipped(name: &str) -> String {
     std::fs::read_to_string(specs_dir().join(name)).expect("shipped spec")
-}
-
-/// 1-based (line, column) of the first `needle` in `text`.
-fn position(text: &str, needle: &str) -> (usize, usize) {
-    let at = text.find(needle).unwrap_or_else(|| panic!("{needle:?} not in the text"));
-    let before = &text[..at];
-    (before.matches('\n').count() + 1, before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1)
 }
 
 /// `text` with the first `from` replaced by `to`; fails if `from` is not there.

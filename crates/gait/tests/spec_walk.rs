@@ -2,6 +2,9 @@
 //! kind of footstep plan reaches the [`WalkProblem`] where it was asked; overrides reach their
 //! footstep; and every refusal names its field, where it is written and what is accepted.
 
+mod common;
+
+use common::refused_in;
 use egait_gait::footsteps::{FootstepPlan, StepLimits};
 use egait_gait::problem::WalkProblem;
 use egait_gait::result::PhaseSupport;
@@ -30,30 +33,9 @@ fn walk_of(text: &str) -> WalkProblem {
     }
 }
 
-/// 1-based (line, column) of the first `needle` in `text`.
-fn position(text: &str, needle: &str) -> (usize, usize) {
-    let at = text.find(needle).unwrap_or_else(|| panic!("{needle:?} not in\n{text}"));
-    let before = &text[..at];
-    (before.matches('\n').count() + 1, before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1)
-}
-
 /// The error of `text`, which must name `field` at the first `needle` and contain `parts`.
 fn refused(text: &str, field: &str, needle: &str, parts: &[&str]) -> String {
-    let e = match load_spec_str(text, FILE) {
-        Ok(_) => panic!("expected `{field}` refused in\n{text}"),
-        Err(e) => e,
-    };
-    let message = e.to_string();
-    assert_eq!(e.exit_code(), 2);
-    assert_eq!(e.field(), Some(field), "{message}");
-    let (line, column) = position(text, needle);
-    assert_eq!(e.position(), Some((line, column)), "{message}");
-    assert!(message.starts_with(&format!("{FILE}:{line}:{column}: `{field}`")), "{message}");
-    assert!(message.contains("; accepted: "), "{message}");
-    for p in parts {
-        assert!(message.contains(p), "{p:?} missing from:\n{message}");
-    }
-    message
+    refused_in(FILE, text, field, needle, parts)
 }
 
 fn limits(max_length: f64, width: f64, max_turn: f64, first_foot: Stance) -> StepLimits {

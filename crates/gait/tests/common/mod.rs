@@ -84,6 +84,37 @@ pub fn problem(text: &str) -> GaitProblem {
     problem_of(&spec(text))
 }
 
+// ---------------------------------------------------------------------------------------
+// Positioned refusals
+// ---------------------------------------------------------------------------------------
+
+/// 1-based (line, column) of the first `needle` in `text`.
+pub fn position(text: &str, needle: &str) -> (usize, usize) {
+    let at = text.find(needle).unwrap_or_else(|| panic!("{needle:?} not in\n{text}"));
+    let before = &text[..at];
+    (before.matches('\n').count() + 1, before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1)
+}
+
+/// The error of `text` loaded as `file`, which must be bad input (exit 2) naming `field` at
+/// the first `needle`, say what is accepted and contain every one of `parts`; its message.
+pub fn refused_in(file: &str, text: &str, field: &str, needle: &str, parts: &[&str]) -> String {
+    let e = match egait_gait::spec::load_spec_str(text, file) {
+        Ok(_) => panic!("expected `{field}` refused in\n{text}"),
+        Err(e) => e,
+    };
+    let message = e.to_string();
+    assert_eq!(e.exit_code(), 2);
+    assert_eq!(e.field(), Some(field), "{message}");
+    let (line, column) = position(text, needle);
+    assert_eq!(e.position(), Some((line, column)), "{message}");
+    assert!(message.starts_with(&format!("{file}:{line}:{column}: `{field}`")), "{message}");
+    assert!(message.contains("; accepted: "), "{message}");
+    for p in parts {
+        assert!(message.contains(p), "{p:?} missing from:\n{message}");
+    }
+    message
+}
+
 // The property runner, [`Worst`] and the error measures are the workspace's
 // (`egait-test-support`).
 // Not every test file uses every helper.
