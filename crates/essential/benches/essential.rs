@@ -6,7 +6,6 @@ mod common;
 
 use common::*;
 use criterion::{Criterion, criterion_group, criterion_main};
-use egait_essential::ode::Options;
 use egait_essential::{External, StepEnd, ZmpPath, essential_rhs, integrate_step};
 use std::hint::black_box;
 
@@ -14,21 +13,10 @@ fn bench_rhs(c: &mut Criterion) {
     let model = case1_model(ZmpPath::fixed(0.0, 0.0));
     let mut data = model.data(&romeo_walking_guess(model.task()));
     let external = External::time();
-    let options = Options::with_tolerances(1e-10, 1e-11);
-    let step = integrate_step(
-        &model,
-        &mut data,
-        &external,
-        0.0,
-        exchange(PAPER_CASE1_END),
-        StepEnd::Time(T),
-        &options,
-    )
-    .expect("the Case I step integrates");
+    let options = step_options();
     // States 1 ms apart along the step, swept back and forth so each IK starts from the
     // previous sample, as inside the integrator.
-    let forward: Vec<(f64, [f64; 4])> =
-        (0..=500).map(|k| k as f64 * 1e-3).map(|t| (t, step.solution.state_at(t).unwrap())).collect();
+    let forward = case1_step_states(&model, &mut data, 500);
     let samples: Vec<_> = forward.iter().chain(forward.iter().rev()).copied().collect();
     let mut k = 0;
     c.bench_function("essential_rhs/romeo", |b| {

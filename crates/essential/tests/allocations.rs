@@ -4,8 +4,7 @@
 mod common;
 
 use common::*;
-use egait_essential::ode::Options;
-use egait_essential::{External, StepEnd, ZmpPath, essential_rhs, integrate_step};
+use egait_essential::{External, ZmpPath, essential_rhs};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -36,21 +35,7 @@ fn essential_rhs_allocates_nothing_after_set_up() {
         let model = case1_model(zmp);
         let mut data = model.data(&romeo_walking_guess(model.task()));
         let external = External::time();
-        let options = Options::with_tolerances(1e-10, 1e-11);
-        let step = integrate_step(
-            &model,
-            &mut data,
-            &external,
-            0.0,
-            exchange(PAPER_CASE1_END),
-            StepEnd::Time(T),
-            &options,
-        )
-        .expect("the step integrates");
-        let states: Vec<(f64, [f64; 4])> = (0..=100)
-            .map(|k| k as f64 * T / 100.0)
-            .map(|t| (t, step.solution.state_at(t).unwrap()))
-            .collect();
+        let states = case1_step_states(&model, &mut data, 100);
         let before = ALLOCATIONS.load(Ordering::SeqCst);
         for (t, s) in &states {
             essential_rhs(&model, &mut data, &external, *t, s).unwrap();

@@ -6,27 +6,14 @@
 mod common;
 
 use common::*;
-use egait_essential::ode::Options;
-use egait_essential::{External, StepEnd, ZmpPath, essential_rhs, integrate_step};
+use egait_essential::{External, ZmpPath, essential_rhs};
 
 #[test]
 fn one_newton_iteration_per_state_along_the_step() {
     let model = case1_model(ZmpPath::fixed(0.0, 0.0));
     let mut data = model.data(&romeo_walking_guess(model.task()));
     let external = External::time();
-    let options = Options::with_tolerances(1e-10, 1e-11);
-    let step = integrate_step(
-        &model,
-        &mut data,
-        &external,
-        0.0,
-        exchange(PAPER_CASE1_END),
-        StepEnd::Time(T),
-        &options,
-    )
-    .expect("the Case I step integrates");
-    let forward: Vec<(f64, [f64; 4])> =
-        (0..=500).map(|k| k as f64 * 1e-3).map(|t| (t, step.solution.state_at(t).unwrap())).collect();
+    let forward = case1_step_states(&model, &mut data, 500);
     // The integration left the solution at t = T: the jump back to t = 0 takes a few.
     essential_rhs(&model, &mut data, &external, 0.0, &forward[0].1).unwrap();
     let mut most = 0;

@@ -2,8 +2,12 @@
 //! (section 6.1) and a Case III-like moving ZMP path (section 6.3.2).
 #![allow(dead_code)]
 
+use egait_essential::ode::Options;
 use egait_essential::trajectory::{Constant, CycloidAdvance, CycloidLift, Polynomial, Profile};
-use egait_essential::{Abscissa, ControlledVariable, DesiredMotion, EssentialModel, ZmpPath};
+use egait_essential::{
+    Abscissa, ControlledVariable, DesiredMotion, EssentialData, EssentialModel, External, StepEnd, ZmpPath,
+    integrate_step,
+};
 use egait_kinematics::*;
 
 /// The paper's Case I parameters (Table 1).
@@ -126,4 +130,33 @@ pub fn data_near(model: &EssentialModel, theta: &[f64]) -> egait_essential::Esse
             .expect("reachable along the way");
     }
     data
+}
+
+/// The integrator tolerances of the step the right-hand-side checks and benchmarks sample.
+pub fn step_options() -> Options {
+    Options::with_tolerances(1e-10, 1e-11)
+}
+
+/// `count + 1` states (with their times) evenly spaced over Case I's step on `model`,
+/// integrated with [`step_options`] from the paper's periodic state and the time phase; the
+/// integration leaves `data` (its IK warm start) at the step's end.
+pub fn case1_step_states(
+    model: &EssentialModel,
+    data: &mut EssentialData,
+    count: usize,
+) -> Vec<(f64, [f64; 4])> {
+    let step = integrate_step(
+        model,
+        data,
+        &External::time(),
+        0.0,
+        exchange(PAPER_CASE1_END),
+        StepEnd::Time(T),
+        &step_options(),
+    )
+    .expect("the Case I step integrates");
+    (0..=count)
+        .map(|k| k as f64 * T / count as f64)
+        .map(|t| (t, step.solution.state_at(t).expect("within the step")))
+        .collect()
 }
