@@ -5,8 +5,7 @@
 //! file lives in the output folder, not beside the URDF).
 
 use egait_gait::optimize::{OptimizationReport, Place};
-use egait_gait::problem::JointTarget;
-use egait_gait::spec::{GaitSpec, OverrideSpec, RobotSource, StepSpec, ZmpSpec, parse_spec};
+use egait_gait::spec::{GaitSpec, RobotSource, parse_spec};
 use std::path::Path;
 
 /// The text of `optimized_spec.ron` for `spec` (whose file is in `spec_folder`; `None`: the
@@ -34,7 +33,7 @@ pub fn optimized_spec(
         // optimization set it in every footstep.
         if let Some(walk) = optimized.walk.as_mut() {
             for over in &mut walk.overrides {
-                set_override(over, &v.place, v.value);
+                over.set_place(&v.place, v.value);
             }
         }
         if v.place == Place::DoubleSupport {
@@ -44,7 +43,7 @@ pub fn optimized_spec(
             continue;
         }
         for step in &mut optimized.steps {
-            set(step, &v.place, v.value)?;
+            step.set_place(&v.place, v.value).map_err(|e| e.to_string())?;
         }
     }
     let pretty = ron::ser::PrettyConfig::new().struct_names(true);
@@ -68,92 +67,12 @@ pub fn optimized_spec(
     Ok(text)
 }
 
-/// Sets `place` to `value` in a walk's footstep override where the override sets that
-/// field (a field it leaves out takes the template's, set by [`set`]).
-fn set_override(over: &mut OverrideSpec, place: &Place, value: f64) {
-    let field = match place {
-        Place::Duration => &mut over.duration,
-        Place::DoubleSupport => &mut over.double_support,
-        Place::ComHeight => &mut over.com_height,
-        Place::ComBump => &mut over.com_bump,
-        Place::SwingHeight => &mut over.swing_height,
-        Place::PelvisRoll | Place::PelvisPitch => {
-            if let Some(pelvis) = &mut over.pelvis_end {
-                *(if *place == Place::PelvisRoll { &mut pelvis.0 } else { &mut pelvis.1 }) = value;
-            }
-            return;
-        }
-        Place::ZmpX | Place::ZmpY | Place::ZmpPathX(_) | Place::ZmpPathY(_) => {
-            if let Some(zmp) = &mut over.zmp {
-                // The form was checked on the problem's steps, overrides included.
-                let _ = set_zmp(zmp, place, value);
-            }
-            return;
-        }
-        Place::Joint(name) => {
-            if let Some(list) = &mut over.upper_body {
-                set_joint(list, name, value);
-            }
-            return;
-        }
-        Place::Length | Place::Width => return,
-    };
-    if let Some(v) = field {
-        *v = value;
-    }
-}
-
-/// Sets a ZMP place in a spec's desired ZMP.
-fn set_zmp(zmp: &mut ZmpSpec, place: &Place, value: f64) -> Result<(), String> {
-    let form = |needs: &str| Err(format!("{place} needs a {needs} desired ZMP in every step"));
-    match (zmp, place) {
-        (ZmpSpec::Fixed(x, _), Place::ZmpX) => *x = value,
-        (ZmpSpec::Fixed(_, y), Place::ZmpY) => *y = value,
-        (ZmpSpec::Path { x, .. }, Place::ZmpPathX(0)) => x.0 = value,
-        (ZmpSpec::Path { x, .. }, Place::ZmpPathX(1)) => x.1 = value,
-        (ZmpSpec::Path { y, .. }, Place::ZmpPathY(0)) => y.0 = value,
-        (ZmpSpec::Path { y, .. }, Place::ZmpPathY(1)) => y.1 = value,
-        (ZmpSpec::Path { y, .. }, Place::ZmpPathY(2)) => y.2 = value,
-        (ZmpSpec::Fixed(..), _) => return form("path"),
-        (ZmpSpec::Path { .. }, _) => return form("fixed"),
-    }
-    Ok(())
-}
-
-/// Sets an upper-body joint's end value in a spec's target list.
-fn set_joint(list: &mut Vec<(String, JointTarget)>, name: &str, value: f64) {
-    match list.iter_mut().find(|(n, _)| n == name) {
-        Some((_, JointTarget::Constant(v) | JointTarget::Ramp(_, v))) => *v = value,
-        None => list.push((name.to_owned(), JointTarget::Constant(value))),
-    }
-}
-
-/// Sets `place` to `value` in a spec step, as [`Place::set`] does in the problem's step
-/// (the spec's step is the problem's, field for field).
-fn set(step: &mut StepSpec, place: &Place, value: f64) -> Result<(), String> {
-    match place {
-        Place::Length => step.length = value,
-        Place::Width => step.width = value,
-        Place::Duration => step.duration = value,
-        Place::ComHeight => step.com_height = value,
-        Place::ComBump => step.com_bump = value,
-        Place::SwingHeight => step.swing_height = value,
-        Place::PelvisRoll => step.pelvis_end.0 = value,
-        Place::PelvisPitch => step.pelvis_end.1 = value,
-        Place::ZmpX | Place::ZmpY | Place::ZmpPathX(_) | Place::ZmpPathY(_) => {
-            set_zmp(&mut step.zmp, place, value)?
-        }
-        Place::Joint(name) => set_joint(&mut step.upper_body, name, value),
-        Place::DoubleSupport => return Err(format!("{place} is not a number of a step")),
-    }
-    Ok(())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use egait_gait::optimize::{Objective, VariableValue};
-    use egait_gait::spec::{DEFAULT_SPEC, DEFAULT_SPEC_NAME, load_spec_str};
+    use egait_gait::problem::JointTarget;
+    use egait_gait::spec::{DEFAULT_SPEC, DEFAULT_SPEC_NAME, OverrideSpec, ZmpSpec, load_spec_str};
 
     /// A report that moved `places` to `values`.
     fn report(places: &[Place], values: &[f64]) -> OptimizationReport {
@@ -215,14 +134,14 @@ mod tests {
         for (base, cases) in [(&spec, &fixed[..]), (&path, &paths[..])] {
             for (place, value) in cases {
                 let mut s = base.clone();
-                set(&mut s.steps[0], place, *value).unwrap();
+                s.steps[0].set_place(place, *value).unwrap();
                 let problem = s.to_problem(&robot).unwrap();
                 assert_eq!(place.read(&problem.steps()[0]), Ok(*value), "{place}");
             }
         }
         // A path's place in a fixed ZMP (and the other way round) is refused.
-        assert!(set(&mut spec.clone().steps[0], &Place::ZmpPathY(1), 0.0).is_err());
-        assert!(set(&mut path.clone().steps[0], &Place::ZmpX, 0.0).is_err());
+        assert!(spec.clone().steps[0].set_place(&Place::ZmpPathY(1), 0.0).is_err());
+        assert!(path.clone().steps[0].set_place(&Place::ZmpX, 0.0).is_err());
     }
 
     /// A walk's footstep overrides that set an optimized place carry its value (the
@@ -271,7 +190,7 @@ mod tests {
         let mut expected = spec.clone();
         expected.name = back.name.clone();
         expected.steps[0].pelvis_end.1 = 0.1 + 0.2;
-        set(&mut expected.steps[0], &places[1], 1.0 / 3.0).unwrap();
+        expected.steps[0].set_place(&places[1], 1.0 / 3.0).unwrap();
         assert_eq!(back, expected);
         assert!(
             text.starts_with(

@@ -9,10 +9,10 @@
 
 use super::error::{NameKind, SpecError, closest};
 use super::structure::RobotFacts;
-use super::types::{GaitSpec, OptimizeSpec, StepSpec, SweepSpec, ZmpSpec};
+use super::types::{GaitSpec, OptimizeSpec, SweepSpec, ZmpSpec};
 use super::validate::{Check, CheckedStep, num};
 use crate::optimize::{Constraints, MAX_SWEEP_POINTS, Place, PlaceError, Subject};
-use crate::problem::{JointTarget, ReducedModel, SwingShape};
+use crate::problem::{ReducedModel, SwingShape};
 use crate::robot::WalkingRobot;
 use egait_rbd::urdf::{JointType, UrdfRobot};
 
@@ -56,47 +56,6 @@ fn place_names_text(spec: &GaitSpec, movable: &[String]) -> String {
         names.join(", "),
         movable.join(", ")
     )
-}
-
-/// `place` set to `value` in a spec step (the place's own rule, [`Place::set`], on the spec's
-/// shapes): what the step number rules then check. A place of the other ZMP form, or a
-/// walk's, leaves the step as it is (refused before: [`Check::place`]).
-fn set_place(step: &mut StepSpec, place: &Place, value: f64) {
-    match place {
-        Place::Length => step.length = value,
-        Place::Width => step.width = value,
-        Place::Duration => step.duration = value,
-        Place::ComHeight => step.com_height = value,
-        Place::ComBump => step.com_bump = value,
-        Place::SwingHeight => step.swing_height = value,
-        Place::PelvisRoll => step.pelvis_end.0 = value,
-        Place::PelvisPitch => step.pelvis_end.1 = value,
-        Place::ZmpX | Place::ZmpY => {
-            if let ZmpSpec::Fixed(x, y) = &mut step.zmp {
-                *(if *place == Place::ZmpX { x } else { y }) = value;
-            }
-        }
-        Place::ZmpPathX(i) => {
-            if let ZmpSpec::Path { x, .. } = &mut step.zmp {
-                *(if *i == 0 { &mut x.0 } else { &mut x.1 }) = value;
-            }
-        }
-        Place::ZmpPathY(i) => {
-            if let ZmpSpec::Path { y, .. } = &mut step.zmp {
-                *(match i {
-                    0 => &mut y.0,
-                    1 => &mut y.1,
-                    _ => &mut y.2,
-                }) = value;
-            }
-        }
-        Place::Joint(name) => match step.upper_body.iter_mut().find(|(n, _)| n == name) {
-            Some((_, JointTarget::Constant(v) | JointTarget::Ramp(_, v))) => *v = value,
-            None => step.upper_body.push((name.clone(), JointTarget::Constant(value))),
-        },
-        // A walk's, not a number of a step (refused in a periodic spec: [`Check::place`]).
-        Place::DoubleSupport => {}
-    }
 }
 
 /// A block that varies places: its name and the path of each place's field.
@@ -302,7 +261,9 @@ impl Check<'_> {
         }
         for (i, step) in spec.steps.iter().enumerate() {
             let mut varied = step.clone();
-            set_place(&mut varied, place, value);
+            // A place of the other ZMP form leaves the step as it is (refused before:
+            // [`Check::place`]).
+            let _ = varied.set_place(place, value);
             if let Err(SpecError::Field { field, value: at, message, accepted, .. }) =
                 self.step_numbers(&CheckedStep::written(i, varied))
             {
