@@ -68,11 +68,12 @@ struct Summary<'a> {
     optimization: Option<OptimizationBlock<'a>>,
 }
 
+/// The robot's line of a summary (a run's and a sweep's).
 #[derive(Serialize)]
-struct Robot<'a> {
-    name: &'a str,
-    dof: usize,
-    mass: Num,
+pub(super) struct Robot<'a> {
+    pub(super) name: &'a str,
+    pub(super) dof: usize,
+    pub(super) mass: Num,
 }
 
 #[derive(Serialize)]

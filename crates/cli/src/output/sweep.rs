@@ -21,7 +21,7 @@
 //!   "fastest_feasible": {"values": [...], "speed", "worst_ratio", "worst_limit"} | null }
 //! ```
 
-use super::summary::{Num, json_text};
+use super::summary::{Num, Robot, json_text};
 use super::{FileSink, OutputError, OutputFolder, names, sweep_plot, write_text};
 use egait_gait::optimize::{ConstraintMargin, SweepPoint, SweepReport};
 use serde::Serialize;
@@ -140,13 +140,6 @@ struct Summary<'a> {
 }
 
 #[derive(Serialize)]
-struct Robot<'a> {
-    name: &'a str,
-    dof: usize,
-    mass: Num,
-}
-
-#[derive(Serialize)]
 struct Axis {
     place: String,
     unit: &'static str,
@@ -241,16 +234,7 @@ mod tests {
                 swing_min_height: 0.0,
             }),
         };
-        let failed = SweepPoint {
-            values: vec![0.2],
-            error: Some("no orbit, \"diverged\"".into()),
-            worst_ratio: None,
-            worst_limit: String::new(),
-            margins: Vec::new(),
-            feasible: false,
-            speed: 0.0,
-            measures: None,
-        };
+        let failed = SweepPoint::failed(vec![0.2], "no orbit, \"diverged\"".into());
         let report = SweepReport {
             axes: vec![SweepAxis { place: Place::Length, values: vec![0.1, 0.2] }],
             points: vec![solved, failed],

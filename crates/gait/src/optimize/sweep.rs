@@ -155,6 +155,23 @@ pub struct SweepPoint {
     pub measures: Option<Measures>,
 }
 
+impl SweepPoint {
+    /// A point at `values` whose gait did not solve, and why.
+    #[must_use]
+    pub fn failed(values: Vec<f64>, error: String) -> SweepPoint {
+        SweepPoint {
+            values,
+            error: Some(error),
+            worst_ratio: None,
+            worst_limit: String::new(),
+            margins: Vec::new(),
+            feasible: false,
+            speed: 0.0,
+            measures: None,
+        }
+    }
+}
+
 /// What a sweep found.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SweepReport {
@@ -205,16 +222,7 @@ pub fn sweep_observed(sweep: &Sweep, on_point: &(dyn Fn(&SweepPoint) + Sync)) ->
                         measures: Some(m),
                     }
                 }
-                Err(error) => SweepPoint {
-                    values,
-                    error: Some(error),
-                    worst_ratio: None,
-                    worst_limit: String::new(),
-                    margins: Vec::new(),
-                    feasible: false,
-                    speed: 0.0,
-                    measures: None,
-                },
+                Err(error) => SweepPoint::failed(values, error),
             };
             on_point(&point);
             point
