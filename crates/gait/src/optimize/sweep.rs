@@ -30,6 +30,8 @@ impl SweepAxis {
     /// let axis = SweepAxis::linspace(Place::Length, 0.05, 0.30, 6);
     /// assert_eq!(axis.values.len(), 6);
     /// assert_eq!(axis.values, [0.05, 0.1, 0.15, 0.2, 0.25, 0.3]);
+    /// // Huge values stay finite (a spec's check refuses them or their gait does not solve).
+    /// assert!(SweepAxis::linspace(Place::Length, 1e300, 1e301, 3).values.iter().all(|v| v.is_finite()));
     /// ```
     #[must_use]
     pub fn linspace(place: Place, from: f64, to: f64, count: usize) -> SweepAxis {
@@ -41,7 +43,15 @@ impl SweepAxis {
             _ => (0..count)
                 .map(|i| {
                     let v = from + (to - from) * i as f64 / (count - 1) as f64;
-                    if i + 1 == count { to } else { (v * 1e12).round() / 1e12 }
+                    let rounded = (v * 1e12).round() / 1e12;
+                    // Beyond 1e296 the scaled value overflows: such a value keeps its digits.
+                    if i + 1 == count {
+                        to
+                    } else if rounded.is_finite() {
+                        rounded
+                    } else {
+                        v
+                    }
                 })
                 .collect(),
         };
