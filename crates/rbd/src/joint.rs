@@ -11,6 +11,45 @@ pub enum JointKind {
     Prismatic,
 }
 
+/// How a joint frame is turned in its parent body, as forward kinematics uses it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum JointFrame {
+    /// Not turned (`x_tree.rot` is the identity), as most URDF joints are.
+    Aligned,
+    /// Turned about the joint's own coordinate axis (an elbow's fixed roll before its roll
+    /// joint, say): the joint frame's rotation is then the turn of sine `s`, cosine `c` of the
+    /// plane `(a, b)` the axis turns (`s = R_ba`, `c = R_aa`), to which the joint's adds.
+    TurnedAboutAxis {
+        /// `R_ba` of the joint frame's rotation.
+        s: f64,
+        /// `R_aa` of the joint frame's rotation.
+        c: f64,
+    },
+    /// Any other rotation, or a prismatic joint's frame.
+    General,
+}
+
+impl JointFrame {
+    /// Classifies the joint frame `x_tree` of `joint` by exact entries: a turn about the
+    /// joint's axis has exact zeros and an exact one on the axis's row and column.
+    pub(crate) fn of(joint: &JointModel, x_tree: &Se3) -> JointFrame {
+        let r = &x_tree.rot.0;
+        if x_tree.rot == Mat3::IDENTITY {
+            return JointFrame::Aligned;
+        }
+        let Some(e) = coordinate_axis(joint.axis).filter(|_| joint.kind == JointKind::Revolute) else {
+            return JointFrame::General;
+        };
+        let (a, b) = ((e + 1) % 3, (e + 2) % 3);
+        let axis_kept = r[e][e] == 1.0 && [r[e][a], r[e][b], r[a][e], r[b][e]] == [0.0; 4];
+        if axis_kept && r[a][a] == r[b][b] && r[a][b] == -r[b][a] {
+            JointFrame::TurnedAboutAxis { s: r[b][a], c: r[a][a] }
+        } else {
+            JointFrame::General
+        }
+    }
+}
+
 /// A joint as the rooted tree sees it: its kind and its unit axis in the child body frame.
 ///
 /// A URDF joint traversed backwards (its URDF child is the tree parent) has its axis
@@ -58,16 +97,29 @@ impl JointModel {
     }
 
     /// The body's pose in its parent and in the world, `(li_m_i, o_m_parent * li_m_i)`, for
-    /// joint value `q`. `aligned` says the joint frame is aligned with the parent body
-    /// (`x_tree.rot` is the identity, as for most URDF joints): then `li_m_i.rot` is the joint
-    /// rotation alone, and the world rotation is the parent's turned about the axis, 12
-    /// products instead of a 3 x 3 product's 27. The same numbers (to the sign of a zero): the
-    /// terms the product adds are exact zeros times entries, and ones times entries.
+    /// joint value `q`. For a revolute joint whose frame is aligned with the parent body
+    /// (`x_tree.rot` is the identity, as for most URDF joints) `li_m_i.rot` is the joint
+    /// rotation alone, and the world rotation is the parent's turned about the axis: 12
+    /// products instead of a 3 x 3 product's 27. A frame turned about the joint's own axis
+    /// is the same with the two turns added (angle addition, 4 products). The same numbers
+    /// as the general products (to the sign of a zero): the terms those add are exact zeros
+    /// times entries, and ones times entries, and the angle addition is the products' own
+    /// sums in the same order.
     #[inline(always)]
-    pub(crate) fn poses(&self, x_tree: &Se3, aligned: bool, q: f64, o_m_parent: &Se3) -> (Se3, Se3) {
-        match self.kind {
-            JointKind::Revolute if aligned => {
+    pub(crate) fn poses(&self, x_tree: &Se3, frame: JointFrame, q: f64, o_m_parent: &Se3) -> (Se3, Se3) {
+        let turn = match (self.kind, frame) {
+            (JointKind::Revolute, JointFrame::Aligned) => Some(q.sin_cos()),
+            (JointKind::Revolute, JointFrame::TurnedAboutAxis { s: s0, c: c0 }) => {
+                // In the plane's sense: the axis's sign turns the joint's sine (`rotate_about`).
+                let sign = axis_sign(self.axis);
                 let (s, c) = q.sin_cos();
+                let s = s * sign;
+                Some(((c * s0 + s * c0) * sign, c * c0 - s * s0))
+            }
+            _ => None,
+        };
+        match turn {
+            Some((s, c)) => {
                 let local = Se3 { rot: axis_rotation(self.axis, s, c), trans: x_tree.trans };
                 let world = Se3 {
                     rot: rotate_about(&o_m_parent.rot, self.axis, s, c),
@@ -75,7 +127,7 @@ impl JointModel {
                 };
                 (local, world)
             }
-            _ => {
+            None => {
                 let local = self.placement(x_tree, q);
                 (local, *o_m_parent * local)
             }
@@ -83,13 +135,13 @@ impl JointModel {
     }
 
     /// `inertia.transformed(li_m_i)`, the inertia of the body (its subtree's, in CRBA) in its
-    /// parent, with `li_m_i` from [`JointModel::poses`]: for a revolute joint whose frame is
-    /// aligned with its parent about a coordinate axis the rotation is read back from
-    /// `li_m_i` and applied in its plane only.
+    /// parent, with `li_m_i` from [`JointModel::poses`]: for a revolute joint about a
+    /// coordinate axis whose frame is aligned with its parent, or turned about that axis, the
+    /// rotation is read back from `li_m_i` and applied in its plane only.
     #[inline]
-    pub(crate) fn inertia_in_parent(&self, inertia: &Inertia, li_m_i: &Se3, aligned: bool) -> Inertia {
+    pub(crate) fn inertia_in_parent(&self, inertia: &Inertia, li_m_i: &Se3, frame: JointFrame) -> Inertia {
         match (self.kind, coordinate_axis(self.axis)) {
-            (JointKind::Revolute, Some(e)) if aligned => {
+            (JointKind::Revolute, Some(e)) if frame != JointFrame::General => {
                 // `axis_rotation`: R_aa = c and R_ba = s (the sign of the axis included).
                 let (a, b) = ((e + 1) % 3, (e + 2) % 3);
                 let (c, s, t) = (li_m_i.rot.0[a][a], li_m_i.rot.0[b][a], li_m_i.trans);
@@ -171,6 +223,15 @@ fn axis_rotation(axis: Vec3, s: f64, c: f64) -> Mat3 {
         Mat3([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
     } else {
         rotation::axis_angle_sin_cos(axis, s, c)
+    }
+}
+
+/// The sign of a coordinate axis (`+-1`: its one non-zero component), 1 for another axis.
+#[inline]
+fn axis_sign(axis: Vec3) -> f64 {
+    match coordinate_axis(axis) {
+        Some(e) => axis[e],
+        None => 1.0,
     }
 }
 
@@ -256,11 +317,42 @@ mod tests {
         let tilted = Vec3::new(0.48, -0.6, 0.64);
         for axis in [Vec3::X, -Vec3::Y, Vec3::Z, tilted] {
             let joint = JointModel { kind: JointKind::Revolute, axis };
-            let (local, world) = joint.poses(&x_tree, true, 0.7, &parent);
+            assert_eq!(JointFrame::of(&joint, &x_tree), JointFrame::Aligned);
+            let (local, world) = joint.poses(&x_tree, JointFrame::Aligned, 0.7, &parent);
             let expected = joint.placement(&x_tree, 0.7);
             assert_eq!(local, expected, "axis {axis:?}");
             assert_eq!(world, parent * expected, "axis {axis:?}");
         }
+    }
+
+    #[test]
+    fn a_frame_turned_about_the_axis_gives_the_general_product_to_the_bit() {
+        // A joint frame turned about the joint's own axis (ROMEO's shoulder yaws and elbow
+        // rolls): the angle addition gives the numbers of the general product, bit for bit
+        // (assert_eq: -0 == 0), for either sign of the axis and of both angles.
+        let parent = Se3::new(rotation::from_rpy(0.3, -1.1, 2.4), Vec3::new(0.2, -0.4, 0.9));
+        for (unit, rpy) in
+            [(Vec3::X, [0.17452, 0.0, 0.0]), (Vec3::Y, [0.0, -2.1, 0.0]), (Vec3::Z, [0.0, 0.0, 0.430457])]
+        {
+            let x_tree = Se3::new(rotation::from_rpy(rpy[0], rpy[1], rpy[2]), Vec3::new(0.205, 0.01, -0.03));
+            for axis in [unit, -unit] {
+                let joint = JointModel { kind: JointKind::Revolute, axis };
+                let frame = JointFrame::of(&joint, &x_tree);
+                assert!(matches!(frame, JointFrame::TurnedAboutAxis { .. }), "axis {axis:?}: {frame:?}");
+                for q in [-2.5, -0.3, 0.0, 0.9, 3.0] {
+                    let (local, world) = joint.poses(&x_tree, frame, q, &parent);
+                    let expected = joint.placement(&x_tree, q);
+                    assert_eq!(local, expected, "axis {axis:?}, q {q}");
+                    assert_eq!(world, parent * expected, "axis {axis:?}, q {q}");
+                }
+            }
+        }
+        // A turn about another axis, or a prismatic joint, stays general.
+        let x_tree = Se3::new(rotation::from_rpy(0.0, 0.0, 0.4), Vec3::ZERO);
+        let rolled = JointModel { kind: JointKind::Revolute, axis: Vec3::X };
+        let sliding = JointModel { kind: JointKind::Prismatic, axis: Vec3::Z };
+        assert_eq!(JointFrame::of(&rolled, &x_tree), JointFrame::General);
+        assert_eq!(JointFrame::of(&sliding, &x_tree), JointFrame::General);
     }
 
     #[test]

@@ -1,8 +1,8 @@
 //! The immutable robot model: a kinematic tree rooted at a chosen link or frame.
 
 use crate::error::RbdError;
-use crate::joint::{JointKind, JointModel};
-use crate::spatial::{Inertia, Mat3, Se3, Vec3};
+use crate::joint::{JointFrame, JointKind, JointModel};
+use crate::spatial::{Inertia, Se3, Vec3};
 use crate::tree;
 use crate::urdf::{JointLimits, JointType, ModelWarning, UrdfRobot};
 use std::collections::HashMap;
@@ -128,9 +128,10 @@ pub struct Model {
     pub(crate) joint: Vec<JointModel>,
     /// Pose of each body's joint frame in its parent body (the root's is the identity).
     pub(crate) x_tree: Vec<Se3>,
-    /// Whether each body's joint frame is aligned with its parent body (`x_tree[i].rot` is the
-    /// identity): forward kinematics then turns the parent's rotation rather than multiply it.
-    pub(crate) aligned_joint_frame: Vec<bool>,
+    /// How each body's joint frame is turned in its parent body: not at all (`x_tree[i].rot`
+    /// is the identity) or about the joint's own axis, forward kinematics then turns the
+    /// parent's rotation rather than multiply it.
+    pub(crate) joint_frame: Vec<JointFrame>,
     /// Spatial inertia of each body in its frame (merged fixed links included).
     pub(crate) inertia: Vec<Inertia>,
     /// Index into `q` of the joint moving each body (`usize::MAX` for the root).
@@ -239,14 +240,14 @@ impl Model {
         let mut deepest_first: Vec<usize> = (1..nb).collect();
         deepest_first.sort_by_key(|&i| (std::cmp::Reverse(depth[i]), i));
         let frame_index = frames.iter().enumerate().map(|(i, f)| (f.name.clone(), i)).collect();
-        let aligned_joint_frame = t.x_tree.iter().map(|x| x.rot == Mat3::IDENTITY).collect();
+        let joint_frame = t.joint.iter().zip(&t.x_tree).map(|(joint, x)| JointFrame::of(joint, x)).collect();
         Ok(Model {
             name: robot.name.clone(),
             joints,
             parent: t.parent,
             joint: t.joint,
             x_tree: t.x_tree,
-            aligned_joint_frame,
+            joint_frame,
             inertia: t.inertia,
             q_index,
             subtree_end,

@@ -16,9 +16,8 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) {
     data.o_m_i[0] = data.root_pose(model);
     data.li_m_i[0] = data.o_m_i[0];
     for i in 1..model.n_bodies() {
-        let (aligned, o_m_parent) = (model.aligned_joint_frame[i], &data.o_m_i[model.parent[i]]);
-        let (li_m_i, o_m_i) =
-            model.joint[i].poses(&model.x_tree[i], aligned, q[model.q_index[i]], o_m_parent);
+        let (frame, o_m_parent) = (model.joint_frame[i], &data.o_m_i[model.parent[i]]);
+        let (li_m_i, o_m_i) = model.joint[i].poses(&model.x_tree[i], frame, q[model.q_index[i]], o_m_parent);
         data.li_m_i[i] = li_m_i;
         data.o_m_i[i] = o_m_i;
     }
