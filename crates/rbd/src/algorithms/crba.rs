@@ -26,9 +26,9 @@ pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> &'d Mat<f64> {
     let root_m_i = &mut data.root_m_i;
     root_m_i[0] = Se3::IDENTITY;
     for i in 1..nb {
-        let (aligned, root_m_parent) = (model.aligned_joint_frame[i], &root_m_i[model.parent[i]]);
+        let (frame, root_m_parent) = (model.joint_frame[i], &root_m_i[model.parent[i]]);
         let (li_m_i, root_m) =
-            model.joint[i].poses(&model.x_tree[i], aligned, q[model.q_index[i]], root_m_parent);
+            model.joint[i].poses(&model.x_tree[i], frame, q[model.q_index[i]], root_m_parent);
         data.li_m_i[i] = li_m_i;
         root_m_i[i] = root_m;
     }
@@ -37,7 +37,7 @@ pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> &'d Mat<f64> {
     // Taking the bodies by depth, deepest first, puts independent composite updates side by
     // side, which the CPU overlaps, rather than one chain of dependent transforms after another.
     data.ic.copy_from_slice(&model.inertia);
-    let (a, f_root) = (&mut data.mass_matrix, &mut data.ic_s_root);
+    let (mut a, f_root) = (SymmetricEntries::new(&mut data.mass_matrix, model.nv()), &mut data.ic_s_root);
     let root_dofs = model.root_dofs();
     for &i in &model.deepest_first {
         let (joint, x) = (&model.joint[i], &root_m_i[i]);
@@ -46,11 +46,9 @@ pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> &'d Mat<f64> {
         let vi = root_dofs + model.q_index[i];
         let subtree = i..model.subtree_end[i];
         for (f, &qk) in f_root[subtree.clone()].iter().zip(&model.q_index[subtree]) {
-            let (vk, a_ik) = (root_dofs + qk, j_root.dot(f));
-            a[(vi, vk)] = a_ik;
-            a[(vk, vi)] = a_ik;
+            a.set(vi, root_dofs + qk, j_root.dot(f));
         }
-        let to_parent = joint.inertia_in_parent(&data.ic[i], &data.li_m_i[i], model.aligned_joint_frame[i]);
+        let to_parent = joint.inertia_in_parent(&data.ic[i], &data.li_m_i[i], model.joint_frame[i]);
         data.ic[model.parent[i]] += to_parent;
     }
     if matches!(model.root, RootJoint::FreeFlyer) {
@@ -58,16 +56,44 @@ pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> &'d Mat<f64> {
         for (f, &qk) in f_root[1..].iter().zip(&model.q_index[1..]) {
             let vk = root_dofs + qk;
             for (r, value) in f.to_array().into_iter().enumerate() {
-                a[(r, vk)] = value;
-                a[(vk, r)] = value;
+                a.set(r, vk, value);
             }
         }
         let block = data.ic[0].to_matrix();
         for (r, row) in block.iter().enumerate() {
-            for (c, &value) in row.iter().enumerate() {
-                a[(r, c)] = value;
+            for (c, &value) in row.iter().enumerate().skip(r) {
+                a.set(r, c, value);
             }
         }
     }
     &data.mass_matrix
+}
+
+/// Writes the symmetric pairs `A_ik = A_ki` of an `nv x nv` matrix without a bounds check per
+/// entry: the size is checked once, and every index CRBA writes is below `nv` by the model's
+/// construction (`root_dofs + q_index < nv`). faer's checked `a[(i, k)]` costs about ten
+/// instructions per entry, a tenth of CRBA's on ROMEO.
+struct SymmetricEntries<'a> {
+    a: &'a mut Mat<f64>,
+    nv: usize,
+}
+
+impl<'a> SymmetricEntries<'a> {
+    fn new(a: &'a mut Mat<f64>, nv: usize) -> Self {
+        assert!(a.nrows() == nv && a.ncols() == nv, "the mass matrix must be {nv} x {nv} (Data::new(model))");
+        SymmetricEntries { a, nv }
+    }
+
+    /// `A_ik = A_ki = value`.
+    #[inline(always)]
+    fn set(&mut self, i: usize, k: usize, value: f64) {
+        debug_assert!(i < self.nv && k < self.nv);
+        // SAFETY: `i, k < nv` (debug-checked above; CRBA's indices are `root_dofs + q_index`
+        // and the root's coordinates, all below `nv`), and the matrix is `nv x nv` (checked in
+        // `new`), so both entries are in bounds.
+        unsafe {
+            *self.a.ptr_inbounds_at_mut(i, k) = value;
+            *self.a.ptr_inbounds_at_mut(k, i) = value;
+        }
+    }
 }
