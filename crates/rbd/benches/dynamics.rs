@@ -1,12 +1,14 @@
 //! Criterion benchmarks of the hot algorithms on ROMEO (31 DoF), rooted (fixed) at l_sole
-//! unless the id says free-flyer, at a fixed, random-looking state.
+//! unless the id says otherwise, at a fixed, random-looking state.
 //!
-//! Ids: `rnea/romeo`, `rnea/romeo_free_flyer`, `crba/romeo`, `crba/romeo_free_flyer`,
-//! `fk_acceleration/romeo` (FK with velocities and accelerations), `com_jacobian/romeo`,
-//! `frame_jacobian/romeo` (FK then the 6 x 31 Jacobian of r_gripper). Reference (Pinocchio on ROMEO): RNEA 3.6-4.0 us,
-//! CRBA 1.8 us, FK vel+acc 2.4 us, CoM 1.2 us.
+//! Ids: `rnea/romeo`, `rnea/romeo_free_flyer`, `crba/romeo`, `crba/romeo_free_flyer` (a
+//! free-flyer at base_link, nv 37), `crba/romeo_base` (fixed at base_link, the URDF's root:
+//! the tree of Pinocchio's fixed-base model), `fk_acceleration/romeo` (FK with velocities and
+//! accelerations), `com_jacobian/romeo`, `frame_jacobian/romeo` (FK then the 6 x 31 Jacobian of
+//! r_gripper).
 //!
-//! Run: `cargo bench -p egait-rbd -- --warm-up-time 1 --measurement-time 3`.
+//! Run: `cargo bench -p egait-rbd -- --warm-up-time 1 --measurement-time 3`. Pinocchio on the
+//! same trees, side by side: `bash crates/rbd/benches/pinocchio/run.sh` (README, "Speed").
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use egait_rbd::{
@@ -84,6 +86,14 @@ fn benches(c: &mut Criterion) {
     c.benchmark_group("crba").bench_function("romeo_free_flyer", |b| {
         b.iter(|| {
             black_box(crba(&free, &mut fdata, black_box(&q)));
+        })
+    });
+    // Fixed at the URDF's root link: the tree of Pinocchio's fixed-base model of the same URDF.
+    let base = Model::from_urdf_str(ROMEO_URDF, &Rooting::fixed("base_link")).expect("ROMEO");
+    let mut bdata = Data::new(&base);
+    c.benchmark_group("crba").bench_function("romeo_base", |b| {
+        b.iter(|| {
+            black_box(crba(&base, &mut bdata, black_box(&q)));
         })
     });
 }

@@ -22,6 +22,7 @@ mod document;
 mod joint;
 mod link;
 mod values;
+mod writer;
 
 pub use collision::{Collision, Geometry};
 pub use document::{MAX_ATTRIBUTES, MAX_XML_DEPTH};
