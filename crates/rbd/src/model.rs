@@ -457,3 +457,30 @@ impl Model {
         body >= ancestor && body < self.subtree_end[ancestor]
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::robots::ROMEO_URDF;
+
+    #[test]
+    fn romeos_joint_frames_turned_about_their_own_axes_are_found() {
+        // ROMEO's shoulder yaws and elbow rolls sit on frames turned about their own axes
+        // (rpy 0 0 0.43 before a yaw, 0.17 0 0 before a roll): forward kinematics adds the
+        // turns rather than multiplying 3 x 3 matrices. The shoulder pitches' frames are
+        // turned about all three axes and stay general.
+        let model = Model::from_urdf_str(ROMEO_URDF, &Rooting::fixed("l_sole")).expect("ROMEO");
+        let named = |kind: fn(&JointFrame) -> bool| {
+            let mut names: Vec<&str> = (1..model.n_bodies())
+                .filter(|&i| kind(&model.joint_frame[i]))
+                .map(|i| model.body_names[i].as_str())
+                .collect();
+            names.sort_unstable();
+            names
+        };
+        let turned = named(|f| matches!(f, JointFrame::TurnedAboutAxis { .. }));
+        assert_eq!(turned, ["LElbowRollLink", "LShoulderYawLink", "RElbowRollLink", "RShoulderYawLink"]);
+        let general = named(|f| *f == JointFrame::General);
+        assert_eq!(general, ["LShoulderPitchLink", "RShoulderPitchLink"]);
+    }
+}

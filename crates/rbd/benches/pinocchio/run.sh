@@ -13,9 +13,12 @@ here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../../../.." && pwd)"
 work="${PINOCCHIO_WORK:-$root/target/pinocchio}"
 mkdir -p "$work"
-if [ ! -x "$work/venv/bin/python" ]; then
+if [ ! -f "$work/venv/installed" ]; then
     python3 -m venv "$work/venv"
-    "$work/venv/bin/pip" install -q pin==4.1.0 cmeel-eigen cmeel-urdfdom-headers
+    # Eigen's and the URDF model's headers come in wheels of their own, which Pinocchio's
+    # does not depend on (the versions checked here).
+    "$work/venv/bin/pip" install -q pin==4.1.0 cmeel-eigen==3.4.1 cmeel-urdfdom-headers==3.0.0
+    touch "$work/venv/installed"
 fi
 prefix="$("$work/venv/bin/python" -c 'import cmeel, os; print(os.path.join(os.path.dirname(cmeel.__file__), "..", "cmeel.prefix"))')"
 prefix="$(cd "$prefix" && pwd)"
