@@ -16,7 +16,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let q: Vec<f64> = (0..model.nq()).map(|j| 0.8 * (1.7 * j as f64 + 0.4).sin()).collect();
     let mut data = Data::new(&model);
     let a = crba(&model, &mut data, &q);
-    let names: Vec<String> = model.joints().iter().map(|j| format!("\"{}\"", j.name)).collect();
+    let names: Vec<String> = model.joints().iter().map(|j| json_string(&j.name)).collect();
     let numbers =
         |v: &mut dyn Iterator<Item = f64>| v.map(|x| format!("{x:e}")).collect::<Vec<_>>().join(", ");
     let rows: Vec<String> =
@@ -28,4 +28,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         rows.join(", ")
     );
     Ok(())
+}
+
+/// `text` as a JSON string: quoted, with quotes, backslashes and control characters escaped.
+fn json_string(text: &str) -> String {
+    let mut out = String::from("\"");
+    for ch in text.chars() {
+        match ch {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            c if u32::from(c) < 0x20 => out.push_str(&format!("\\u{:04x}", u32::from(c))),
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
 }

@@ -37,7 +37,9 @@ impl JointFrame {
         if x_tree.rot == Mat3::IDENTITY {
             return JointFrame::Aligned;
         }
-        let Some(e) = coordinate_axis(joint.axis).filter(|_| joint.kind == JointKind::Revolute) else {
+        // An exactly unit coordinate axis: `poses` multiplies the sine by its sign twice.
+        let coordinate = coordinate_axis(joint.axis).filter(|&e| joint.axis[e].abs() == 1.0);
+        let Some(e) = coordinate.filter(|_| joint.kind == JointKind::Revolute) else {
             return JointFrame::General;
         };
         let (a, b) = ((e + 1) % 3, (e + 2) % 3);

@@ -55,7 +55,7 @@ fn assert_same_robot(label: &str, original: &Model, root: &str) {
         let err = (a.rot - b.rot).max_abs().max((a.trans - b.trans).max_abs());
         assert!(err < RELATIVE, "{label}: frame {} off by {err:e}", frame.name);
     }
-    assert!(max_abs(&va) > 1.0, "{label}: a non-trivial inertia matrix");
+    assert!(max_abs(&va) > 1e-3, "{label}: a non-trivial inertia matrix");
 }
 
 #[test]
@@ -85,9 +85,44 @@ fn other_humanoids_are_written_as_the_same_robots() {
 
 #[test]
 fn names_with_xml_characters_are_escaped() {
-    let text = egait_test_support::massless_legs_urdf().replace("\"pelvis\"", "\"pel&lt;vis&quot;\"");
-    let model = Model::from_urdf_str(&text, &Rooting::fixed("pel<vis\"")).expect("the renamed link");
+    // `<`, `"` and a tab (which an attribute value would read back as a space, unescaped).
+    let text = egait_test_support::massless_legs_urdf().replace("\"pelvis\"", "\"pel&lt;vis&quot;&#9;x\"");
+    let name = "pel<vis\"\tx";
+    let model = Model::from_urdf_str(&text, &Rooting::fixed(name)).expect("the renamed link");
     let written = model.to_urdf();
-    assert!(written.contains("pel&lt;vis&quot;"), "{written}");
-    Model::from_urdf_str(&written, &Rooting::fixed("pel<vis\"")).expect("read back");
+    assert!(written.contains("pel&lt;vis&quot;&#9;x"), "{written}");
+    let copy = Model::from_urdf_str(&written, &Rooting::fixed(name)).expect("read back");
+    assert_eq!(copy.body_names()[0], name);
+}
+
+/// A fixed link turned by `rpy` (0.3, 0.5, 0.1) before a joint whose origin turns it on to a
+/// frame 1e-9 rad from pitch pi/2 (gimbal lock): the merged joint frame is a product, whose
+/// rounding noise sits in the small entries that roll-pitch-yaw angles read near the lock.
+const NEAR_GIMBAL_LOCK: &str = r#"<robot name="lock">
+  <link name="A"><inertial><origin xyz="0 0 0.1"/><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.01" iyz="0" izz="0.01"/></inertial></link>
+  <link name="B"><inertial><origin xyz="0.1 0 0"/><mass value="1"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.03"/></inertial></link>
+  <link name="C"/>
+  <link name="E"><inertial><origin xyz="0.3 0.1 0.05"/><mass value="2"/><inertia ixx="0.01" ixy="0" ixz="0" iyy="0.02" iyz="0" izz="0.03"/></inertial></link>
+  <joint name="j1" type="revolute"><parent link="A"/><child link="B"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+  <joint name="f1" type="fixed"><parent link="B"/><child link="C"/><origin rpy="0.3 0.5 0.1"/></joint>
+  <joint name="j2" type="revolute"><parent link="C"/><child link="E"/><origin xyz="0.2 0 0" rpy="-1.2730095150004161 0.99431657491074699 -0.4958654819316265"/><axis xyz="1 0 0"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>
+</robot>"#;
+
+#[test]
+fn rotations_near_gimbal_lock_are_written_exactly() {
+    for root in ["A", "E", "C"] {
+        let model = Model::from_urdf_str(NEAR_GIMBAL_LOCK, &Rooting::fixed(root)).expect("the lock URDF");
+        assert_same_robot(&format!("near gimbal lock, rooted at {root}"), &model, root);
+    }
+}
+
+#[test]
+fn a_rooting_offset_is_written_as_the_root_link() {
+    // The offset frame becomes the root body's link; the URDF's own root link a frame on it.
+    let offset = egait_rbd::Se3::new(
+        egait_rbd::spatial::rotation::from_rpy(0.0, 0.0, 0.3),
+        egait_rbd::Vec3::new(0.05, -0.02, 0.0),
+    );
+    let model = Model::new(romeo(), &Rooting::fixed("l_sole").with_offset("stance", offset)).expect("ROMEO");
+    assert_same_robot("ROMEO at an offset of l_sole", &model, "stance");
 }

@@ -5,6 +5,8 @@
 #
 #   bash crates/rbd/benches/pinocchio/run.sh
 #
+# Needs python3 with venv (Debian: python3-venv), g++ and network access to PyPI.
+#
 # Trees: ROMEO fixed at base_link (the URDF's root: Pinocchio's fixed-base model), the same
 # with a free-flyer root (nv 37), and ROMEO fixed at l_sole, the rooting of egait's gaits,
 # written out as a URDF of its own by egait-rbd's `rooted_urdf` example.
@@ -13,12 +15,13 @@ here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../../../.." && pwd)"
 work="${PINOCCHIO_WORK:-$root/target/pinocchio}"
 mkdir -p "$work"
-if [ ! -f "$work/venv/installed" ]; then
+# Eigen's and the URDF model's headers come in wheels of their own, which Pinocchio's does
+# not depend on (the versions checked here).
+wheels=(pin==4.1.0 cmeel-eigen==3.4.1 cmeel-urdfdom-headers==3.0.0)
+if [ "$(cat "$work/venv/installed" 2>/dev/null)" != "${wheels[*]}" ]; then
     python3 -m venv "$work/venv"
-    # Eigen's and the URDF model's headers come in wheels of their own, which Pinocchio's
-    # does not depend on (the versions checked here).
-    "$work/venv/bin/pip" install -q pin==4.1.0 cmeel-eigen==3.4.1 cmeel-urdfdom-headers==3.0.0
-    touch "$work/venv/installed"
+    "$work/venv/bin/pip" install -q "${wheels[@]}"
+    echo "${wheels[*]}" > "$work/venv/installed"
 fi
 prefix="$("$work/venv/bin/python" -c 'import cmeel, os; print(os.path.join(os.path.dirname(cmeel.__file__), "..", "cmeel.prefix"))')"
 prefix="$(cd "$prefix" && pwd)"
@@ -53,4 +56,5 @@ for program in side_by_side_shipped side_by_side_native; do
 done
 echo "egait (criterion medians):"
 cargo bench -q -p egait-rbd --bench dynamics -- --warm-up-time 1 --measurement-time 4 \
-    'crba/|rnea/romeo$|fk_acceleration|com_jacobian' 2>&1 | grep -E 'time:|^[a-z_]+/'
+    'crba/|rnea/romeo$|fk_acceleration|com_jacobian' > "$work/egait_bench.log"
+grep -E 'time:' "$work/egait_bench.log"

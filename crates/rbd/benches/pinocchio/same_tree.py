@@ -17,6 +17,7 @@ import pinocchio as pin
 
 
 def egait_mass_matrix(urdf, root):
+    """egait's inertia matrix of `urdf` fixed at `root`, with its joint names and state."""
     out = subprocess.run(
         ["cargo", "run", "-q", "--release", "-p", "egait-rbd", "--example", "mass_matrix", "--", urdf, root],
         check=True,
@@ -33,7 +34,11 @@ def main():
     data = model.createData()
     q = np.zeros(model.nq)
     for name, value in zip(ours["joints"], ours["q"]):
-        q[model.joints[model.getJointId(name)].idx_q] = value
+        joint = model.joints[model.getJointId(name)]
+        if joint.nq == 2:  # a continuous joint: (cos, sin) of its angle
+            q[joint.idx_q : joint.idx_q + 2] = np.cos(value), np.sin(value)
+        else:
+            q[joint.idx_q] = value
     m = pin.crba(model, data, q)
     m = np.triu(m) + np.triu(m, 1).T  # Pinocchio fills the upper triangle only
     order = [model.joints[model.getJointId(name)].idx_v for name in ours["joints"]]

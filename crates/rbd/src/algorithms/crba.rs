@@ -17,6 +17,10 @@ use faer::Mat;
 /// coordinates: the free-flyer root twist first (if any), then the joints in URDF order.
 /// Also leaves the body poses in `data.li_m_i` (not `data.o_m_i`) and the composite inertias
 /// (body frames) in `data.ic`.
+///
+/// The entries of two bodies neither of which is an ancestor of the other are zero: they are
+/// zero in `Data::new`'s matrix and never written. Work on a copy (or call `fill(0.0)`
+/// first) if something overwrites `data.mass_matrix` in place, a factorization say.
 pub fn crba<'d>(model: &Model, data: &'d mut Data, q: &[f64]) -> &'d Mat<f64> {
     assert_eq!(q.len(), model.nq(), "q needs {} entries", model.nq());
     // Only the poses in parent and root frames change; o_m_i, v, a keep another q's values.
@@ -88,8 +92,10 @@ impl<'a> SymmetricEntries<'a> {
     #[inline(always)]
     fn set(&mut self, i: usize, k: usize, value: f64) {
         debug_assert!(i < self.nv && k < self.nv);
-        // SAFETY: `i, k < nv` (debug-checked above; CRBA's indices are `root_dofs + q_index`
-        // and the root's coordinates, all below `nv`), and the matrix is `nv x nv` (checked in
+        // SAFETY: `i, k < nv` (debug-checked above): CRBA's indices are the root's coordinates
+        // (below `root_dofs`) and `root_dofs + q_index[b]` for moving bodies `b`, whose
+        // `q_index` `Model::new` sets below `nq` (a `Model`'s fields are crate-private, so no
+        // one else sets them), and `nv = root_dofs + nq`. The matrix is `nv x nv` (checked in
         // `new`), so both entries are in bounds.
         unsafe {
             *self.a.ptr_inbounds_at_mut(i, k) = value;

@@ -8,7 +8,7 @@
 
 use crate::joint::JointKind;
 use crate::model::Model;
-use crate::spatial::{Se3, rotation};
+use crate::spatial::{Mat3, Se3};
 use std::collections::HashSet;
 use std::fmt::Write;
 
@@ -24,6 +24,9 @@ impl Model {
     /// going through roll-pitch-yaw angles: about 1e-15 relative). A body whose name's link
     /// frame is not its body frame (bodies entered through a reversed joint are placed at
     /// that joint) is written as `<name>_body_<index>`, and the link itself as a frame on it.
+    ///
+    /// Not written: the root joint (a free-flyer model comes back as whatever rooting it is
+    /// read with), a gravity set with [`Model::set_gravity`], and collision shapes.
     #[must_use]
     pub fn to_urdf(&self) -> String {
         let body_links = self.body_link_names();
@@ -126,11 +129,23 @@ impl Model {
 
 /// `<origin xyz=".." rpy=".."/>` of a placement.
 fn origin(x: &Se3) -> String {
-    let (t, rpy) = (x.trans, rotation::to_rpy(&x.rot));
-    format!(
-        "<origin xyz=\"{:e} {:e} {:e}\" rpy=\"{:e} {:e} {:e}\"/>",
-        t[0], t[1], t[2], rpy[0], rpy[1], rpy[2]
-    )
+    let (t, [roll, pitch, yaw]) = (x.trans, rpy_reproducing(&x.rot));
+    format!("<origin xyz=\"{:e} {:e} {:e}\" rpy=\"{roll:e} {pitch:e} {yaw:e}\"/>", t[0], t[1], t[2])
+}
+
+/// URDF's roll, pitch, yaw (`R = Rz(yaw) Ry(pitch) Rx(roll)`) of `r`, yaw taken from the
+/// large entries once roll is known: `sin(yaw) = sin(roll) R_02 - cos(roll) R_01` and
+/// `cos(yaw) = cos(roll) R_11 - sin(roll) R_12` hold at every pitch. Near gimbal lock,
+/// [`crate::spatial::rotation::to_rpy`] reads roll and yaw from entries of size cos(pitch), whose rounding
+/// noise turns both (a merged joint frame 1e-9 rad from the lock came back 2e-8 off); here
+/// yaw makes up for whatever roll the noise gives, and the angles give `r` to rounding.
+fn rpy_reproducing(r: &Mat3) -> [f64; 3] {
+    let m = &r.0;
+    let roll = m[2][1].atan2(m[2][2]);
+    let pitch = (-m[2][0]).atan2(m[0][0].hypot(m[1][0]));
+    let (s, c) = roll.sin_cos();
+    let yaw = (s * m[0][2] - c * m[0][1]).atan2(c * m[1][1] - s * m[1][2]);
+    [roll, pitch, yaw]
 }
 
 /// `text` with XML's five special characters escaped, for an attribute value.
@@ -143,6 +158,10 @@ fn xml_escaped(text: &str) -> String {
             '>' => out.push_str("&gt;"),
             '"' => out.push_str("&quot;"),
             '\'' => out.push_str("&apos;"),
+            // Attribute values normalize raw white space to spaces: keep these as written.
+            '\t' => out.push_str("&#9;"),
+            '\n' => out.push_str("&#10;"),
+            '\r' => out.push_str("&#13;"),
             _ => out.push(ch),
         }
     }
