@@ -129,8 +129,8 @@ pub struct Model {
     /// Pose of each body's joint frame in its parent body (the root's is the identity).
     pub(crate) x_tree: Vec<Se3>,
     /// How each body's joint frame is turned in its parent body: not at all (`x_tree[i].rot`
-    /// is the identity) or about the joint's own axis, forward kinematics then turns the
-    /// parent's rotation rather than multiply it.
+    /// is the identity), about the joint's own axis, or otherwise. In the first two cases
+    /// forward kinematics turns the parent's rotation rather than multiply it.
     pub(crate) joint_frame: Vec<JointFrame>,
     /// Spatial inertia of each body in its frame (merged fixed links included).
     pub(crate) inertia: Vec<Inertia>,
