@@ -40,13 +40,9 @@ fn generalized_forces(model: &Model, data: &Data) -> Vec<f64> {
 /// derivative as the first six velocity coordinates.
 fn rnea_vs_crba(spec: CaseSpec, worst: &Worst, free_flyer: bool) -> Result<(), TestCaseError> {
     let case = Case::build(&spec)?;
-    let model = case.model(&case.root, free_flyer)?;
-    let mut data = Data::new(&model);
+    let (model, mut data) = case.model_and_data(free_flyer)?;
     let ctx = &case.label;
     let zero_root = Motion::ZERO;
-    if free_flyer {
-        data.root = case.root_state;
-    }
     rnea(&model, &mut data, &case.q, &case.qd, &case.qdd);
     let full = generalized_forces(&model, &data);
     data.root.acceleration = Motion::ZERO;
@@ -126,15 +122,9 @@ fn momentum_matrix_maps_velocities(
     free_flyer: bool,
 ) -> Result<(), TestCaseError> {
     let case = Case::build(&spec)?;
-    let model = case.model(&case.root, free_flyer)?;
-    let mut data = Data::new(&model);
+    let (model, mut data) = case.model_and_data(free_flyer)?;
     let ctx = &case.label;
-    let root_vel = if free_flyer {
-        data.root = case.root_state;
-        case.root_state.velocity
-    } else {
-        Motion::ZERO
-    };
+    let root_vel = if free_flyer { case.root_state.velocity } else { Motion::ZERO };
     forward_kinematics_velocity(&model, &mut data, &case.q, &case.qd);
     let h = spatial_momentum(&model, &data);
     let a_h_v = mat_vec(momentum_matrix(&model, &mut data), &velocity_vector(&model, &root_vel, &case.qd));
@@ -181,12 +171,8 @@ fn root_wrench_is_momentum_rate(
     free_flyer: bool,
 ) -> Result<(), TestCaseError> {
     let case = Case::build(&spec)?;
-    let model = case.model(&case.root, free_flyer)?;
-    let mut data = Data::new(&model);
+    let (model, mut data) = case.model_and_data(free_flyer)?;
     let ctx = &case.label;
-    if free_flyer {
-        data.root = case.root_state;
-    }
     rnea(&model, &mut data, &case.q, &case.qd, &case.qdd);
     let root_pose = if free_flyer { case.root_state.pose } else { Se3::IDENTITY };
     let w_world = root_pose.act_force(&data.root_wrench);

@@ -349,6 +349,17 @@ impl Case {
         let rooting = if free_flyer { Rooting::free_flyer(frame) } else { Rooting::fixed(frame) };
         Model::new(&self.robot, &rooting).map_err(|e| TestCaseError::fail(format!("rooting at {frame}: {e}")))
     }
+
+    /// The model rooted at the case's root (fixed or free-flyer) and its workspace, a
+    /// free-flyer's root moving as the case's root state.
+    pub fn model_and_data(&self, free_flyer: bool) -> Result<(Model, Data), TestCaseError> {
+        let model = self.model(&self.root, free_flyer)?;
+        let mut data = Data::new(&model);
+        if free_flyer {
+            data.root = self.root_state;
+        }
+        Ok((model, data))
+    }
 }
 
 // ---------------------------------------------------------------------------------------
