@@ -790,6 +790,32 @@ fn shares(budget: usize, runs: &[Vec<(f64, f64)>]) -> Vec<usize> {
     runs.iter().map(|r| (budget * r.len() / total).max(16)).collect()
 }
 
+/// A top view's chart and the spans it shows.
+type TopView<'a, 'b> = (Chart<'a, 'b>, Range<f64>, Range<f64>);
+
+/// A top view's chart on `area`: the spans `x`, `y` widened to equal scale, with the world
+/// axes' mesh; returns the chart and the spans it shows.
+fn top_view_chart<'a, 'b>(
+    area: &'a Area<'b>,
+    x: Range<f64>,
+    y: Range<f64>,
+) -> Result<TopView<'a, 'b>, Box<dyn std::error::Error>> {
+    let (x, y) = equal_scale(area, x, y)?;
+    let mut chart = ChartBuilder::on(area)
+        .margin(MARGIN)
+        .x_label_area_size(X_LABELS)
+        .y_label_area_size(Y_LABELS)
+        .build_cartesian_2d(x.clone(), y.clone())?;
+    draw_mesh(
+        &mut chart,
+        ("x [m] (world)", "y [m]"),
+        (14, 10),
+        (&ticks_for(&x), &ticks_for(&y)),
+        TOP_VIEW_GRID,
+    )?;
+    Ok((chart, x, y))
+}
+
 /// One top-view panel: the footprints and ZMP paths of `steps` (every `stride`-th one) and
 /// the CoM path of all of them, at equal scale.
 fn top_panel(
@@ -802,19 +828,7 @@ fn top_panel(
     let drawn = |step: usize| step >= steps.start && (step - steps.start).is_multiple_of(stride);
     let (x, y) = extent(result, steps.clone());
     let area = area.titled(caption, font(CAPTION))?;
-    let (x, y) = equal_scale(&area, x, y)?;
-    let mut chart = ChartBuilder::on(&area)
-        .margin(MARGIN)
-        .x_label_area_size(X_LABELS)
-        .y_label_area_size(Y_LABELS)
-        .build_cartesian_2d(x.clone(), y.clone())?;
-    draw_mesh(
-        &mut chart,
-        ("x [m] (world)", "y [m]"),
-        (14, 10),
-        (&ticks_for(&x), &ticks_for(&y)),
-        TOP_VIEW_GRID,
-    )?;
+    let (mut chart, x, y) = top_view_chart(&area, x, y)?;
     let inside = |p: &[f64; 2]| x.contains(&p[0]) && y.contains(&p[1]);
     // `steps` ends before `steps.end`: the footprint of step `steps.end` is the one after the
     // last drawn step (where that step lands), and no further one.
@@ -1049,19 +1063,7 @@ fn walk_top_panel(
 ) -> PlotResult {
     let (x, y) = walk_extent(result, &shown(footprints), &window);
     let area = area.titled(caption, font(CAPTION))?;
-    let (x, y) = equal_scale(&area, x, y)?;
-    let mut chart = ChartBuilder::on(&area)
-        .margin(MARGIN)
-        .x_label_area_size(X_LABELS)
-        .y_label_area_size(Y_LABELS)
-        .build_cartesian_2d(x.clone(), y.clone())?;
-    draw_mesh(
-        &mut chart,
-        ("x [m] (world)", "y [m]"),
-        (14, 10),
-        (&ticks_for(&x), &ticks_for(&y)),
-        TOP_VIEW_GRID,
-    )?;
+    let (mut chart, _, _) = top_view_chart(&area, x, y)?;
     let finite = |f: &WalkFootprint| {
         f.polygon.len() >= 3
             && f.polygon.iter().flatten().chain([&f.sole.x, &f.sole.y]).all(|v| v.is_finite())
