@@ -7,7 +7,18 @@
 //! only, and egait's gaits root the robot at its stance sole (`crates/rbd/benches/pinocchio`).
 use egait_rbd::{Model, Rooting};
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
+fn main() -> std::process::ExitCode {
+    // The error as a sentence (file, line, what is accepted), not as its Debug form.
+    match run() {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("rooted_urdf: {e}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
+fn run() -> Result<(), Box<dyn std::error::Error>> {
     let mut args = std::env::args().skip(1);
     let (Some(path), Some(root)) = (args.next(), args.next()) else {
         return Err("usage: rooted_urdf ROBOT.urdf ROOT_LINK".into());

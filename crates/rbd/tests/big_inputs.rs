@@ -107,4 +107,15 @@ fn a_100k_link_fixed_chain_loads_in_linear_time() {
     // Rooted at the far end too.
     let at_tip = Model::new(&robot, &Rooting::fixed("l99999")).unwrap();
     assert_eq!(at_tip.frames()[at_tip.frame_id("l99999").unwrap()].placement, egait_rbd::Se3::IDENTITY);
+    // Written back out (`Model::to_urdf`: every frame a link on a fixed joint, names kept
+    // apart through hash sets) and read again in linear time too.
+    let start = Instant::now();
+    let copy = Model::from_urdf_str(&model.to_urdf(), &Rooting::fixed("l0")).unwrap();
+    let elapsed = start.elapsed();
+    assert_eq!((copy.frames().len(), copy.n_bodies()), (100_000, 1));
+    let tip_again = &copy.frames()[copy.frame_id("l99999").unwrap()];
+    assert!((tip_again.placement.trans - tip.placement.trans).max_abs() < 1e-9);
+    if !cfg!(debug_assertions) {
+        assert!(elapsed.as_secs_f64() < 20.0, "writing and reading it back took {elapsed:?}");
+    }
 }

@@ -14,7 +14,13 @@ set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../../../.." && pwd)"
 work="${PINOCCHIO_WORK:-$root/target/pinocchio}"
+# The folder is this script's alone: refuse one that holds anything else.
+if [ -d "$work" ] && [ -n "$(ls -A "$work")" ] && [ ! -f "$work/.egait-pinocchio" ]; then
+    echo "run.sh: $work is not empty and not this script's folder; set PINOCCHIO_WORK to a new one" >&2
+    exit 2
+fi
 mkdir -p "$work"
+touch "$work/.egait-pinocchio"
 # Eigen's and the URDF model's headers come in wheels of their own, which Pinocchio's does
 # not depend on (the versions checked here).
 wheels=(pin==4.1.0 cmeel-eigen==3.4.1 cmeel-urdfdom-headers==3.0.0)
@@ -55,6 +61,9 @@ for program in side_by_side_shipped side_by_side_native; do
     "$work/$program" "$urdf" "$work/romeo_l_sole.urdf"
 done
 echo "egait (criterion medians):"
-cargo bench -q -p egait-rbd --bench dynamics -- --warm-up-time 1 --measurement-time 4 \
-    'crba/|rnea/romeo$|fk_acceleration|com_jacobian' > "$work/egait_bench.log"
+if ! cargo bench -q -p egait-rbd --bench dynamics -- --warm-up-time 1 --measurement-time 4 \
+    'crba/|rnea/romeo$|fk_acceleration|com_jacobian' > "$work/egait_bench.log" 2>&1; then
+    cat "$work/egait_bench.log" >&2
+    exit 1
+fi
 grep -E 'time:' "$work/egait_bench.log"

@@ -82,7 +82,7 @@ impl Model {
             out.push_str("  </joint>\n");
         }
         let written: HashSet<&str> = body_links.iter().map(String::as_str).collect();
-        let mut fixed_names = Vec::new();
+        let mut fixed_names = HashSet::new();
         for frame in self.frames().iter().filter(|f| !written.contains(f.name.as_str())) {
             let mut name = format!("{}_fixed", frame.name);
             while joint_names.contains(name.as_str()) || fixed_names.contains(&name) {
@@ -98,7 +98,7 @@ impl Model {
                 xml_escaped(&frame.name),
                 origin(&frame.placement)
             );
-            fixed_names.push(name);
+            fixed_names.insert(name);
         }
         out.push_str("</robot>\n");
         out
